@@ -1,0 +1,9 @@
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
+add_library(kolsky_app run_command.cpp)
+target_include_directories(kolsky_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(kolsky_app PUBLIC kolsky_compression CLI11::CLI11)
+
+add_executable(kolsky main.cpp)
+target_link_libraries(kolsky PRIVATE kolsky_app)
+# The program sits at build/kolsky.
+set_target_properties(kolsky PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,30 @@
+// kolsky: the command-line program. `kolsky --help` lists the commands.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "run_command.hpp"
+#include "version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Kolsky: strain-rate dynamic fracture of concrete with DEM and a split Hopkinson bar emulation"};
+  app.set_version_flag("--version", std::string("kolsky ") + kolsky::kVersion + " (" + kolsky::kGitRevision + ")");
+  app.require_subcommand(1);
+
+  kolsky::RunOptions run;
+  auto* cmd = app.add_subcommand("run", "run a scene file: writes OUT/run.h5 and OUT/series.csv");
+  cmd->add_option("scene", run.scene_path, "scene file (TOML, see cases/README.md)")->required();
+  cmd->add_option("-o,--output", run.output_dir, "output directory (default: [output] directory, else out/<scene name>)");
+  cmd->add_option("--threads", run.threads, "OpenMP threads (results are identical for any number)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--explain", run.explain, "print the specimen, time step and step pipeline with the reason for each stage, and stop");
+  cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // bad command line is bad input
+  }
+  if (cmd->parsed()) return kolsky::run_command(run);
+  return 0;
+}

@@ -1,0 +1,214 @@
+#include "run_command.hpp"
+
+#include <omp.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "engine_series.hpp"
+#include "platen.hpp"
+#include "run_file.hpp"
+#include "runner.hpp"
+#include "scene.hpp"
+#include "scene_reader.hpp"
+#include "series_recorder.hpp"
+#include "simulation.hpp"
+#include "specimen.hpp"
+#include "version.hpp"
+#include "watchdog.hpp"
+
+namespace kolsky {
+
+namespace {
+
+template <int D>
+void write_final_state(RunFile& f, const Simulation<D>& sim) {
+  const auto& P = sim.particles;
+  const std::size_t n = P.size();
+  // Outputs are in specimen order (the id given when built or imported), not memory order.
+  std::vector<std::size_t> slot(n);
+  for (std::size_t s = 0; s < n; ++s) slot[P.id[s]] = s;
+  std::vector<double> pos(3 * n, 0.0), vel(3 * n, 0.0), ang(3 * n, 0.0), rad(n);
+  std::vector<std::int64_t> phase(n), clump(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto s = slot[k];
+    for (int c = 0; c < D; ++c) {
+      pos[3 * k + c] = P.position[s][c];
+      vel[3 * k + c] = P.velocity[s][c];
+    }
+    if constexpr (D == 2) ang[3 * k + 2] = P.angular_velocity[s];
+    else
+      for (int c = 0; c < 3; ++c) ang[3 * k + c] = P.angular_velocity[s][c];
+    rad[k] = P.radius[s];
+    phase[k] = P.phase[s];
+    clump[k] = P.clump[s];
+  }
+  f.write_doubles("/particles/position", pos, 3, "m");
+  f.write_doubles("/particles/velocity", vel, 3, "m/s");
+  f.write_doubles("/particles/angular_velocity", ang, 3, "rad/s");
+  f.write_doubles("/particles/radius", rad, 1, "m");
+  f.write_ints("/particles/phase", phase);
+  f.write_ints("/particles/clump", clump);
+  const auto& B = sim.bonds;
+  std::vector<std::int64_t> ij(2 * B.size()), iface(B.size()), step(B.size()), mode(B.size());
+  for (std::size_t b = 0; b < B.size(); ++b) {
+    ij[2 * b] = P.id[B.i[b]];
+    ij[2 * b + 1] = P.id[B.j[b]];
+    iface[b] = B.interface_type[b];
+    step[b] = B.step_broken[b];
+    mode[b] = static_cast<std::int64_t>(B.failure[b]);
+  }
+  f.write_ints("/bonds/particles", ij, 2);
+  f.write_ints("/bonds/interface", iface);
+  f.write_ints("/bonds/step_broken", step);
+  f.write_ints("/bonds/failure_mode", mode);
+  f.write_doubles("/bonds/initial_overlap", B.initial_overlap_m, 1, "m");
+  std::vector<std::string> names, phases;
+  for (const auto& ip : sim.interfaces.interfaces()) names.push_back(ip.name);
+  for (const auto& ph : sim.interfaces.phases()) phases.push_back(ph.name);
+  f.write_strings("/bonds/interface_names", names);
+  f.write_strings("/particles/phase_names", phases);
+  std::vector<std::string> stage;
+  std::vector<double> seconds;
+  for (const auto& s : sim.pipeline.stages()) {
+    stage.push_back(s.name);
+    seconds.push_back(s.seconds);
+  }
+  f.write_strings("/pipeline/stage", stage);
+  f.write_doubles("/pipeline/seconds", seconds, 1, "s");
+}
+
+template <int D>
+int run_dimension(const EngineScene& scene, const std::optional<PlatenSpec>& platen_spec, SceneReader& reader,
+                  const RunOptions& opt) {
+  Simulation<D> sim;
+  const SpecimenReport rep = build_specimen<D>(scene, sim);
+  std::optional<PlatenTest<D>> platen;
+  if (platen_spec) {
+    platen.emplace(*platen_spec, rep);
+    platen->add_walls(sim);
+  }
+  try {
+    sim.initialise();
+  } catch (const std::invalid_argument& e) {
+    reader.fail("time_step.fixed", "a step below the stability limit", e.what());
+  }
+  // Sampling interval: the scene's, or about output.samples rows over a run of known length.
+  std::optional<double> expected;
+  if (scene.stop_steps) expected = static_cast<double>(*scene.stop_steps);
+  if (scene.stop_time_s) expected = std::min(expected.value_or(1e300), *scene.stop_time_s / sim.dt_s);
+  if (platen && platen->expected_steps(sim.dt_s))
+    expected = std::min(expected.value_or(1e300), *platen->expected_steps(sim.dt_s));
+  sim.sample_every = scene.sample_every ? *scene.sample_every
+                                        : std::max<std::int64_t>(1, static_cast<std::int64_t>((expected ? *expected : 2e5) / scene.samples));
+  sim.pipeline.find("energy_ledger")->every = sim.sample_every;
+
+  SeriesRecorder rec;
+  Runner<D> runner(sim, rec);
+  runner.progress = !opt.quiet;
+  install_watchdog(sim);
+  add_engine_columns(sim, rec);
+  if (platen) platen->attach(sim, rec, runner);
+  runner.install_recorder();
+  if (scene.stop_time_s)
+    runner.stops.push_back({[&sim, t = *scene.stop_time_s]() -> std::optional<std::string> {
+                              if (sim.time_s >= t) return "time reached";
+                              return std::nullopt;
+                            },
+                            [&sim, t = *scene.stop_time_s] { return sim.time_s / t; }});
+  if (scene.stop_steps)
+    runner.stops.push_back({[&sim, s = *scene.stop_steps]() -> std::optional<std::string> {
+                              if (sim.step >= s) return "step count reached";
+                              return std::nullopt;
+                            },
+                            [&sim, s = *scene.stop_steps] { return static_cast<double>(sim.step) / s; }});
+
+  std::ostringstream head;
+  head << rep.text(sim.interfaces) << "\n";
+  head << "time step " << sim.dt_s << " s ("
+       << (scene.time_step.fixed_s ? "fixed" : "safety factor " + std::to_string(scene.time_step.safety_factor))
+       << ", stability limit " << sim.critical_dt() << " s), damping alpha_d = " << sim.damping_alpha << "\n";
+  if (platen)
+    head << "platen: strain rate " << platen_spec->strain_rate_per_s << " 1/s, H0 = " << platen->height_m() * 1e3
+         << " mm, speed " << platen->platen_speed_m_s() << " m/s, loaded area " << platen->area_m2() << " m^2\n";
+  if (opt.explain) {
+    std::cout << head.str() << sim.pipeline.explain();
+    return 0;
+  }
+
+  std::filesystem::path out = opt.output_dir;
+  if (out.empty()) out = scene.output_directory;
+  if (out.empty()) out = std::filesystem::path("out") / std::filesystem::path(scene.path).stem();
+  std::filesystem::create_directories(out);
+  const std::string h5 = (out / "run.h5").string(), csv = (out / "series.csv").string();
+  RunFile file;
+  file.create(h5,
+              {{"version", kVersion}, {"git_revision", kGitRevision}, {"scene_path", scene.path},
+               {"dimension", std::to_string(D)}},
+              {{"seed", static_cast<double>(scene.seed)}, {"threads", static_cast<double>(omp_get_max_threads())},
+               {"dt", sim.dt_s}, {"damping_alpha", sim.damping_alpha}, {"sample_every", static_cast<double>(sim.sample_every)},
+               {"depth", rep.depth_m}, {"particles", static_cast<double>(rep.particles)},
+               {"bonds", static_cast<double>(rep.bonds)}, {"coordination", rep.coordination},
+               {"porosity", rep.porosity}},
+              scene.text, rec.columns());
+  rec.open(&file, csv);
+  if (!opt.quiet) std::cerr << head.str();
+
+  const RunResult res = runner.run();
+  rec.close(res.status);
+  file.close_series();
+  write_final_state(file, sim);
+  file.set_text_attribute("/meta", "stop_reason", res.stop_reason);
+  file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
+  file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
+  if (platen) {
+    file.set_number_attribute("/meta", "peak_stress_Pa", platen->peak().stress_Pa);
+    file.set_number_attribute("/meta", "strain_at_peak", platen->peak().strain);
+  }
+  file.set_text_attribute("/meta", "status", res.status);
+  file.close();
+
+  std::cout << (res.aborted() ? "run STOPPED: " + res.status.substr(9) : "run completed: " + res.stop_reason) << "\n";
+  std::cout << "  " << sim.step << " steps in " << res.wall_seconds << " s ("
+            << (res.wall_seconds > 0 ? sim.step * static_cast<double>(sim.particles.size()) / res.wall_seconds / 1e6 : 0.0)
+            << " M particle-steps/s, " << omp_get_max_threads() << " threads), simulated time " << sim.time_s << " s\n";
+  if (platen)
+    std::cout << "  peak stress f_c = " << platen->peak().stress_Pa / 1e6 << " MPa at strain " << platen->peak().strain
+              << " (alpha_d = " << sim.damping_alpha << ")\n";
+  std::int64_t nb = 0;
+  for (auto b : sim.broken) nb += b;
+  std::cout << "  broken bonds " << nb << " of " << sim.bonds.size() << ", energy balance error "
+            << sim.ledger.relative_error() << " (relative)\n";
+  std::cout << "  output: " << h5 << " and " << csv << "\n";
+  std::cout << sim.pipeline.timing_table(res.wall_seconds);
+  return res.aborted() ? 3 : 0;
+}
+
+}  // namespace
+
+int run_command(const RunOptions& opt) {
+  try {
+    if (opt.threads > 0) omp_set_num_threads(opt.threads);
+    SceneReader reader(opt.scene_path);
+    EngineScene scene = read_engine_scene(reader);
+    auto platen = read_platen_scene(reader, scene.dimension);
+    reader.finish();
+    if (!scene.stop_time_s && !scene.stop_steps && !(platen && (platen->stop_strain || platen->stop_post_peak_fraction)))
+      reader.fail("stop", "at least one stop condition (stop.time, stop.steps, stop.strain, stop.post_peak_fraction)",
+                  "none");
+    if (platen && platen->stop_post_peak_fraction && !platen->stop_strain && !scene.stop_time_s && !scene.stop_steps)
+      reader.fail("stop", "stop.strain, stop.time or stop.steps as well (a specimen may never soften)",
+                  "stop.post_peak_fraction alone");
+    if (!platen && reader.has("stop.strain"))
+      reader.fail("stop.strain", "a [platen] section (strain is defined by the platen)", "no [platen]");
+    return scene.dimension == 2 ? run_dimension<2>(scene, platen, reader, opt)
+                                : run_dimension<3>(scene, platen, reader, opt);
+  } catch (const InputError& e) {
+    std::cerr << "kolsky: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace kolsky

@@ -1,0 +1,124 @@
+#include "platen.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kolsky {
+
+std::optional<PlatenSpec> read_platen_scene(SceneReader& r, int dimension) {
+  if (!r.has("platen")) return std::nullopt;
+  PlatenSpec s;
+  s.strain_rate_per_s = r.quantity("platen.strain_rate", Unit::rate, {0.0, 1e6, true});
+  if (r.has("platen.E_c")) s.E_c_Pa = r.quantity("platen.E_c", Unit::pressure, {0.0, 1e13, true});
+  s.mu_deg = r.quantity("platen.mu_c", Unit::angle_deg, {0.0, 89.9}, 0.0);
+  s.nu_c = r.quantity("platen.nu_c", Unit::none, {0.0, 10.0}, 0.2);
+  s.ramp_time_s = r.quantity("platen.ramp_time", Unit::time, {0.0, 1e6}, 0.0);
+  const std::string axis = r.text_value("platen.axis", dimension == 2 ? std::vector<std::string>{"x", "y"}
+                                                                      : std::vector<std::string>{"x", "y", "z"},
+                                        dimension == 2 ? "y" : "z");
+  s.axis = axis[0] - 'x';
+  if (r.has("stop.strain")) s.stop_strain = r.quantity("stop.strain", Unit::none, {0.0, 1.0, true});
+  if (r.has("stop.post_peak_fraction"))
+    s.stop_post_peak_fraction = r.quantity("stop.post_peak_fraction", Unit::none, {0.0, 1.0, true});
+  return s;
+}
+
+template <int D>
+PlatenTest<D>::PlatenTest(const PlatenSpec& spec, const SpecimenReport& sp) : spec_(spec) {
+  height_m_ = sp.box_max[spec.axis] - sp.box_min[spec.axis];
+  area_m2_ = D == 2 ? sp.depth_m : 1.0;
+  for (int k = 0; k < D; ++k)
+    if (k != spec.axis) area_m2_ *= sp.box_max[k] - sp.box_min[k];
+  // Walls are placed on the specimen's extreme surfaces.
+  box_lo_ = sp.box_min[spec.axis];
+  box_hi_ = sp.box_max[spec.axis];
+}
+
+template <int D>
+void PlatenTest<D>::add_walls(Simulation<D>& sim) {
+  using Vec = typename Dim<D>::Vec;
+  const double E = spec_.E_c_Pa ? *spec_.E_c_Pa : sim.interfaces.max_modulus_Pa();
+  Wall<D> bottom, top;
+  bottom.name = "bottom";
+  top.name = "top";
+  bottom.point = top.point = Vec::Zero();
+  bottom.point[spec_.axis] = box_lo_;
+  top.point[spec_.axis] = box_hi_;
+  bottom.normal = Vec::Unit(spec_.axis);
+  top.normal = -Vec::Unit(spec_.axis);
+  const double speed = spec_.ramp_time_s > 0.0 ? 0.0 : platen_speed_m_s();
+  top.velocity_m_s = -speed * Vec::Unit(spec_.axis);
+  for (auto* w : {&bottom, &top}) {
+    w->E_c_Pa = E;
+    w->tan_mu = std::tan(spec_.mu_deg * M_PI / 180.0);
+    w->nu_c = spec_.mu_deg > 0.0 ? spec_.nu_c : 0.0;
+  }
+  bottom_ = sim.walls.size();
+  sim.walls.push_back(bottom);
+  top_ = sim.walls.size();
+  sim.walls.push_back(top);
+}
+
+template <int D>
+double PlatenTest<D>::strain() const {
+  const auto& top = sim_->walls[top_];
+  const auto& bottom = sim_->walls[bottom_];
+  return (bottom.displacement_m[spec_.axis] - top.displacement_m[spec_.axis]) / height_m_;
+}
+
+template <int D>
+double PlatenTest<D>::stress_top_Pa() const {
+  return -sim_->walls[top_].force_on_particles_N[spec_.axis] / area_m2_;
+}
+
+template <int D>
+double PlatenTest<D>::stress_bottom_Pa() const {
+  return sim_->walls[bottom_].force_on_particles_N[spec_.axis] / area_m2_;
+}
+
+template <int D>
+std::optional<double> PlatenTest<D>::expected_steps(double dt_s) const {
+  if (!spec_.stop_strain) return std::nullopt;
+  return (*spec_.stop_strain / spec_.strain_rate_per_s + 0.5 * spec_.ramp_time_s) / dt_s;
+}
+
+template <int D>
+void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner) {
+  sim_ = &sim;
+  sim.pipeline.add({"platen_monitor", "platen stress every step, for the peak f_c", Hook::after_forces,
+                    [this](std::int64_t) {
+                      const double s = stress_Pa();
+                      if (s > peak_.stress_Pa) peak_ = {s, strain(), sim_->time_s, sim_->step};
+                    }});
+  if (spec_.ramp_time_s > 0.0)
+    sim.pipeline.add({"platen_ramp", "top platen speed ramps in over " + std::to_string(spec_.ramp_time_s) + " s",
+                      Hook::integrate, [this](std::int64_t) {
+                        const double f = std::min(1.0, (sim_->time_s + sim_->dt_s) / spec_.ramp_time_s);
+                        sim_->walls[top_].velocity_m_s[spec_.axis] = -f * platen_speed_m_s();
+                      }});
+  rec.add({"strain", "", "platen displacement / H0, compression positive"}, [this] { return strain(); });
+  rec.add({"stress_top", "Pa", "top platen force / area"}, [this] { return stress_top_Pa(); });
+  rec.add({"stress_bottom", "Pa", "bottom platen force / area"}, [this] { return stress_bottom_Pa(); });
+  rec.add({"stress", "Pa", "mean of top and bottom platen stresses (MODEL.md section 7)"}, [this] { return stress_Pa(); });
+  if (spec_.stop_strain)
+    runner.stops.push_back({[this]() -> std::optional<std::string> {
+                              if (strain() >= *spec_.stop_strain) return "strain reached " + std::to_string(*spec_.stop_strain);
+                              return std::nullopt;
+                            },
+                            [this] { return strain() / *spec_.stop_strain; }});
+  if (spec_.stop_post_peak_fraction)
+    runner.stops.push_back({[this]() -> std::optional<std::string> {
+                              // After the peak, past 1.1 times its strain (so oscillations do not stop it).
+                              if (peak_.stress_Pa > 0.0 && strain() > 1.1 * peak_.strain &&
+                                  stress_Pa() < *spec_.stop_post_peak_fraction * peak_.stress_Pa)
+                                return "stress fell below " + std::to_string(*spec_.stop_post_peak_fraction) +
+                                       " of the peak";
+                              return std::nullopt;
+                            },
+                            [] { return 0.0; }});
+}
+
+template class PlatenTest<2>;
+template class PlatenTest<3>;
+
+}  // namespace kolsky

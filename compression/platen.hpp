@@ -1,0 +1,68 @@
+#pragma once
+// Platen compression (MODEL.md sections 6 and 7): bottom platen fixed, top platen at
+// v = strain_rate * H0 (optionally ramped in), lateral faces free, platens frictionless unless set.
+// Stress = mean of the top and bottom platen forces / (width * depth) in 2D, / area in 3D; strain =
+// platen displacement / H0. Stops at a strain, or when the stress fell below a fraction of the peak.
+#include <optional>
+#include <string>
+
+#include "runner.hpp"
+#include "scene_reader.hpp"
+#include "series_recorder.hpp"
+#include "simulation.hpp"
+#include "specimen.hpp"
+
+namespace kolsky {
+
+struct PlatenSpec {
+  double strain_rate_per_s = 0.0;
+  std::optional<double> E_c_Pa;  // default: the stiffest interface of the scene
+  double mu_deg = 0.0;
+  double nu_c = 0.2;
+  double ramp_time_s = 0.0;
+  int axis = 1;  // loading axis: y
+  std::optional<double> stop_strain;
+  std::optional<double> stop_post_peak_fraction;  // stop when stress < fraction * peak after the peak
+};
+
+// Reads [platen] and the platen's stop keys; nullopt if the scene has no [platen].
+std::optional<PlatenSpec> read_platen_scene(SceneReader& reader, int dimension);
+
+struct PlatenPeak {
+  double stress_Pa = 0.0, strain = 0.0, time_s = 0.0;
+  std::int64_t step = 0;
+};
+
+template <int D>
+class PlatenTest {
+ public:
+  PlatenTest(const PlatenSpec& spec, const SpecimenReport& specimen);
+  // Adds the two platens as walls; call before Simulation::initialise().
+  void add_walls(Simulation<D>& sim);
+  // Adds the monitor (and ramp) stages, series columns and stop conditions; after initialise().
+  void attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner);
+
+  double height_m() const { return height_m_; }
+  double area_m2() const { return area_m2_; }
+  double platen_speed_m_s() const { return spec_.strain_rate_per_s * height_m_; }
+  double strain() const;
+  double stress_top_Pa() const;
+  double stress_bottom_Pa() const;
+  double stress_Pa() const { return 0.5 * (stress_top_Pa() + stress_bottom_Pa()); }
+  const PlatenPeak& peak() const { return peak_; }
+  // Steps to reach the stop strain (for choosing the sampling interval), if known.
+  std::optional<double> expected_steps(double dt_s) const;
+
+ private:
+  PlatenSpec spec_;
+  double height_m_ = 0.0, area_m2_ = 0.0;
+  Simulation<D>* sim_ = nullptr;
+  std::size_t bottom_ = 0, top_ = 0;
+  double box_lo_ = 0.0, box_hi_ = 0.0;
+  PlatenPeak peak_;
+};
+
+extern template class PlatenTest<2>;
+extern template class PlatenTest<3>;
+
+}  // namespace kolsky

@@ -1,0 +1,30 @@
+#pragma once
+// Cohesive bonds (MODEL.md section 2): made stress-free on the initial packing, they store the overlap
+// U_0 they were made with and carry F_n = K_n (U - U_0) until they break. A broken bond never heals.
+#include <cstdint>
+#include <vector>
+
+namespace kolsky {
+
+enum class FailureMode : std::uint8_t { intact = 0, tensile = 1, shear = 2 };
+
+struct BondTable {
+  std::vector<std::int32_t> i, j;            // particle slots, i < j
+  std::vector<std::uint8_t> interface_type;  // index into the InterfaceTable
+  std::vector<double> initial_overlap_m;     // U_0
+  std::vector<std::int64_t> step_broken;     // -1 while intact
+  std::vector<FailureMode> failure;
+
+  std::size_t size() const { return i.size(); }
+
+  void add(std::int32_t a, std::int32_t b, std::uint8_t iface, double u0) {
+    i.push_back(a < b ? a : b);
+    j.push_back(a < b ? b : a);
+    interface_type.push_back(iface);
+    initial_overlap_m.push_back(u0);
+    step_broken.push_back(-1);
+    failure.push_back(FailureMode::intact);
+  }
+};
+
+}  // namespace kolsky

@@ -1,0 +1,98 @@
+#pragma once
+// Cell list for neighbour search: a regular grid over the particles' bounding box with cells no
+// smaller than the largest interaction distance, so every neighbour of a particle lies in its own or
+// an adjacent cell. Built with a counting sort; the order inside a cell is the particle order, so the
+// result does not depend on the thread count.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "dimension.hpp"
+
+namespace kolsky {
+
+template <int D>
+class CellList {
+ public:
+  using Vec = typename Dim<D>::Vec;
+
+  void build(const std::vector<Vec>& pos, double cell_size) {
+    const std::size_t n = pos.size();
+    lo_ = Vec::Constant(INFINITY);
+    Vec hi = Vec::Constant(-INFINITY);
+    for (const auto& p : pos) {
+      lo_ = lo_.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    if (n == 0) {
+      lo_.setZero();
+      hi.setZero();
+    }
+    // Never more cells than about 2 per particle (sparse scenes stay cheap).
+    double h = cell_size;
+    for (;;) {
+      std::size_t total = 1;
+      for (int k = 0; k < D; ++k) {
+        dims_[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo_[k]) / h)) + 1);
+        total *= static_cast<std::size_t>(dims_[k]);
+      }
+      if (total <= 2 * n + 8) break;
+      h *= 1.25;
+    }
+    inv_h_ = 1.0 / h;
+    std::size_t total = 1;
+    for (int k = 0; k < D; ++k) total *= static_cast<std::size_t>(dims_[k]);
+    start_.assign(total + 1, 0);
+    cell_of_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      cell_of_[i] = cell_index(pos[i]);
+      ++start_[cell_of_[i] + 1];
+    }
+    for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
+    items_.resize(n);
+    std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) items_[fill[cell_of_[i]]++] = static_cast<std::int32_t>(i);
+  }
+
+  // Calls f(j) for every particle j in the cells adjacent to (and including) particle i's cell.
+  template <class F>
+  void for_each_near(std::size_t i, F&& f) const {
+    std::array<int, 3> c{0, 0, 0};
+    std::int64_t rest = cell_of_[i];
+    for (int k = 0; k < D; ++k) {
+      c[k] = static_cast<int>(rest % dims_[k]);
+      rest /= dims_[k];
+    }
+    const int z_lo = D == 3 ? std::max(c[2] - 1, 0) : 0;
+    const int z_hi = D == 3 ? std::min(c[2] + 1, dims_[2] - 1) : 0;
+    for (int z = z_lo; z <= z_hi; ++z)
+      for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, dims_[1] - 1); ++y) {
+        const int x_lo = std::max(c[0] - 1, 0), x_hi = std::min(c[0] + 1, dims_[0] - 1);
+        const std::int64_t row = (static_cast<std::int64_t>(z) * dims_[1] + y) * dims_[0];
+        // Cells x_lo..x_hi of one row are contiguous in items_.
+        for (std::int32_t s = start_[row + x_lo]; s < start_[row + x_hi + 1]; ++s) f(items_[s]);
+      }
+  }
+
+  std::int64_t cell_index(const Vec& p) const {
+    std::int64_t idx = 0, stride = 1;
+    for (int k = 0; k < D; ++k) {
+      int c = static_cast<int>((p[k] - lo_[k]) * inv_h_);
+      c = std::clamp(c, 0, dims_[k] - 1);
+      idx += stride * c;
+      stride *= dims_[k];
+    }
+    return idx;
+  }
+
+ private:
+  Vec lo_ = Vec::Zero();
+  double inv_h_ = 1.0;
+  std::array<int, 3> dims_{1, 1, 1};
+  std::vector<std::int32_t> start_, items_;
+  std::vector<std::int64_t> cell_of_;
+};
+
+}  // namespace kolsky

@@ -1,0 +1,163 @@
+#pragma once
+// The cohesive-frictional contact law of MODEL.md section 2 (seed nitka-tejchman, eqs. 1-6; YADE
+// CohFrictMat), for one pair A-B. Template flags choose the variant once per run: without bonds there
+// is no breakage code, without shear no tangential spring and no torque.
+#include <algorithm>
+#include <cmath>
+
+#include "bond_table.hpp"
+#include "dimension.hpp"
+#include "interface_table.hpp"
+
+namespace kolsky {
+
+// What happened in one pair during one step; summed per block for the energy ledger.
+struct PairEvents {
+  double friction_J = 0.0;      // dissipated by Coulomb sliding
+  double bond_release_J = 0.0;  // elastic energy released when a bond broke
+  FailureMode broke = FailureMode::intact;
+};
+
+template <int D>
+struct PairKinematics {
+  using Vec = typename Dim<D>::Vec;
+  using Ang = typename Dim<D>::Ang;
+  const Vec& x_a;
+  const Vec& x_b;
+  const Vec& v_a;
+  const Vec& v_b;
+  const Ang& w_a;
+  const Ang& w_b;
+  double r_a, r_b;
+};
+
+template <int D>
+struct PairForce {
+  typename Dim<D>::Vec on_b;    // force on B (on A: minus)
+  typename Dim<D>::Ang torque_a;
+  typename Dim<D>::Ang torque_b;
+};
+
+// Rotates the previous shear force into the current tangent plane, keeping its magnitude
+// (the "F_s,prev rotated" of eq. 2), and applies the twist about the normal in 3D.
+template <int D>
+inline typename Dim<D>::Vec rotate_shear(const typename Dim<D>::Vec& fs, const typename Dim<D>::Vec& n,
+                                         const typename Dim<D>::Ang& w_mean, double dt) {
+  using Vec = typename Dim<D>::Vec;
+  const double norm2 = fs.squaredNorm();
+  if (norm2 == 0.0) return fs;
+  Vec t = fs - fs.dot(n) * n;
+  if constexpr (D == 3) t += (w_mean.dot(n) * dt) * n.cross(t);  // twist (small rotation)
+  const double t2 = t.squaredNorm();
+  return t2 > 0.0 ? Vec(t * std::sqrt(norm2 / t2)) : Vec::Zero();
+}
+
+// One pair, one step. `bonded` and `fs` are the pair's state and are updated in place; `u0` is the
+// bond's initial overlap. Returns false when the pair does not touch (no force).
+template <int D, bool Bonds, bool Shear>
+inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bool& bonded, double u0,
+                        typename Dim<D>::Vec& fs, double dt, PairForce<D>& out, PairEvents& ev) {
+  using Vec = typename Dim<D>::Vec;
+  using Ang = typename Dim<D>::Ang;
+  const Vec dx = k.x_b - k.x_a;
+  const double d2 = dx.squaredNorm();
+  const double r_sum = k.r_a + k.r_b;
+  const bool is_bond = Bonds && bonded;
+  const double kn = p.E_c_Pa * 2.0 * k.r_a * k.r_b / r_sum;  // eq. 3
+  const double ks = p.nu_c * kn;                             // eq. 3
+
+  if (!is_bond && d2 >= r_sum * r_sum) {
+    // A frictional contact that separates is deleted; what its shear spring held is lost to friction.
+    if constexpr (Shear) {
+      if (ks > 0.0) ev.friction_J += 0.5 * fs.squaredNorm() / ks;
+      fs.setZero();
+    }
+    return false;
+  }
+  const double d = std::sqrt(d2);
+  const Vec n = dx / d;             // unit normal A -> B
+  const double overlap = r_sum - d;  // U > 0 in compression
+  const double r_min = std::min(k.r_a, k.r_b);
+  // Normal force, positive in compression: eq. 1 with U - U_0 for a bond.
+  double fn = kn * (is_bond ? overlap - u0 : overlap);
+
+  double stored_before = 0.0;  // elastic energy the bond held, for the ledger when it breaks
+  if constexpr (Bonds) {
+    if (is_bond && fn < -p.T_Pa * r_min * r_min) {  // tensile failure, F_min^n = T R^2 (eq. 6)
+      bonded = false;
+      ev.broke = FailureMode::tensile;
+      stored_before = 0.5 * fn * fn / kn;
+      fn = overlap > 0.0 ? kn * overlap : 0.0;  // continues as a frictional contact, if touching
+      if constexpr (!Shear) ev.bond_release_J += stored_before - 0.5 * fn * fn / kn;
+      if (overlap <= 0.0) {
+        if constexpr (Shear) {
+          ev.bond_release_J += stored_before + (ks > 0.0 ? 0.5 * fs.squaredNorm() / ks : 0.0);
+          fs.setZero();
+        }
+        return false;
+      }
+    }
+  }
+
+  Vec f = fn * n;
+  if constexpr (Shear) {
+    Ang w_mean;
+    if constexpr (D == 3) w_mean = 0.5 * (k.w_a + k.w_b);
+    else w_mean = 0.0;
+    const Vec fs_prev = rotate_shear<D>(fs, n, w_mean, dt);
+    // Relative velocity at the contact point (middle of the overlap), rotations included.
+    const Vec arm_a = (k.r_a - 0.5 * overlap) * n;
+    const Vec arm_b = -(k.r_b - 0.5 * overlap) * n;
+    const Vec v_rel = (k.v_b + Dim<D>::cross(k.w_b, arm_b)) - (k.v_a + Dim<D>::cross(k.w_a, arm_a));
+    const Vec v_t = v_rel - v_rel.dot(n) * n;
+    const Vec fs_trial = fs_prev - (ks * dt) * v_t;  // eq. 2: F_s = F_s,prev + K_s dX_s
+    const double trial2 = fs_trial.squaredNorm();
+
+    bool frictional = !is_bond || ev.broke != FailureMode::intact;
+    if (Bonds && !frictional) {
+      const double strength = p.C_Pa * r_min * r_min + fn * p.tan_mu;  // eq. 4
+      if (trial2 > strength * strength || strength < 0.0) {
+        // Shear failure: the bond breaks and the contact continues as frictional.
+        bonded = false;
+        ev.broke = FailureMode::shear;
+        stored_before = 0.5 * fn * fn / kn + (ks > 0.0 ? 0.5 * trial2 / ks : 0.0);
+        fn = overlap > 0.0 ? kn * overlap : 0.0;
+        f = fn * n;
+        frictional = true;
+        if (overlap <= 0.0) {
+          fs.setZero();
+          ev.bond_release_J += stored_before;
+          return false;
+        }
+      } else {
+        fs = fs_trial;
+      }
+    }
+    if (frictional) {
+      const double limit = fn * p.tan_mu;  // eq. 5
+      if (trial2 > limit * limit) {
+        fs = trial2 > 0.0 ? Vec(fs_trial * (limit / std::sqrt(trial2))) : Vec::Zero();
+        // Trapezoidal work into the spring minus what it stores: exact for the leapfrog ledger.
+        if (ks > 0.0 && ev.broke == FailureMode::intact)
+          ev.friction_J += 0.5 * (fs_prev + fs).dot(fs_trial - fs) / ks;
+      } else {
+        fs = fs_trial;
+      }
+      if (ev.broke != FailureMode::intact) {
+        // Released = what the bond held (its trial shear spring included) - what the contact keeps.
+        const double shear_held = ev.broke == FailureMode::tensile && ks > 0.0 ? 0.5 * trial2 / ks : 0.0;
+        const double kept = 0.5 * fn * fn / kn + (ks > 0.0 ? 0.5 * fs.squaredNorm() / ks : 0.0);
+        ev.bond_release_J += stored_before + shear_held - kept;
+      }
+    }
+    f += fs;
+    // Torques about each centre from the force at the contact point.
+    const auto nxf = Dim<D>::cross(n, f);
+    out.torque_a = -(k.r_a - 0.5 * overlap) * nxf;
+    out.torque_b = -(k.r_b - 0.5 * overlap) * nxf;
+  }
+  out.on_b = f;
+  return true;
+}
+
+}  // namespace kolsky

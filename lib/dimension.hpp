@@ -1,0 +1,46 @@
+#pragma once
+// Dimension traits: the 2D/3D choice is made once, at compile time (MODEL.md section 1).
+// 2D: one layer of spheres, centres in the x-y plane, translation x, y and rotation about z only.
+// 3D: 3 translational and 3 rotational degrees of freedom.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace kolsky {
+
+template <int D> struct Dim;
+
+template <> struct Dim<2> {
+  static constexpr int dim = 2;
+  static constexpr int rot_dofs = 1;
+  using Vec = Eigen::Vector2d;
+  using Ang = double;  // angular velocity / torque about z
+
+  static Ang zero_ang() { return 0.0; }
+  // a x b for in-plane vectors: the z component.
+  static double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
+  // w x r for w along z.
+  static Vec cross(Ang w, const Vec& r) { return Vec(-w * r.y(), w * r.x()); }
+  static double dot_ang(Ang a, Ang b) { return a * b; }
+  static double abs_ang(Ang a) { return std::abs(a); }
+};
+
+template <> struct Dim<3> {
+  static constexpr int dim = 3;
+  static constexpr int rot_dofs = 3;
+  using Vec = Eigen::Vector3d;
+  using Ang = Eigen::Vector3d;
+
+  static Ang zero_ang() { return Ang::Zero(); }
+  static Vec cross(const Vec& a, const Vec& b) { return a.cross(b); }
+  static double dot_ang(const Ang& a, const Ang& b) { return a.dot(b); }
+  static double abs_ang(const Ang& a) { return a.norm(); }
+};
+
+// Scalar access to the k-th component of an angular quantity (Cundall damping acts per DOF).
+inline double& ang_component(double& a, int) { return a; }
+inline double ang_component(const double& a, int) { return a; }
+inline double& ang_component(Eigen::Vector3d& a, int k) { return a[k]; }
+inline double ang_component(const Eigen::Vector3d& a, int k) { return a[k]; }
+
+}  // namespace kolsky

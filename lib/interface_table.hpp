@@ -1,0 +1,57 @@
+#pragma once
+// Interface table (MODEL.md sections 2 and 4): the contact parameters belong to the interface type of a
+// pair (mortar, ITZ, aggregate, ...), never to an average of the two particles. The table is resolved
+// once, when a bond or contact is created; the contact kernel only indexes it.
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace kolsky {
+
+// Parameters of one interface type, in SI units.
+struct InterfaceParams {
+  std::string name;
+  double E_c_Pa = 0.0;        // contact modulus, K_n = E_c 2 R_A R_B / (R_A + R_B)   (eq. 3)
+  double nu_c = 0.0;          // stiffness ratio K_s / K_n                            (eq. 3)
+  double tan_mu = 0.0;        // Coulomb friction, tan(mu_c)                          (eqs. 4, 5)
+  double C_Pa = 0.0;          // cohesion, F_max^s = C R^2                            (eq. 6)
+  double T_Pa = 0.0;          // tensile strength, F_min^n = T R^2                    (eq. 6)
+};
+
+struct Phase {
+  std::string name;
+  double density_kg_m3 = 0.0;
+};
+
+class InterfaceTable {
+ public:
+  static constexpr std::uint8_t kNone = 255;
+
+  // Phases and interfaces are registered by the scene; rules map a phase pair to an interface.
+  std::uint8_t add_phase(const Phase& p);
+  std::uint8_t add_interface(const InterfaceParams& p);
+  void set_rule(std::uint8_t phase_a, std::uint8_t phase_b, std::uint8_t interface_index);
+
+  // Interface of a pair of particles. Resolved once per new contact, not in the force loop.
+  std::uint8_t resolve(std::uint8_t phase_a, std::uint8_t phase_b) const {
+    return rule_[phase_a * kMaxPhases + phase_b];
+  }
+
+  const InterfaceParams& operator[](std::uint8_t k) const { return interfaces_[k]; }
+  const std::vector<InterfaceParams>& interfaces() const { return interfaces_; }
+  const std::vector<Phase>& phases() const { return phases_; }
+  int phase_index(const std::string& name) const;
+  int interface_index(const std::string& name) const;
+  double max_modulus_Pa() const;
+
+  static constexpr int kMaxPhases = 16;
+  static constexpr int kMaxInterfaces = 16;
+
+ private:
+  std::vector<Phase> phases_;
+  std::vector<InterfaceParams> interfaces_;
+  std::vector<std::uint8_t> rule_ = std::vector<std::uint8_t>(kMaxPhases * kMaxPhases, kNone);
+};
+
+}  // namespace kolsky

@@ -1,0 +1,243 @@
+#include "packing.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "cell_list.hpp"
+
+namespace kolsky {
+
+namespace {
+double sphere_measure(int dim, double r) { return dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r; }
+}  // namespace
+
+template <int D>
+PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
+  using Vec = typename Dim<D>::Vec;
+  std::mt19937_64 rng(spec.seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const double phi = spec.packing_fraction > 0.0 ? spec.packing_fraction : (D == 2 ? 0.80 : 0.58);
+  double box_measure = 1.0;
+  for (int k = 0; k < D; ++k) box_measure *= spec.box_m[k];
+
+  // Radii until the solid measure reaches the target fraction.
+  std::vector<double> radius;
+  double solid = 0.0;
+  while (solid < phi * box_measure) {
+    const double r = spec.r_min_m + (spec.r_max_m - spec.r_min_m) * uni(rng);
+    radius.push_back(r);
+    solid += sphere_measure(D, r);
+  }
+  const std::size_t n = radius.size();
+  out.resize(n);
+  Vec hi;
+  for (int k = 0; k < D; ++k) hi[k] = spec.box_m[k];
+  for (std::size_t i = 0; i < n; ++i) {
+    out.radius[i] = radius[i];
+    for (int k = 0; k < D; ++k) out.position[i][k] = uni(rng) * spec.box_m[k];
+    out.phase[i] = spec.phase;
+    out.id[i] = static_cast<std::int32_t>(i);
+  }
+
+  // Growth from a loose state (half the target fraction) to full size.
+  const double lambda0 = std::pow(0.5, 1.0 / D);
+  const int stages = 40;
+  const double r_max = spec.r_max_m;
+  const double skin = 0.6 * spec.r_min_m;
+  CellList<D> cells;
+  std::vector<Vec> shift(n), at_build(n);
+  std::vector<double> weight(n);
+  for (std::size_t i = 0; i < n; ++i) weight[i] = std::pow(radius[i], D);
+  // Candidate pairs within full radii + skin; rebuilt when a sphere moved more than skin / 2.
+  std::vector<std::int32_t> start(n + 1), nbr;
+  int builds = 0;
+  auto build = [&]() {
+    cells.build(out.position, 2.0 * r_max + skin);
+    std::vector<std::vector<std::int32_t>> rows(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      cells.for_each_near(i, [&](std::int32_t j) {
+        if (static_cast<std::size_t>(j) == i) return;
+        const double reach = radius[i] + radius[j] + skin;
+        if ((out.position[i] - out.position[j]).squaredNorm() < reach * reach) rows[i].push_back(j);
+      });
+    start[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + static_cast<std::int32_t>(rows[i].size());
+    nbr.resize(start[n]);
+    for (std::size_t i = 0; i < n; ++i) std::copy(rows[i].begin(), rows[i].end(), nbr.begin() + start[i]);
+    at_build = out.position;
+    ++builds;
+  };
+  build();
+  PackingReport rep;
+  int sweeps = 0;
+  auto sweep = [&](double lambda) {
+    double worst = 0.0, moved = 0.0;
+#pragma omp parallel for reduction(max : worst) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec s = Vec::Zero();
+      const Vec xi = out.position[i];
+      for (auto k = start[i]; k < start[i + 1]; ++k) {
+        const auto j = nbr[k];
+        const Vec d = xi - out.position[j];
+        const double rs = lambda * (radius[i] + radius[j]);
+        const double d2 = d.squaredNorm();
+        if (d2 >= rs * rs) continue;
+        const double dist = std::sqrt(d2);
+        const double overlap = rs - dist;
+        worst = std::max(worst, overlap / (lambda * std::min(radius[i], radius[j])));
+        // Larger spheres move less: share by the other sphere's volume.
+        const Vec dir = dist > 0.0 ? Vec(d / dist) : Vec::Unit(0);
+        s += (overlap * weight[j] / (weight[i] + weight[j])) * dir;
+      }
+      shift[i] = s;
+    }
+#pragma omp parallel for reduction(max : moved) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ri = lambda * radius[i];
+      Vec x = out.position[i] + 1.2 * shift[i];  // over-relaxation speeds convergence
+      for (int k = 0; k < D; ++k) x[k] = std::clamp(x[k], ri, hi[k] - ri);
+      out.position[i] = x;
+      moved = std::max(moved, (x - at_build[i]).squaredNorm());
+    }
+    if (4.0 * moved > skin * skin) build();
+    ++sweeps;
+    return worst;
+  };
+  for (int s = 1; s <= stages; ++s) {
+    const double lambda = lambda0 + (1.0 - lambda0) * s / stages;
+    for (int it = 0; it < 10; ++it)
+      if (sweep(lambda) < 0.05) break;
+  }
+  double worst = 1.0;
+  while (sweeps < spec.max_sweeps && worst > spec.overlap_tolerance) worst = sweep(1.0);
+  rep.max_overlap_ratio = worst;
+  rep.sweeps = sweeps;
+  rep.neighbour_builds = builds;
+  rep.particles = n;
+  rep.solid_fraction = solid / box_measure;
+  for (std::size_t i = 0; i < n; ++i) out.radius[i] = radius[i];
+  return rep;
+}
+
+template <int D>
+std::vector<std::int32_t> sort_spatially(ParticleStore<D>& p) {
+  const std::size_t n = p.size();
+  std::vector<std::int32_t> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  if (n == 0) return perm;
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  CellList<D> cells;
+  cells.build(p.position, 2.0 * r_max);
+  std::vector<std::int64_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) key[i] = cells.cell_index(p.position[i]);
+  std::stable_sort(perm.begin(), perm.end(), [&](int a, int b) { return key[a] < key[b]; });
+  ParticleStore<D> q;
+  q.resize(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const auto o = perm[s];
+    q.position[s] = p.position[o];
+    q.velocity[s] = p.velocity[o];
+    q.angular_velocity[s] = p.angular_velocity[o];
+    q.radius[s] = p.radius[o];
+    q.mass[s] = p.mass[o];
+    q.inv_mass[s] = p.inv_mass[o];
+    q.inv_inertia[s] = p.inv_inertia[o];
+    q.phase[s] = p.phase[o];
+    q.clump[s] = p.clump[o];
+    q.id[s] = p.id[o];
+  }
+  p = std::move(q);
+  return perm;
+}
+
+template <int D>
+BondReport make_bonds(const ParticleStore<D>& p, const InterfaceTable& table, double range, BondTable& bonds) {
+  const std::size_t n = p.size();
+  BondReport rep;
+  rep.per_interface.assign(InterfaceTable::kMaxInterfaces, 0);
+  if (n == 0) return rep;
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  CellList<D> cells;
+  cells.build(p.position, 2.0 * r_max * range);
+  // Serial and in particle order: bond numbering is part of the output and must be reproducible.
+  std::vector<std::int32_t> near;
+  for (std::size_t i = 0; i < n; ++i) {
+    near.clear();
+    cells.for_each_near(i, [&](std::int32_t j) {
+      if (static_cast<std::size_t>(j) > i) near.push_back(j);
+    });
+    std::sort(near.begin(), near.end());
+    for (auto j : near) {
+      const double rs = p.radius[i] + p.radius[j];
+      const double d = (p.position[j] - p.position[i]).norm();
+      if (d >= range * rs) continue;
+      rep.equivalent_range = std::max(rep.equivalent_range, d / rs);
+      const auto iface = table.resolve(p.phase[i], p.phase[j]);
+      if (iface == InterfaceTable::kNone) continue;
+      bonds.add(static_cast<std::int32_t>(i), j, iface, rs - d);
+      ++rep.per_interface[iface];
+    }
+  }
+  rep.bonds = bonds.size();
+  rep.coordination = 2.0 * static_cast<double>(rep.bonds) / static_cast<double>(n);
+  return rep;
+}
+
+template <int D>
+BondReport make_bonds_to_coordination(const ParticleStore<D>& p, const InterfaceTable& table, double coordination,
+                                      BondTable& bonds) {
+  const std::size_t n = p.size();
+  BondReport rep;
+  rep.per_interface.assign(InterfaceTable::kMaxInterfaces, 0);
+  if (n == 0) return rep;
+  const double reach = 1.5;  // candidates up to 1.5 (R_A + R_B)
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  CellList<D> cells;
+  cells.build(p.position, 2.0 * r_max * reach);
+  struct Candidate {
+    double ratio;
+    std::int32_t i, j;
+  };
+  std::vector<Candidate> cand;
+  for (std::size_t i = 0; i < n; ++i)
+    cells.for_each_near(i, [&](std::int32_t j) {
+      if (static_cast<std::size_t>(j) <= i) return;
+      const double rs = p.radius[i] + p.radius[j];
+      const double ratio = (p.position[j] - p.position[i]).norm() / rs;
+      if (ratio < reach && table.resolve(p.phase[i], p.phase[j]) != InterfaceTable::kNone)
+        cand.push_back({ratio, static_cast<std::int32_t>(i), j});
+    });
+  std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) {
+    return a.ratio != b.ratio ? a.ratio < b.ratio : (a.i != b.i ? a.i < b.i : a.j < b.j);
+  });
+  const std::size_t want = std::min(cand.size(), static_cast<std::size_t>(std::llround(coordination * n / 2.0)));
+  std::sort(cand.begin(), cand.begin() + static_cast<long>(want),
+            [](const Candidate& a, const Candidate& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  for (std::size_t k = 0; k < want; ++k) {
+    const auto& c = cand[k];
+    const double rs = p.radius[c.i] + p.radius[c.j];
+    const auto iface = table.resolve(p.phase[c.i], p.phase[c.j]);
+    bonds.add(c.i, c.j, iface, rs - c.ratio * rs);
+    ++rep.per_interface[iface];
+    rep.equivalent_range = std::max(rep.equivalent_range, c.ratio);
+  }
+  rep.bonds = bonds.size();
+  rep.coordination = 2.0 * static_cast<double>(rep.bonds) / static_cast<double>(n);
+  return rep;
+}
+
+template PackingReport generate_packing<2>(const PackingSpec&, ParticleStore<2>&);
+template PackingReport generate_packing<3>(const PackingSpec&, ParticleStore<3>&);
+template std::vector<std::int32_t> sort_spatially<2>(ParticleStore<2>&);
+template std::vector<std::int32_t> sort_spatially<3>(ParticleStore<3>&);
+template BondReport make_bonds<2>(const ParticleStore<2>&, const InterfaceTable&, double, BondTable&);
+template BondReport make_bonds_to_coordination<2>(const ParticleStore<2>&, const InterfaceTable&, double, BondTable&);
+template BondReport make_bonds_to_coordination<3>(const ParticleStore<3>&, const InterfaceTable&, double, BondTable&);
+template BondReport make_bonds<3>(const ParticleStore<3>&, const InterfaceTable&, double, BondTable&);
+
+}  // namespace kolsky

@@ -1,0 +1,62 @@
+#pragma once
+// Dense random packing of polydisperse spheres (radii uniform in [r_min, r_max]) in a rectangle (2D)
+// or box (3D), by collective rearrangement: spheres are dropped at random with shrunken radii, the
+// radii grow to full size in stages, and after every growth step overlaps are removed by moving each
+// pair apart (Jacobi sweeps, larger spheres move less). Deterministic for a seed and any thread count.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bond_table.hpp"
+#include "interface_table.hpp"
+#include "particles.hpp"
+
+namespace kolsky {
+
+struct PackingSpec {
+  std::vector<double> box_m;     // extent along x, y (, z); the box starts at the origin
+  double r_min_m = 0.0, r_max_m = 0.0;
+  double packing_fraction = 0.0;  // target solid fraction; 0 chooses 0.80 (2D) or 0.58 (3D)
+  std::uint64_t seed = 1;
+  std::uint8_t phase = 0;
+  // Relaxation stops when every overlap < tolerance * smaller radius (bonds made on the packing are
+  // stress-free, so a small residual overlap stores no energy).
+  double overlap_tolerance = 2e-2;
+  int max_sweeps = 4000;
+};
+
+struct PackingReport {
+  std::size_t particles = 0;
+  double solid_fraction = 0.0;  // sum of sphere (2D: disc) volumes / box volume, overlaps ignored
+  double max_overlap_ratio = 0.0;  // largest overlap / smaller radius left after relaxation
+  int sweeps = 0;
+  int neighbour_builds = 0;
+};
+
+template <int D>
+PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out);
+
+// Sorts particles along a space-filling order of cells of about 2 r_max (cache-friendly pair loops).
+// Returns the permutation applied (new slot -> old slot).
+template <int D>
+std::vector<std::int32_t> sort_spatially(ParticleStore<D>& p);
+
+struct BondReport {
+  std::size_t bonds = 0;
+  double coordination = 0.0;  // 2 * bonds / particles
+  std::vector<std::size_t> per_interface;
+  double equivalent_range = 0.0;
+};
+
+// Bonds every pair with centre distance < range (R_A + R_B), stress-free (stores U_0). Pairs whose
+// phases have no interface rule are left unbonded.
+template <int D>
+BondReport make_bonds(const ParticleStore<D>& p, const InterfaceTable& table, double range, BondTable& bonds);
+
+// Bonds the closest pairs (by d / (R_A + R_B)) until the coordination number 2 bonds / particles
+// reaches `coordination`; the report's equivalent_range is the largest ratio that was bonded.
+template <int D>
+BondReport make_bonds_to_coordination(const ParticleStore<D>& p, const InterfaceTable& table, double coordination,
+                                      BondTable& bonds);
+
+}  // namespace kolsky

@@ -1,0 +1,42 @@
+#pragma once
+// The pair list: every pair i < j that may interact before the next rebuild (within R_i + R_j + skin),
+// plus every intact bond, in compressed rows by i with j ascending. Each pair carries its contact state
+// (shear spring, bond) and, after the force stage, its force and torques, so that the gather stage can
+// sum them per particle in a fixed order (bit-reproducible for any thread count, no atomics).
+#include <cstdint>
+#include <vector>
+
+#include "dimension.hpp"
+
+namespace kolsky {
+
+template <int D>
+struct PairList {
+  using Vec = typename Dim<D>::Vec;
+  using Ang = typename Dim<D>::Ang;
+
+  // rows: pairs of particle i are [row_start[i], row_start[i+1])
+  std::vector<std::int32_t> row_start;
+  std::vector<std::int32_t> j;
+  std::vector<std::int32_t> bond;            // index into BondTable, -1: no intact bond
+  std::vector<std::uint8_t> interface_type;  // resolved when the pair entered the list
+  std::vector<Vec> shear_force_N;            // tangential spring force on j (on i: minus)
+  // Outputs of the force stage.
+  std::vector<Vec> force_on_j_N;
+  std::vector<Ang> torque_i_Nm, torque_j_Nm;
+  // columns: pairs in which particle k is the j side, for the gather.
+  std::vector<std::int32_t> col_start, col_pairs;
+
+  std::size_t size() const { return j.size(); }
+  void resize_pairs(std::size_t n) {
+    j.resize(n);
+    bond.resize(n);
+    interface_type.resize(n);
+    shear_force_N.resize(n);
+    force_on_j_N.resize(n);
+    torque_i_Nm.resize(n);
+    torque_j_Nm.resize(n);
+  }
+};
+
+}  // namespace kolsky

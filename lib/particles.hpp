@@ -1,0 +1,56 @@
+#pragma once
+// Particle store: structure of arrays, one array per field (STYLE.md, LAMMPS habit).
+// Index i is the particle's slot in memory (spatially sorted); id[i] is its number in the
+// specimen as built or imported, used in every output.
+#include <cstdint>
+#include <vector>
+
+#include "dimension.hpp"
+
+namespace kolsky {
+
+template <int D>
+struct ParticleStore {
+  using Vec = typename Dim<D>::Vec;
+  using Ang = typename Dim<D>::Ang;
+
+  std::vector<Vec> position;
+  std::vector<Vec> velocity;  // at the half step n+1/2 (leapfrog)
+  std::vector<Ang> angular_velocity;
+  std::vector<Vec> force;
+  std::vector<Ang> torque;
+  std::vector<double> radius;
+  std::vector<double> mass;
+  std::vector<double> inv_mass;
+  std::vector<double> inv_inertia;
+  std::vector<std::uint8_t> phase;
+  std::vector<std::int32_t> clump;  // -1: not part of a clump
+  std::vector<std::int32_t> id;
+
+  std::size_t size() const { return position.size(); }
+
+  void resize(std::size_t n) {
+    position.assign(n, Vec::Zero());
+    velocity.assign(n, Vec::Zero());
+    angular_velocity.assign(n, Dim<D>::zero_ang());
+    force.assign(n, Vec::Zero());
+    torque.assign(n, Dim<D>::zero_ang());
+    radius.assign(n, 0.0);
+    mass.assign(n, 0.0);
+    inv_mass.assign(n, 0.0);
+    inv_inertia.assign(n, 0.0);
+    phase.assign(n, 0);
+    clump.assign(n, -1);
+    id.assign(n, 0);
+  }
+
+  // MODEL.md section 1: m = rho 4/3 pi R^3 and I = 2/5 m R^2, in 2D too.
+  void set_sphere_mass(std::size_t i, double density_kg_m3) {
+    const double r = radius[i];
+    mass[i] = density_kg_m3 * 4.0 / 3.0 * M_PI * r * r * r;
+    inv_mass[i] = 1.0 / mass[i];
+    inv_inertia[i] = 1.0 / (0.4 * mass[i] * r * r);
+  }
+};
+
+}  // namespace kolsky

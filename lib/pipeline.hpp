@@ -1,0 +1,39 @@
+#pragma once
+// The step pipeline: a list of stages assembled from what the scene needs (STYLE.md, LAMMPS fixes).
+// Each stage names the point of the step it hooks into and why it is there, so `kolsky run --explain`
+// can print the list, and each is timed so the end of a run can say where the time went.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace kolsky {
+
+enum class Hook { neighbours, forces, after_forces, damping, sample, integrate, after_integrate };
+
+struct Stage {
+  std::string name;
+  std::string reason;
+  Hook hook = Hook::forces;
+  std::function<void(std::int64_t step)> run;
+  std::int64_t every = 1;  // runs on steps that are multiples of this
+  double seconds = 0.0;
+  std::int64_t calls = 0;
+};
+
+class Pipeline {
+ public:
+  void add(Stage s);
+  void run_step(std::int64_t step);
+  const std::vector<Stage>& stages() const { return stages_; }
+  bool has(const std::string& name) const;
+  Stage* find(const std::string& name);
+  std::string explain() const;
+  std::string timing_table(double wall_seconds) const;
+
+ private:
+  std::vector<Stage> stages_;
+};
+
+}  // namespace kolsky

@@ -1,0 +1,198 @@
+#include "run_file.hpp"
+
+#include <stdexcept>
+
+namespace kolsky {
+
+namespace {
+
+void check(herr_t status, const char* what) {
+  if (status < 0) throw std::runtime_error(std::string("HDF5 error: ") + what);
+}
+
+hid_t checked(hid_t id, const char* what) {
+  if (id < 0) throw std::runtime_error(std::string("HDF5 error: ") + what);
+  return id;
+}
+
+void attr_text(hid_t obj, const std::string& name, const std::string& value) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  hid_t space = H5Screate(H5S_SCALAR);
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  hid_t a = checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute");
+  check(H5Awrite(a, type, value.empty() ? "" : value.c_str()), "attribute write");
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void attr_number(hid_t obj, const std::string& name, double value) {
+  hid_t space = H5Screate(H5S_SCALAR);
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  hid_t a = checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute");
+  check(H5Awrite(a, H5T_NATIVE_DOUBLE, &value), "attribute write");
+  H5Aclose(a);
+  H5Sclose(space);
+}
+
+}  // namespace
+
+RunFile::~RunFile() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+hid_t RunFile::ensure_group(const std::string& path) {
+  if (path.empty() || path == "/") return H5Gopen2(file_, "/", H5P_DEFAULT);
+  std::string at;
+  hid_t g = -1;
+  std::size_t pos = 1;
+  while (pos <= path.size()) {
+    const auto next = path.find('/', pos);
+    at = path.substr(0, next == std::string::npos ? path.size() : next);
+    if (g >= 0) H5Gclose(g);
+    if (H5Lexists(file_, at.c_str(), H5P_DEFAULT) > 0) g = H5Gopen2(file_, at.c_str(), H5P_DEFAULT);
+    else g = checked(H5Gcreate2(file_, at.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group");
+    if (next == std::string::npos) break;
+    pos = next + 1;
+  }
+  return g;
+}
+
+void RunFile::create(const std::string& path, const std::vector<std::pair<std::string, std::string>>& meta_text,
+                     const std::vector<std::pair<std::string, double>>& meta_numbers, const std::string& scene_text,
+                     const std::vector<SeriesColumn>& columns) {
+  path_ = path;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by return codes here
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (file_ < 0) throw std::runtime_error("cannot create " + path);
+  hid_t meta = ensure_group("/meta");
+  for (const auto& [k, v] : meta_text) attr_text(meta, k, v);
+  for (const auto& [k, v] : meta_numbers) attr_number(meta, k, v);
+  attr_text(meta, "status", "running");
+  H5Gclose(meta);
+  write_strings("/meta/scene", {scene_text});
+
+  hid_t series = ensure_group("/series");
+  for (const auto& c : columns) {
+    hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
+    hid_t space = H5Screate_simple(1, dims, maxdims);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, 1, chunk);
+    hid_t d = checked(H5Dcreate2(series, c.name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+                      "series dataset");
+    attr_text(d, "unit", c.unit);
+    attr_text(d, "description", c.description);
+    series_.push_back(d);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+  }
+  H5Gclose(series);
+  check(H5Fstart_swmr_write(file_), "start SWMR");
+  series_mode_ = true;
+}
+
+void RunFile::append_rows(const std::vector<std::vector<double>>& rows) {
+  if (rows.empty() || !series_mode_) return;
+  const hsize_t n = rows.size();
+  std::vector<double> col(n);
+  for (std::size_t c = 0; c < series_.size(); ++c) {
+    for (hsize_t r = 0; r < n; ++r) col[r] = rows[r][c];
+    hsize_t new_size[1] = {rows_ + n};
+    check(H5Dset_extent(series_[c], new_size), "extend series");
+    hid_t fspace = H5Dget_space(series_[c]);
+    hsize_t start[1] = {rows_}, count[1] = {n};
+    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    hid_t mspace = H5Screate_simple(1, count, nullptr);
+    check(H5Dwrite(series_[c], H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, col.data()), "write series");
+    H5Sclose(mspace);
+    H5Sclose(fspace);
+  }
+  rows_ += n;
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void RunFile::close_series() {
+  if (!series_mode_) return;
+  for (auto d : series_) H5Dclose(d);
+  series_.clear();
+  H5Fclose(file_);
+  series_mode_ = false;
+  file_ = H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot reopen " + path_);
+}
+
+void RunFile::write_doubles(const std::string& name, const std::vector<double>& data, std::size_t cols,
+                            const std::string& unit) {
+  const auto slash = name.rfind('/');
+  hid_t g = ensure_group(name.substr(0, slash));
+  H5Gclose(g);
+  hsize_t dims[2] = {cols ? data.size() / cols : 0, cols};
+  hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  hid_t d = checked(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    "dataset");
+  if (!data.empty()) check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write");
+  if (!unit.empty()) attr_text(d, "unit", unit);
+  H5Dclose(d);
+  H5Sclose(space);
+}
+
+void RunFile::write_ints(const std::string& name, const std::vector<std::int64_t>& data, std::size_t cols) {
+  const auto slash = name.rfind('/');
+  hid_t g = ensure_group(name.substr(0, slash));
+  H5Gclose(g);
+  hsize_t dims[2] = {cols ? data.size() / cols : 0, cols};
+  hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  hid_t d = checked(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    "dataset");
+  if (!data.empty()) check(H5Dwrite(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write");
+  H5Dclose(d);
+  H5Sclose(space);
+}
+
+void RunFile::write_strings(const std::string& name, const std::vector<std::string>& data) {
+  const auto slash = name.rfind('/');
+  hid_t g = ensure_group(name.substr(0, slash));
+  H5Gclose(g);
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  hsize_t dims[1] = {data.size()};
+  hid_t space = data.size() == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, dims, nullptr);
+  hid_t d = checked(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "dataset");
+  std::vector<const char*> ptrs;
+  for (const auto& s : data) ptrs.push_back(s.c_str());
+  if (!ptrs.empty()) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "write strings");
+  H5Dclose(d);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void RunFile::set_text_attribute(const std::string& object, const std::string& name, const std::string& value) {
+  hid_t o = H5Oopen(file_, object.c_str(), H5P_DEFAULT);
+  attr_text(o, name, value);
+  H5Oclose(o);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void RunFile::set_number_attribute(const std::string& object, const std::string& name, double value) {
+  hid_t o = H5Oopen(file_, object.c_str(), H5P_DEFAULT);
+  attr_number(o, name, value);
+  H5Oclose(o);
+}
+
+void RunFile::close() {
+  for (auto d : series_) H5Dclose(d);
+  series_.clear();
+  if (file_ >= 0) H5Fclose(file_);
+  file_ = -1;
+  series_mode_ = false;
+}
+
+}  // namespace kolsky

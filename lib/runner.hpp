@@ -1,0 +1,89 @@
+#pragma once
+// The run loop: advances the pipeline until a stop condition holds, samples the series, shows
+// progress on stderr, and turns an abort into a status that the output keeps.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "series_recorder.hpp"
+#include "simulation.hpp"
+
+namespace kolsky {
+
+struct StopCondition {
+  std::function<std::optional<std::string>()> reached;  // the reason, when the run should stop
+  std::function<double()> fraction;                      // how far towards it, 0..1 (progress)
+};
+
+struct RunResult {
+  std::string status = "completed";  // or "aborted: <why>"
+  std::string stop_reason;
+  double wall_seconds = 0.0;
+  bool aborted() const { return status != "completed"; }
+};
+
+template <int D>
+class Runner {
+ public:
+  Runner(Simulation<D>& sim, SeriesRecorder& rec) : sim_(sim), rec_(rec) {}
+  std::vector<StopCondition> stops;
+  bool progress = true;
+  double progress_interval_s = 10.0;  // for a non-terminal stderr
+
+  void install_recorder() {
+    sim_.pipeline.add({"record_series", "samples " + std::to_string(rec_.columns().size()) + " series columns",
+                       Hook::sample, [this](std::int64_t) { rec_.sample(); }, sim_.sample_every});
+  }
+
+  RunResult run() {
+    RunResult res;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto last = t0;
+    const bool tty = isatty(fileno(stderr));
+    std::int64_t last_step = 0;
+    try {
+      for (;;) {
+        std::optional<std::string> why;
+        for (auto& s : stops)
+          if ((why = s.reached())) break;
+        if (why) {
+          res.stop_reason = *why;
+          break;
+        }
+        sim_.advance();
+        if (progress && (sim_.step & 255) == 0) {
+          const auto now = std::chrono::steady_clock::now();
+          const double since = std::chrono::duration<double>(now - last).count();
+          if (since >= (tty ? 0.5 : progress_interval_s)) {
+            double frac = 0.0;
+            for (auto& s : stops) frac = std::max(frac, s.fraction());
+            const double elapsed = std::chrono::duration<double>(now - t0).count();
+            const double rate = (sim_.step - last_step) / since;
+            const double left = frac > 0.0 ? elapsed * (1.0 - frac) / frac : 0.0;
+            std::fprintf(stderr, "%s[%5.1f %%] t = %.4g s, step %lld, %.0f steps/s, about %.0f s left%s",
+                         tty ? "\r" : "", 100.0 * frac, sim_.time_s, static_cast<long long>(sim_.step), rate, left,
+                         tty ? "   " : "\n");
+            last = now;
+            last_step = sim_.step;
+          }
+        }
+      }
+    } catch (const SimulationAborted& e) {
+      res.status = std::string("aborted: ") + e.what();
+    }
+    if (progress && tty) std::fprintf(stderr, "\n");
+    res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+  }
+
+ private:
+  Simulation<D>& sim_;
+  SeriesRecorder& rec_;
+};
+
+}  // namespace kolsky

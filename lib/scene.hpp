@@ -1,0 +1,55 @@
+#pragma once
+// The engine's part of a scene file (schema: cases/README.md). Loading protocols read their own
+// sections (compression/platen_scene.hpp) from the same SceneReader; the app composes them.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "interface_table.hpp"
+#include "scene_reader.hpp"
+#include "simulation.hpp"
+
+namespace kolsky {
+
+struct WallSpec {
+  std::string name;
+  std::vector<double> point, normal, velocity;  // dimension components each
+  double E_c_Pa = 0.0, nu_c = 0.0, mu_deg = 0.0;
+};
+
+struct ParticleSource {
+  std::string kind;  // "generate" or "csv"
+  // generate
+  std::vector<double> box_m;
+  double r_min_m = 0.0, r_max_m = 0.0, packing_fraction = 0.0;
+  std::string phase;
+  // csv
+  std::string csv_path;
+  // bonds: on pairs closer than bond_range (R_A + R_B), or the closest pairs up to a coordination
+  double bond_range = 1.0;
+  std::optional<double> coordination;
+  std::optional<double> depth_m;  // 2D: thickness for stresses; default the mean diameter
+};
+
+struct EngineScene {
+  std::string path, text;
+  int dimension = 2;
+  std::uint64_t seed = 1;
+  InterfaceTable interfaces;
+  ParticleSource particles;
+  std::vector<WallSpec> walls;
+  std::vector<double> gravity;
+  double damping_alpha = 0.0;
+  TimeStepRule time_step;
+  double skin_m = 0.0;
+  std::optional<double> stop_time_s;
+  std::optional<std::int64_t> stop_steps;
+  std::optional<std::int64_t> sample_every;
+  std::int64_t samples = 2000;  // target number of series rows when the run length is known
+  std::string output_directory;
+};
+
+EngineScene read_engine_scene(SceneReader& reader);
+
+}  // namespace kolsky

@@ -1,0 +1,81 @@
+#pragma once
+// Reads a TOML scene file with typed, unit-aware getters. Every error names the file, the line, the
+// key, what was expected and what was found; keys nobody asked for are errors that suggest the
+// nearest valid key. Values are SI inside; a string value may carry a unit ("11.2 GPa", "18 deg").
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace toml {
+inline namespace v3 {
+class table;
+class node;
+}  // namespace v3
+}  // namespace toml
+
+namespace kolsky {
+
+// Bad input: the program exits with status 2 and writes nothing that looks like a result.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class Unit { none, length, time, pressure, density, velocity, acceleration, rate, angle_deg };
+
+struct Range {
+  double min = -1e300, max = 1e300;
+  bool min_open = false;  // min itself not allowed (e.g. a stiffness > 0)
+};
+
+class SceneReader {
+ public:
+  explicit SceneReader(const std::string& path);
+  ~SceneReader();
+  SceneReader(const SceneReader&) = delete;
+  SceneReader& operator=(const SceneReader&) = delete;
+
+  const std::string& path() const { return path_; }
+  const std::string& text() const { return text_; }
+
+  bool has(const std::string& key) const;
+  double quantity(const std::string& key, Unit unit, Range range, std::optional<double> fallback = {});
+  std::int64_t integer(const std::string& key, std::int64_t min, std::int64_t max,
+                       std::optional<std::int64_t> fallback = {});
+  std::string text_value(const std::string& key, const std::vector<std::string>& allowed,
+                         std::optional<std::string> fallback = {});
+  std::string path_value(const std::string& key);  // a file name, resolved against the scene's folder
+  bool boolean(const std::string& key, std::optional<bool> fallback = {});
+  std::vector<double> vector(const std::string& key, Unit unit, std::size_t size, Range range,
+                             std::optional<std::vector<double>> fallback = {});
+  std::vector<std::string> string_list(const std::string& key, std::size_t size);
+  // Names of the sub-tables of a table ("materials" -> {"mortar", ...}), in file order.
+  std::vector<std::string> subtables(const std::string& key);
+  // Marks a table as known even if none of its keys is read (e.g. an optional empty section).
+  void accept(const std::string& key);
+
+  // Raises for the first key that no getter asked for.
+  void finish();
+
+  // An error about `key` with its line (or the enclosing table's line when the key is missing).
+  [[noreturn]] void fail(const std::string& key, const std::string& expected, const std::string& found) const;
+  int line_of(const std::string& key) const;
+
+ private:
+  const toml::node* find(const std::string& key) const;
+  const toml::node& require(const std::string& key, const std::string& expected);
+  std::string describe(const toml::node& n) const;
+
+  std::string path_, text_;
+  toml::table* root_ = nullptr;
+  std::set<std::string> known_;
+};
+
+// Parses "12 MPa", "0.25 mm", "1e-8 s", "18 deg"; returns nullopt if the unit does not fit `unit`.
+std::optional<double> parse_quantity(const std::string& s, Unit unit);
+std::string unit_name(Unit unit);
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+}  // namespace kolsky

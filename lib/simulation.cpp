@@ -1,0 +1,690 @@
+#include "simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <sstream>
+
+#include "block_reduce.hpp"
+#include "contact_law.hpp"
+
+namespace kolsky {
+
+namespace {
+
+// Contiguous share of [0, n) for thread t of nt: concatenating the shares in thread order gives the
+// serial order, so per-thread buffers merge into a thread-count independent result.
+inline void thread_range(std::size_t n, int t, int nt, std::size_t& b, std::size_t& e) {
+  const std::size_t chunk = (n + nt - 1) / nt;
+  b = std::min(n, chunk * t);
+  e = std::min(n, b + chunk);
+}
+
+struct ContactBlock {
+  double friction_J = 0.0;
+  double bond_release_J = 0.0;
+  std::int32_t broken[InterfaceTable::kMaxInterfaces * 2] = {};
+};
+
+}  // namespace
+
+template <int D>
+void Simulation<D>::initialise() {
+  const std::size_t n = particles.size();
+  if (skin_m <= 0.0) {
+    double mean_r = n ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / n : 1.0;
+    skin_m = 0.3 * mean_r;
+  }
+  broken.assign(InterfaceTable::kMaxInterfaces * 2, 0);
+  initial_bonds_per_interface.assign(InterfaceTable::kMaxInterfaces, 0);
+  for (auto t : bonds.interface_type) ++initial_bonds_per_interface[t];
+
+  // Shear springs exist if any interface (or wall) has K_s > 0 and either bonds (which carry shear
+  // up to C R^2) or friction; rotations are driven only by shear forces.
+  needs_shear_ = false;
+  for (const auto& ip : interfaces.interfaces())
+    if (ip.nu_c > 0.0 && (has_bonds() || ip.tan_mu > 0.0)) needs_shear_ = true;
+  bool wall_friction = false;
+  for (auto& w : walls) {
+    if (w.frictional()) {
+      wall_friction = true;
+      w.shear_force_N.assign(n, Vec::Zero());
+    }
+  }
+  needs_rotation_ = needs_shear_ || wall_friction;
+
+  seed_pairs_from_bonds();
+  rebuild_pairs();
+  choose_time_step();
+
+  pipeline = Pipeline{};
+  pipeline.add({"neighbours", "cell list with skin " + std::to_string(skin_m) +
+                                  " m; rebuilt when a particle moved more than half the skin",
+                Hook::neighbours, [this](std::int64_t) { update_neighbours(); }});
+  const bool b = has_bonds();
+  std::string law = std::string(b ? "bonded (tension T R^2, shear C R^2 + F_n tan mu) and " : "") +
+                    (needs_shear_ ? "frictional contacts with shear springs" : "normal-only contacts (no shear stiffness)");
+  if (b && needs_shear_)
+    pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<true, true>(); }});
+  else if (b)
+    pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<true, false>(); }});
+  else if (needs_shear_)
+    pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<false, true>(); }});
+  else
+    pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<false, false>(); }});
+  pipeline.add({"gather_forces", "sum pair forces per particle in a fixed order (thread-count independent)",
+                Hook::forces, [this](std::int64_t) { gather_pair_forces(); }});
+  if (!walls.empty()) {
+    std::string names;
+    for (const auto& w : walls) names += (names.empty() ? "" : ", ") + w.name;
+    std::string reason = std::to_string(walls.size()) + " wall(s): " + names +
+                         (wall_friction ? " (frictional)" : " (frictionless)");
+    if (wall_friction)
+      pipeline.add({"wall_forces", reason, Hook::forces, [this](std::int64_t) { wall_forces<true>(); }});
+    else
+      pipeline.add({"wall_forces", reason, Hook::forces, [this](std::int64_t) { wall_forces<false>(); }});
+  }
+  const bool gravity = gravity_m_s2.squaredNorm() > 0.0;
+  if (gravity)
+    pipeline.add({"gravity", "gravity is set", Hook::after_forces, [this](std::int64_t) { gravity_force(); }});
+  if (damping_alpha > 0.0)
+    pipeline.add({"cundall_damping", "alpha_d = " + std::to_string(damping_alpha) + " (eq. 7)", Hook::damping,
+                  [this](std::int64_t) { damping(); }});
+  pipeline.add({"energy_ledger", "kinetic and elastic energy for the ledger and the watchdog", Hook::sample,
+                [this](std::int64_t) { sample_energy(); }, sample_every});
+  pipeline.add({"integrate", needs_rotation_ ? "leapfrog, translation and rotation"
+                                             : "leapfrog, translation only (no shear forces, so no torques)",
+                Hook::integrate, [this](std::int64_t) { integrate(); }});
+  if (gravity)
+    pipeline.add({"gravity_work", "work of gravity for the ledger", Hook::after_integrate,
+                  [this](std::int64_t) { gravity_work(); }});
+  if (!walls.empty())
+    pipeline.add({"move_walls", "walls move with their prescribed velocity", Hook::after_integrate,
+                  [this](std::int64_t) { move_walls(); }});
+}
+
+template <int D>
+void Simulation<D>::advance() {
+  pipeline.run_step(step);
+  ++step;
+  time_s += dt_s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Neighbours
+
+template <int D>
+void Simulation<D>::seed_pairs_from_bonds() {
+  // The first pair list holds the bonds only; rebuild_pairs() merges the cell-list candidates in.
+  const std::size_t n = particles.size();
+  pairs.row_start.assign(n + 1, 0);
+  for (std::size_t b = 0; b < bonds.size(); ++b) ++pairs.row_start[bonds.i[b] + 1];
+  for (std::size_t i = 0; i < n; ++i) pairs.row_start[i + 1] += pairs.row_start[i];
+  pairs.resize_pairs(bonds.size());
+  std::vector<std::int32_t> fill(pairs.row_start.begin(), pairs.row_start.end() - 1);
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    const auto s = fill[bonds.i[b]]++;
+    pairs.j[s] = bonds.j[b];
+    pairs.bond[s] = bonds.failure[b] == FailureMode::intact ? static_cast<std::int32_t>(b) : -1;
+    pairs.interface_type[s] = bonds.interface_type[b];
+    pairs.shear_force_N[s].setZero();
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto b = pairs.row_start[i], e = pairs.row_start[i + 1];
+    std::vector<std::int32_t> order(e - b);
+    std::iota(order.begin(), order.end(), b);
+    std::sort(order.begin(), order.end(), [&](int x, int y) { return pairs.j[x] < pairs.j[y]; });
+    std::vector<std::int32_t> js, bs;
+    std::vector<std::uint8_t> is;
+    for (int s : order) {
+      js.push_back(pairs.j[s]);
+      bs.push_back(pairs.bond[s]);
+      is.push_back(pairs.interface_type[s]);
+    }
+    for (std::size_t k = 0; k < js.size(); ++k) {
+      pairs.j[b + k] = js[k];
+      pairs.bond[b + k] = bs[k];
+      pairs.interface_type[b + k] = is[k];
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::update_neighbours() {
+  const std::size_t n = particles.size();
+  const auto& x = particles.position;
+  double max_d2 = 0.0;
+#pragma omp parallel for reduction(max : max_d2) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) max_d2 = std::max(max_d2, (x[i] - reference_position_[i]).squaredNorm());
+  const double max_d = std::sqrt(max_d2);
+  if (2.0 * max_d > skin_m || max_d + wall_travel_since_rebuild_ > skin_m) {
+    rebuild_pairs();
+    const double limit = critical_dt();
+    if (dt_s > limit) {
+      if (!time_step.fixed_s) {
+        dt_s = time_step.safety_factor * limit;  // contacts were added: keep the stated safety factor
+      } else if (time_step.enforce_limit) {
+        std::ostringstream m;
+        m << "time step " << dt_s << " s is now above the stability limit " << limit
+          << " s of the current contact network (new contacts formed at step " << step
+          << "); use time_step.safety_factor instead of a fixed step, or a smaller fixed step";
+        throw SimulationAborted(m.str());
+      }
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::rebuild_pairs() {
+  const std::size_t n = particles.size();
+  const auto& x = particles.position;
+  const auto& r = particles.radius;
+  const double r_max = n ? *std::max_element(r.begin(), r.end()) : 0.0;
+  cells_.build(x, 2.0 * r_max + skin_m);
+
+  PairList<D> old = std::move(pairs);
+  const int nt = omp_get_max_threads();
+  struct Buffer {
+    std::vector<std::int32_t> j, bond, count;
+    std::vector<std::uint8_t> iface;
+    std::vector<Vec> shear;
+  };
+  std::vector<Buffer> buf(nt);
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    std::size_t b, e;
+    thread_range(n, t, omp_get_num_threads(), b, e);
+    Buffer& B = buf[t];
+    std::vector<std::int32_t> cand;
+    for (std::size_t i = b; i < e; ++i) {
+      cand.clear();
+      cells_.for_each_near(i, [&](std::int32_t j) {
+        if (static_cast<std::size_t>(j) <= i) return;
+        const double reach = r[i] + r[j] + skin_m;
+        if ((x[j] - x[i]).squaredNorm() < reach * reach) cand.push_back(j);
+      });
+      std::sort(cand.begin(), cand.end());
+      // Merge with the old row: keep state of pairs that stay, keep intact bonds at any distance.
+      std::size_t c = 0;
+      std::int32_t o = old.row_start.empty() ? 0 : old.row_start[i];
+      const std::int32_t o_end = old.row_start.empty() ? 0 : old.row_start[i + 1];
+      std::int32_t count = 0;
+      while (c < cand.size() || o < o_end) {
+        const std::int32_t jc = c < cand.size() ? cand[c] : INT32_MAX;
+        const std::int32_t jo = o < o_end ? old.j[o] : INT32_MAX;
+        if (jo <= jc) {
+          if (jo == jc || old.bond[o] >= 0) {
+            B.j.push_back(jo);
+            B.bond.push_back(old.bond[o]);
+            B.iface.push_back(old.interface_type[o]);
+            B.shear.push_back(old.shear_force_N[o]);
+            ++count;
+          }
+          if (jo == jc) ++c;
+          ++o;
+        } else {
+          B.j.push_back(jc);
+          B.bond.push_back(-1);
+          B.iface.push_back(interfaces.resolve(particles.phase[i], particles.phase[jc]));
+          B.shear.push_back(Vec::Zero());
+          ++count;
+          ++c;
+        }
+      }
+      B.count.push_back(count);
+    }
+  }
+  pairs.row_start.assign(n + 1, 0);
+  std::size_t row = 0;
+  for (const auto& B : buf)
+    for (auto c : B.count) {
+      pairs.row_start[row + 1] = pairs.row_start[row] + c;
+      ++row;
+    }
+  pairs.resize_pairs(pairs.row_start[n]);
+  std::size_t at = 0;
+  for (const auto& B : buf) {
+    std::copy(B.j.begin(), B.j.end(), pairs.j.begin() + at);
+    std::copy(B.bond.begin(), B.bond.end(), pairs.bond.begin() + at);
+    std::copy(B.iface.begin(), B.iface.end(), pairs.interface_type.begin() + at);
+    std::copy(B.shear.begin(), B.shear.end(), pairs.shear_force_N.begin() + at);
+    at += B.j.size();
+  }
+  build_columns();
+
+  for (auto& w : walls) {
+    w.candidates.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double gap = (x[i] - w.point).dot(w.normal) - r[i];
+      if (gap < skin_m) w.candidates.push_back(static_cast<int>(i));
+      else if (w.frictional()) w.shear_force_N[i].setZero();
+    }
+  }
+  reference_position_ = x;
+  wall_travel_since_rebuild_ = 0.0;
+  ++rebuilds;
+}
+
+template <int D>
+void Simulation<D>::build_columns() {
+  const std::size_t n = particles.size();
+  pairs.col_start.assign(n + 1, 0);
+  for (auto j : pairs.j) ++pairs.col_start[j + 1];
+  for (std::size_t i = 0; i < n; ++i) pairs.col_start[i + 1] += pairs.col_start[i];
+  pairs.col_pairs.resize(pairs.j.size());
+  std::vector<std::int32_t> fill(pairs.col_start.begin(), pairs.col_start.end() - 1);
+  for (std::size_t p = 0; p < pairs.j.size(); ++p) pairs.col_pairs[fill[pairs.j[p]]++] = static_cast<std::int32_t>(p);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Time step (MODEL.md section 3)
+
+template <int D>
+double Simulation<D>::critical_dt() const {
+  // dt_i = sqrt(m_i / k_i), k_i the sum of the normal stiffnesses acting on i (bonds, touching
+  // contacts, walls), and for rotation sqrt(I_i / sum K_s R^2) = sqrt(0.4 m_i / sum K_s). A particle
+  // that touches nothing gets the stiffness of one contact with an equal sphere of the stiffest
+  // interface, so that free particles still get a step that holds once they touch.
+  const std::size_t n = particles.size();
+  const auto& x = particles.position;
+  const auto& r = particles.radius;
+  double e_max = interfaces.max_modulus_Pa();
+  for (const auto& w : walls) e_max = std::max(e_max, w.E_c_Pa);
+  double dt_min = INFINITY;
+#pragma omp parallel for reduction(min : dt_min) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double kn_sum = 0.0, ks_sum = 0.0;
+    auto add = [&](std::size_t a, std::size_t b, std::int32_t p) {
+      const double rs = r[a] + r[b];
+      const bool touching = pairs.bond[p] >= 0 || (x[b] - x[a]).squaredNorm() < rs * rs;
+      if (!touching) return;
+      const auto& ip = interfaces[pairs.interface_type[p]];
+      const double kn = ip.E_c_Pa * 2.0 * r[a] * r[b] / rs;
+      kn_sum += kn;
+      ks_sum += ip.nu_c * kn;
+    };
+    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) add(i, pairs.j[p], p);
+    for (auto c = pairs.col_start[i]; c < pairs.col_start[i + 1]; ++c) {
+      const auto p = pairs.col_pairs[c];
+      std::size_t a = 0;
+      // find the row owner of pair p: binary search on row_start
+      a = std::upper_bound(pairs.row_start.begin(), pairs.row_start.end(), p) - pairs.row_start.begin() - 1;
+      add(a, i, p);
+    }
+    for (const auto& w : walls)
+      if ((x[i] - w.point).dot(w.normal) < r[i]) {
+        kn_sum += w.E_c_Pa * 2.0 * r[i];
+        ks_sum += w.nu_c * w.E_c_Pa * 2.0 * r[i];
+      }
+    kn_sum = std::max(kn_sum, e_max * r[i]);
+    const double m = particles.mass[i];
+    double dt_i = std::sqrt(m / kn_sum);
+    if (needs_rotation_ && ks_sum > 0.0) dt_i = std::min(dt_i, std::sqrt(0.4 * m / ks_sum));
+    dt_min = std::min(dt_min, dt_i);
+  }
+  return dt_min;
+}
+
+template <int D>
+void Simulation<D>::choose_time_step() {
+  const double limit = critical_dt();
+  if (time_step.fixed_s) {
+    dt_s = *time_step.fixed_s;
+    if (time_step.enforce_limit && dt_s > limit) {
+      std::ostringstream m;
+      m << "fixed time step " << dt_s << " s is above the stability limit " << limit
+        << " s (min sqrt(m/k) of the initial contact network)";
+      throw std::invalid_argument(m.str());
+    }
+  } else {
+    dt_s = time_step.safety_factor * limit;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Forces
+
+template <int D>
+template <bool Bonds, bool Shear>
+void Simulation<D>::contact_forces() {
+  const std::size_t n = particles.size();
+  const auto& P = particles;
+  const double dt = dt_s;
+  const std::int64_t now = step;
+  const auto& table = interfaces;
+  auto total = block_reduce<ContactBlock>(
+      n,
+      [&](std::size_t b, std::size_t e, ContactBlock& acc) {
+        for (std::size_t i = b; i < e; ++i) {
+          for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+            const std::size_t j = pairs.j[p];
+            const PairKinematics<D> kin{P.position[i],         P.position[j],         P.velocity[i],
+                                        P.velocity[j],         P.angular_velocity[i], P.angular_velocity[j],
+                                        P.radius[i],           P.radius[j]};
+            const std::int32_t bond = Bonds ? pairs.bond[p] : -1;
+            bool bonded = bond >= 0;
+            const double u0 = bonded ? bonds.initial_overlap_m[bond] : 0.0;
+            PairForce<D> f;
+            PairEvents ev;
+            const auto& ip = table[pairs.interface_type[p]];
+            if (contact_law<D, Bonds, Shear>(kin, ip, bonded, u0, pairs.shear_force_N[p], dt, f, ev)) {
+              pairs.force_on_j_N[p] = f.on_b;
+              if constexpr (Shear) {
+                pairs.torque_i_Nm[p] = f.torque_a;
+                pairs.torque_j_Nm[p] = f.torque_b;
+              }
+            } else {
+              pairs.force_on_j_N[p].setZero();
+              if constexpr (Shear) {
+                pairs.torque_i_Nm[p] = Dim<D>::zero_ang();
+                pairs.torque_j_Nm[p] = Dim<D>::zero_ang();
+              }
+            }
+            acc.friction_J += ev.friction_J;
+            if constexpr (Bonds) {
+              if (ev.broke != FailureMode::intact) {
+                acc.bond_release_J += ev.bond_release_J;
+                pairs.bond[p] = -1;
+                bonds.step_broken[bond] = now;
+                bonds.failure[bond] = ev.broke;
+                ++acc.broken[pairs.interface_type[p] * 2 + (static_cast<int>(ev.broke) - 1)];
+              }
+            }
+          }
+        }
+      },
+      [](ContactBlock& t, const ContactBlock& p) {
+        t.friction_J += p.friction_J;
+        t.bond_release_J += p.bond_release_J;
+        for (int k = 0; k < InterfaceTable::kMaxInterfaces * 2; ++k) t.broken[k] += p.broken[k];
+      });
+  ledger.friction_J += total.friction_J;
+  ledger.bond_release_J += total.bond_release_J;
+  for (int k = 0; k < InterfaceTable::kMaxInterfaces * 2; ++k) broken[k] += total.broken[k];
+}
+
+template <int D>
+void Simulation<D>::gather_pair_forces() {
+  const std::size_t n = particles.size();
+  auto& F = particles.force;
+  auto& T = particles.torque;
+  const bool rot = needs_shear_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec f = Vec::Zero();
+    Ang t = Dim<D>::zero_ang();
+    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+      f -= pairs.force_on_j_N[p];
+      if (rot) t += pairs.torque_i_Nm[p];
+    }
+    for (auto c = pairs.col_start[i]; c < pairs.col_start[i + 1]; ++c) {
+      const auto p = pairs.col_pairs[c];
+      f += pairs.force_on_j_N[p];
+      if (rot) t += pairs.torque_j_Nm[p];
+    }
+    F[i] = f;
+    T[i] = t;
+  }
+}
+
+template <int D>
+template <bool Friction>
+void Simulation<D>::wall_forces() {
+  auto& P = particles;
+  const double dt = dt_s;
+  for (auto& w : walls) {
+    const auto& cand = w.candidates;
+    struct Acc {
+      Vec force = Vec::Zero();
+      double friction_J = 0.0;
+    };
+    const double kn_per_r = 2.0 * w.E_c_Pa;  // K_n = E_c,wall 2R
+    Acc acc = block_reduce<Acc>(
+        cand.size(),
+        [&](std::size_t b, std::size_t e, Acc& a) {
+          for (std::size_t c = b; c < e; ++c) {
+            const int i = cand[c];
+            const double r = P.radius[i];
+            const double overlap = r - (P.position[i] - w.point).dot(w.normal);
+            const double kn = kn_per_r * r;
+            if (overlap <= 0.0) {
+              if constexpr (Friction) {
+                Vec& fs = w.shear_force_N[i];
+                if (fs.squaredNorm() > 0.0) {
+                  a.friction_J += 0.5 * fs.squaredNorm() / (w.nu_c * kn);
+                  fs.setZero();
+                }
+              }
+              continue;
+            }
+            const double fn = kn * overlap;
+            Vec f = fn * w.normal;
+            if constexpr (Friction) {
+              const double ks = w.nu_c * kn;
+              Ang w_half;
+              if constexpr (D == 3) w_half = 0.5 * P.angular_velocity[i];
+              else w_half = 0.0;
+              Vec& fs = w.shear_force_N[i];
+              const Vec fs_prev = rotate_shear<D>(fs, w.normal, w_half, dt);
+              const Vec arm = -(r - 0.5 * overlap) * w.normal;
+              const Vec v_rel = P.velocity[i] + Dim<D>::cross(P.angular_velocity[i], arm) - w.velocity_m_s;
+              const Vec v_t = v_rel - v_rel.dot(w.normal) * w.normal;
+              const Vec trial = fs_prev - (ks * dt) * v_t;
+              const double limit = fn * w.tan_mu;
+              const double t2 = trial.squaredNorm();
+              if (t2 > limit * limit) {
+                fs = trial * (limit / std::sqrt(t2));
+                a.friction_J += 0.5 * (fs_prev + fs).dot(trial - fs) / ks;
+              } else {
+                fs = trial;
+              }
+              f += fs;
+              P.torque[i] += Dim<D>::cross(arm, fs);
+            }
+            P.force[i] += f;
+            a.force += f;
+          }
+        },
+        [](Acc& t, const Acc& p) {
+          t.force += p.force;
+          t.friction_J += p.friction_J;
+        });
+    w.previous_force_N = w.force_on_particles_N;
+    w.force_on_particles_N = acc.force;
+    // Trapezoidal work over the step that just ended (exact for the leapfrog ledger).
+    const double work = 0.5 * (w.previous_force_N + w.force_on_particles_N).dot(w.last_move_m);
+    w.work_J += work;
+    ledger.work_walls_J += work;
+    ledger.friction_J += acc.friction_J;
+  }
+}
+
+template <int D>
+void Simulation<D>::gravity_force() {
+  const std::size_t n = particles.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) particles.force[i] += particles.mass[i] * gravity_m_s2;
+}
+
+template <int D>
+void Simulation<D>::damping() {
+  // Cundall non-viscous damping on every degree of freedom (eq. 7): F_k (1 - alpha sgn(F_k v_k)),
+  // with v_k the velocity estimated at the current time. The ledger takes the damping force times
+  // the mean of v(n-1/2) and v(n+1/2), which closes it exactly for the leapfrog scheme.
+  const std::size_t n = particles.size();
+  auto& P = particles;
+  const double a = damping_alpha, dt = dt_s;
+  const bool rot = needs_rotation_;
+  ledger.damping_J += block_sum(n, [&](std::size_t b, std::size_t e) {
+    double sum = 0.0;
+    for (std::size_t i = b; i < e; ++i) {
+      const double im = P.inv_mass[i];
+      for (int k = 0; k < D; ++k) {
+        double& f = P.force[i][k];
+        const double v = P.velocity[i][k];
+        const double v_now = v + 0.5 * dt * f * im;
+        const double df = -a * f * (f * v_now > 0.0 ? 1.0 : (f * v_now < 0.0 ? -1.0 : 0.0));
+        f += df;
+        sum -= df * (v + 0.5 * dt * f * im) * dt;
+      }
+      if (rot) {
+        const double iI = P.inv_inertia[i];
+        for (int k = 0; k < Dim<D>::rot_dofs; ++k) {
+          double& t = ang_component(P.torque[i], k);
+          const double w = ang_component(P.angular_velocity[i], k);
+          const double w_now = w + 0.5 * dt * t * iI;
+          const double dt_ = -a * t * (t * w_now > 0.0 ? 1.0 : (t * w_now < 0.0 ? -1.0 : 0.0));
+          t += dt_;
+          sum -= dt_ * (w + 0.5 * dt * t * iI) * dt;
+        }
+      }
+    }
+    return sum;
+  });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Integration (leapfrog: v at half steps, x at whole steps)
+
+template <int D>
+void Simulation<D>::integrate() {
+  const std::size_t n = particles.size();
+  auto& P = particles;
+  const double dt = dt_s;
+  const bool rot = needs_rotation_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    P.velocity[i] += (dt * P.inv_mass[i]) * P.force[i];
+    P.position[i] += dt * P.velocity[i];
+    if (rot) P.angular_velocity[i] += (dt * P.inv_inertia[i]) * P.torque[i];
+  }
+}
+
+template <int D>
+void Simulation<D>::gravity_work() {
+  const std::size_t n = particles.size();
+  const auto& P = particles;
+  const double dt = dt_s;
+  ledger.work_body_J += block_sum(n, [&](std::size_t b, std::size_t e) {
+    double s = 0.0;
+    for (std::size_t i = b; i < e; ++i) s += P.mass[i] * gravity_m_s2.dot(P.velocity[i]) * dt;
+    return s;
+  });
+}
+
+template <int D>
+void Simulation<D>::move_walls() {
+  // Trapezoidal work of the wall over the step that just ended uses the forces at both its ends;
+  // the force at the new position is known only at the next step, so the work is booked there.
+  double travel = 0.0;
+  for (auto& w : walls) {
+    const Vec dw = dt_s * w.velocity_m_s;
+    w.point += dw;
+    w.displacement_m += dw;
+    w.last_move_m = dw;
+    travel = std::max(travel, dw.norm());
+  }
+  wall_travel_since_rebuild_ += travel;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ledger sampling
+
+template <int D>
+void Simulation<D>::sample_energy() {
+  const std::size_t n = particles.size();
+  const auto& P = particles;
+  const double dt = dt_s;
+  const bool rot = needs_rotation_;
+  // Kinetic: 1/2 m v(n-1/2).v(n+1/2) with v(n+1/2) as the integrator will compute it.
+  ledger.kinetic_J = block_sum(n, [&](std::size_t b, std::size_t e) {
+    double s = 0.0;
+    for (std::size_t i = b; i < e; ++i) {
+      const Vec v_plus = P.velocity[i] + (dt * P.inv_mass[i]) * P.force[i];
+      s += 0.5 * P.mass[i] * P.velocity[i].dot(v_plus);
+      if (rot) {
+        const Ang w_plus = P.angular_velocity[i] + (dt * P.inv_inertia[i]) * P.torque[i];
+        s += 0.5 / P.inv_inertia[i] * Dim<D>::dot_ang(P.angular_velocity[i], w_plus);
+      }
+    }
+    return s;
+  });
+  struct Acc {
+    double normal = 0.0, shear = 0.0, max_overlap = 0.0;
+  };
+  const bool shear = needs_shear_;
+  Acc a = block_reduce<Acc>(
+      n,
+      [&](std::size_t b, std::size_t e, Acc& acc) {
+        for (std::size_t i = b; i < e; ++i)
+          for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+            const std::size_t j = pairs.j[p];
+            const double rs = P.radius[i] + P.radius[j];
+            const double overlap = rs - (P.position[j] - P.position[i]).norm();
+            const auto bond = pairs.bond[p];
+            if (bond < 0 && overlap <= 0.0) continue;
+            const auto& ip = interfaces[pairs.interface_type[p]];
+            const double kn = ip.E_c_Pa * 2.0 * P.radius[i] * P.radius[j] / rs;
+            const double u = bond >= 0 ? overlap - bonds.initial_overlap_m[bond] : overlap;
+            acc.normal += 0.5 * kn * u * u;
+            if (shear && ip.nu_c > 0.0) acc.shear += 0.5 * pairs.shear_force_N[p].squaredNorm() / (ip.nu_c * kn);
+            acc.max_overlap = std::max(acc.max_overlap, u / std::min(P.radius[i], P.radius[j]));
+          }
+      },
+      [](Acc& t, const Acc& p) {
+        t.normal += p.normal;
+        t.shear += p.shear;
+        t.max_overlap = std::max(t.max_overlap, p.max_overlap);
+      });
+  for (const auto& w : walls) {
+    for (int i : w.candidates) {
+      const double r = P.radius[i];
+      const double overlap = r - (P.position[i] - w.point).dot(w.normal);
+      if (overlap <= 0.0) continue;
+      const double kn = 2.0 * w.E_c_Pa * r;
+      a.normal += 0.5 * kn * overlap * overlap;
+      if (w.frictional()) a.shear += 0.5 * w.shear_force_N[i].squaredNorm() / (w.nu_c * kn);
+      a.max_overlap = std::max(a.max_overlap, overlap / r);
+    }
+  }
+  ledger.elastic_normal_J = a.normal;
+  ledger.elastic_shear_J = a.shear;
+  max_overlap_ratio = a.max_overlap;
+  if (!ledger.has_initial) {
+    ledger.initial_J = ledger.kinetic_J + a.normal + a.shear;
+    ledger.has_initial = true;
+  }
+}
+
+template <int D>
+std::int64_t Simulation<D>::intact_bonds() const {
+  std::int64_t k = 0;
+  for (auto f : bonds.failure) k += f == FailureMode::intact;
+  return k;
+}
+
+template <int D>
+std::string Simulation<D>::describe_instability(const std::string& what) const {
+  std::ostringstream m;
+  const double limit = critical_dt();
+  m << what << " at step " << step << " (t = " << time_s << " s). ";
+  if (dt_s > limit)
+    m << "Likely cause: the time step " << dt_s << " s is above the stability limit " << limit
+      << " s of the current contacts; lower time_step.safety_factor or the fixed step.";
+  else if (max_overlap_ratio > overlap_limit)
+    m << "Likely cause: overlaps of " << max_overlap_ratio
+      << " radii (loading too fast for the contact stiffness, or a specimen built with large overlaps).";
+  else
+    m << "Likely cause: time step " << dt_s << " s at " << dt_s / limit
+      << " of the stability limit; try a smaller time_step.safety_factor.";
+  return m.str();
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace kolsky

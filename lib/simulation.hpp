@@ -1,0 +1,107 @@
+#pragma once
+// The state of one DEM run and its step pipeline. Stages are assembled in `initialise()` from what
+// the scene contains (bonds, shear stiffness, friction, walls, damping, gravity), and the 2D/3D
+// choice is the template parameter, so no stage branches on model type per contact.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bond_table.hpp"
+#include "cell_list.hpp"
+#include "dimension.hpp"
+#include "energy_ledger.hpp"
+#include "interface_table.hpp"
+#include "pair_list.hpp"
+#include "particles.hpp"
+#include "pipeline.hpp"
+#include "wall.hpp"
+
+namespace kolsky {
+
+struct TimeStepRule {
+  double safety_factor = 0.5;       // dt = s * min_i sqrt(m_i / k_i), MODEL.md section 3
+  std::optional<double> fixed_s;    // a fixed step instead (e.g. the paper's 1e-8 / rate)
+  bool enforce_limit = true;        // refuse a fixed step above the stability limit
+};
+
+// Raised when the run must stop (instability, watchdog); what was recorded so far stays valid.
+struct SimulationAborted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+template <int D>
+class Simulation {
+ public:
+  using Vec = typename Dim<D>::Vec;
+  using Ang = typename Dim<D>::Ang;
+
+  // --- inputs, set before initialise() ---
+  ParticleStore<D> particles;
+  BondTable bonds;
+  InterfaceTable interfaces;
+  std::vector<Wall<D>> walls;
+  Vec gravity_m_s2 = Vec::Zero();
+  double damping_alpha = 0.0;     // Cundall local damping, eq. 7
+  double skin_m = 0.0;            // neighbour-list skin; 0 chooses 0.3 * mean radius
+  TimeStepRule time_step;
+  std::int64_t sample_every = 100;  // steps between samples of the energy ledger and the recorder
+  double overlap_limit = 0.5;     // watchdog: largest overlap (beyond a bond's U_0) / smaller radius
+
+  // --- state ---
+  PairList<D> pairs;
+  EnergyLedger ledger;
+  double dt_s = 0.0;
+  double time_s = 0.0;
+  std::int64_t step = 0;
+  std::int64_t rebuilds = 0;
+  // Broken bonds by interface type and failure mode: [interface * 2 + (mode - 1)].
+  std::vector<std::int64_t> broken;
+  std::vector<std::int64_t> initial_bonds_per_interface;
+  double max_overlap_ratio = 0.0;  // at the last sample
+  Pipeline pipeline;
+
+  // What the scene calls for, decided once.
+  bool has_bonds() const { return bonds.size() > 0; }
+  bool needs_shear() const { return needs_shear_; }
+  bool needs_rotation() const { return needs_rotation_; }
+
+  void initialise();
+  void advance();  // one step through the pipeline
+  // Stable step of the current contact network with safety factor 1 (MODEL.md section 3).
+  double critical_dt() const;
+  // Kinetic and elastic energy now, into the ledger (called by the sample stage).
+  void sample_energy();
+  std::int64_t intact_bonds() const;
+  std::string describe_instability(const std::string& what) const;
+
+ private:
+  template <bool Bonds, bool Shear>
+  void contact_forces();
+  void gather_pair_forces();
+  template <bool Friction>
+  void wall_forces();
+  void damping();
+  void integrate();
+  void move_walls();
+  void gravity_force();
+  void gravity_work();
+  void update_neighbours();
+  void rebuild_pairs();
+  void seed_pairs_from_bonds();
+  void build_columns();
+  void choose_time_step();
+
+  CellList<D> cells_;
+  std::vector<Vec> reference_position_;
+  double wall_travel_since_rebuild_ = 0.0;
+  bool needs_shear_ = false;
+  bool needs_rotation_ = false;
+};
+
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
+}  // namespace kolsky

@@ -1,0 +1,114 @@
+#include "specimen.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "packing.hpp"
+#include "sphere_csv.hpp"
+
+namespace kolsky {
+
+std::string SpecimenReport::text(const InterfaceTable& table) const {
+  std::ostringstream o;
+  o << "specimen: " << particles << " spheres (";
+  for (std::size_t k = 0; k < per_phase.size(); ++k) o << (k ? ", " : "") << per_phase[k] << " " << table.phases()[k].name;
+  o << "), " << bonds << " bonds (";
+  for (std::size_t k = 0; k < table.interfaces().size(); ++k)
+    o << (k ? ", " : "") << bonds_per_interface[k] << " " << table.interfaces()[k].name;
+  o << ")\n  coordination " << coordination << " (bonded up to d = " << bond_range << " (R_A + R_B)), porosity "
+    << 100.0 * porosity << " %, mean diameter " << mean_diameter_m * 1e3 << " mm";
+  if (depth_m > 0) o << ", depth " << depth_m * 1e3 << " mm";
+  if (generator_sweeps > 0)
+    o << "\n  generated in " << build_seconds << " s (" << generator_sweeps << " relaxation sweeps, largest residual overlap "
+      << generator_max_overlap << " of a radius)";
+  return o.str();
+}
+
+template <int D>
+SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
+  using Vec = typename Dim<D>::Vec;
+  const auto t0 = std::chrono::steady_clock::now();
+  SpecimenReport rep;
+  sim.interfaces = scene.interfaces;
+  const auto& src = scene.particles;
+  auto& P = sim.particles;
+  double box_measure = 0.0;
+  if (src.kind == "generate") {
+    PackingSpec spec;
+    spec.box_m = src.box_m;
+    spec.r_min_m = src.r_min_m;
+    spec.r_max_m = src.r_max_m;
+    spec.packing_fraction = src.packing_fraction;
+    spec.seed = scene.seed;
+    spec.phase = static_cast<std::uint8_t>(scene.interfaces.phase_index(src.phase));
+    const auto g = generate_packing<D>(spec, P);
+    rep.generator_max_overlap = g.max_overlap_ratio;
+    rep.generator_sweeps = g.sweeps;
+    box_measure = 1.0;
+    for (double s : src.box_m) box_measure *= s;
+  } else {
+    read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
+  }
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) P.set_sphere_mass(i, scene.interfaces.phases()[P.phase[i]].density_kg_m3);
+  sort_spatially(P);
+
+  BondReport b = src.coordination ? make_bonds_to_coordination<D>(P, sim.interfaces, *src.coordination, sim.bonds)
+                                  : make_bonds<D>(P, sim.interfaces, src.bond_range, sim.bonds);
+  rep.particles = n;
+  rep.bonds = b.bonds;
+  rep.coordination = b.coordination;
+  rep.bond_range = b.equivalent_range;
+  rep.bonds_per_interface = b.per_interface;
+  rep.per_phase.assign(scene.interfaces.phases().size(), 0);
+  for (auto ph : P.phase) ++rep.per_phase[ph];
+
+  Vec lo = Vec::Constant(INFINITY), hi = Vec::Constant(-INFINITY);
+  double solid = 0.0, diam = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    lo = lo.cwiseMin(P.position[i] - Vec::Constant(P.radius[i]));
+    hi = hi.cwiseMax(P.position[i] + Vec::Constant(P.radius[i]));
+    const double r = P.radius[i];
+    solid += D == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
+    diam += 2.0 * r;
+  }
+  rep.mean_diameter_m = n ? diam / n : 0.0;
+  if (box_measure == 0.0) {
+    box_measure = 1.0;
+    for (int k = 0; k < D; ++k) box_measure *= hi[k] - lo[k];
+  }
+  rep.porosity = 1.0 - solid / box_measure;
+  for (int k = 0; k < D; ++k) {
+    rep.box_min.push_back(lo[k]);
+    rep.box_max.push_back(hi[k]);
+  }
+  if (D == 2) rep.depth_m = src.depth_m ? *src.depth_m : rep.mean_diameter_m;
+
+  for (const auto& ws : scene.walls) {
+    Wall<D> w;
+    w.name = ws.name;
+    for (int k = 0; k < D; ++k) {
+      w.point[k] = ws.point[k];
+      w.normal[k] = ws.normal[k];
+      w.velocity_m_s[k] = ws.velocity[k];
+    }
+    w.normal.normalize();
+    w.E_c_Pa = ws.E_c_Pa;
+    w.nu_c = ws.nu_c;
+    w.tan_mu = std::tan(ws.mu_deg * M_PI / 180.0);
+    sim.walls.push_back(w);
+  }
+  for (int k = 0; k < D; ++k) sim.gravity_m_s2[k] = scene.gravity[k];
+  sim.damping_alpha = scene.damping_alpha;
+  sim.time_step = scene.time_step;
+  sim.skin_m = scene.skin_m;
+  rep.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+template SpecimenReport build_specimen<2>(const EngineScene&, Simulation<2>&);
+template SpecimenReport build_specimen<3>(const EngineScene&, Simulation<3>&);
+
+}  // namespace kolsky

@@ -1,0 +1,32 @@
+#pragma once
+// Builds the particles, bonds and walls of a Simulation from the engine scene, and reports what a
+// user compares with a paper: spheres per phase, bonds per interface type, coordination, porosity.
+#include <string>
+#include <vector>
+
+#include "scene.hpp"
+#include "simulation.hpp"
+
+namespace kolsky {
+
+struct SpecimenReport {
+  std::size_t particles = 0;
+  std::vector<std::size_t> per_phase;
+  std::vector<std::size_t> bonds_per_interface;
+  std::size_t bonds = 0;
+  double coordination = 0.0;
+  double bond_range = 0.0;         // largest d / (R_A + R_B) that was bonded
+  double porosity = 0.0;           // 1 - solid fraction of the bounding box (overlaps ignored)
+  double mean_diameter_m = 0.0;
+  double depth_m = 0.0;            // 2D: the thickness used for stresses
+  double generator_max_overlap = 0.0;
+  int generator_sweeps = 0;
+  double build_seconds = 0.0;
+  std::vector<double> box_min, box_max;  // bounding box of the spheres (surfaces included)
+  std::string text(const InterfaceTable& table) const;
+};
+
+template <int D>
+SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim);
+
+}  // namespace kolsky

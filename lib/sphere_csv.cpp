@@ -1,0 +1,99 @@
+#include "sphere_csv.hpp"
+
+#include <cmath>
+#include <array>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "scene_reader.hpp"
+
+namespace kolsky {
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) {
+    const auto b = cell.find_first_not_of(" \t\r");
+    const auto e = cell.find_last_not_of(" \t\r");
+    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+}  // namespace
+
+template <int D>
+void read_sphere_csv(const std::string& path, const InterfaceTable& table, ParticleStore<D>& out) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the sphere list");
+  auto fail = [&](int line, const std::string& what) {
+    throw InputError(path + ":" + std::to_string(line) + ": " + what);
+  };
+  std::string line;
+  int ln = 0;
+  while (std::getline(in, line)) {
+    ++ln;
+    if (!line.empty() && line[0] != '#') break;
+  }
+  const auto header = split(line);
+  const std::vector<std::string> want = {"x", "y", "z", "r", "phase", "clump"};
+  if (header != want) {
+    std::string got;
+    for (const auto& h : header) got += (got.empty() ? "" : ",") + h;
+    fail(ln, "expected the header x,y,z,r,phase,clump, found \"" + got + "\"");
+  }
+  std::vector<std::array<double, 4>> rows;
+  std::vector<std::uint8_t> phase;
+  std::vector<std::int32_t> clump;
+  while (std::getline(in, line)) {
+    ++ln;
+    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto c = split(line);
+    if (c.size() != 6) fail(ln, "expected 6 comma-separated values, found " + std::to_string(c.size()));
+    std::array<double, 4> v{};
+    for (int k = 0; k < 4; ++k) {
+      char* end = nullptr;
+      v[k] = std::strtod(c[k].c_str(), &end);
+      if (c[k].empty() || *end != '\0' || !std::isfinite(v[k]))
+        fail(ln, "column " + want[k] + ": expected a finite number, found \"" + c[k] + "\"");
+    }
+    if (v[3] <= 0.0) fail(ln, "column r: expected a radius > 0, found \"" + c[3] + "\"");
+    if (D == 2 && v[2] != 0.0) fail(ln, "column z: a 2D scene needs z = 0, found \"" + c[2] + "\"");
+    int ph = table.phase_index(c[4]);
+    if (ph < 0) {
+      char* end = nullptr;
+      const long k = std::strtol(c[4].c_str(), &end, 10);
+      if (!c[4].empty() && *end == '\0' && k >= 0 && k < static_cast<long>(table.phases().size())) ph = static_cast<int>(k);
+    }
+    if (ph < 0) fail(ln, "column phase: expected a phase name or index from [materials], found \"" + c[4] + "\"");
+    long cl = -1;
+    if (!c[5].empty()) {
+      char* end = nullptr;
+      cl = std::strtol(c[5].c_str(), &end, 10);
+      if (*end != '\0' || cl < -1) fail(ln, "column clump: expected an integer >= -1, found \"" + c[5] + "\"");
+    }
+    rows.push_back(v);
+    phase.push_back(static_cast<std::uint8_t>(ph));
+    clump.push_back(static_cast<std::int32_t>(cl));
+  }
+  if (rows.empty()) fail(ln, "expected at least one sphere after the header, found none");
+  out.resize(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (int k = 0; k < D; ++k) out.position[i][k] = rows[i][k];
+    out.radius[i] = rows[i][3];
+    out.phase[i] = phase[i];
+    out.clump[i] = clump[i];
+    out.id[i] = static_cast<std::int32_t>(i);
+  }
+}
+
+template void read_sphere_csv<2>(const std::string&, const InterfaceTable&, ParticleStore<2>&);
+template void read_sphere_csv<3>(const std::string&, const InterfaceTable&, ParticleStore<3>&);
+
+}  // namespace kolsky
