@@ -7,17 +7,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "engine_series.hpp"
-#include "platen.hpp"
 #include "run_file.hpp"
-#include "runner.hpp"
-#include "scene.hpp"
-#include "scene_reader.hpp"
-#include "series_recorder.hpp"
-#include "simulation.hpp"
-#include "specimen.hpp"
+#include "scene_run.hpp"
 #include "version.hpp"
-#include "watchdog.hpp"
 
 namespace kolsky {
 
@@ -81,60 +73,17 @@ void write_final_state(RunFile& f, const Simulation<D>& sim) {
 }
 
 template <int D>
-int run_dimension(const EngineScene& scene, const std::optional<PlatenSpec>& platen_spec, SceneReader& reader,
-                  const RunOptions& opt) {
-  Simulation<D> sim;
-  const SpecimenReport rep = build_specimen<D>(scene, sim);
-  std::optional<PlatenTest<D>> platen;
-  if (platen_spec) {
-    platen.emplace(*platen_spec, rep);
-    platen->add_walls(sim);
-  }
-  try {
-    sim.initialise();
-  } catch (const std::invalid_argument& e) {
-    reader.fail("time_step.fixed", "a step below the stability limit", e.what());
-  }
-  // Sampling interval: the scene's, or about output.samples rows over a run of known length.
-  std::optional<double> expected;
-  if (scene.stop_steps) expected = static_cast<double>(*scene.stop_steps);
-  if (scene.stop_time_s) expected = std::min(expected.value_or(1e300), *scene.stop_time_s / sim.dt_s);
-  if (platen && platen->expected_steps(sim.dt_s))
-    expected = std::min(expected.value_or(1e300), *platen->expected_steps(sim.dt_s));
-  sim.sample_every = scene.sample_every ? *scene.sample_every
-                                        : std::max<std::int64_t>(1, static_cast<std::int64_t>((expected ? *expected : 2e5) / scene.samples));
-  sim.pipeline.find("energy_ledger")->every = sim.sample_every;
-
-  SeriesRecorder rec;
-  Runner<D> runner(sim, rec);
+int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
+  const EngineScene& scene = parsed.engine;
+  SceneRun<D> run(parsed);
+  auto& sim = run.sim;
+  auto& rec = run.recorder;
+  auto& runner = run.runner;
+  auto& platen = run.platen;
+  const auto& rep = run.specimen;
   runner.progress = !opt.quiet;
-  install_watchdog(sim);
-  add_engine_columns(sim, rec);
-  if (platen) platen->attach(sim, rec, runner);
-  runner.install_recorder();
-  if (scene.stop_time_s)
-    runner.stops.push_back({[&sim, t = *scene.stop_time_s]() -> std::optional<std::string> {
-                              if (sim.time_s >= t) return "time reached";
-                              return std::nullopt;
-                            },
-                            [&sim, t = *scene.stop_time_s] { return sim.time_s / t; }});
-  if (scene.stop_steps)
-    runner.stops.push_back({[&sim, s = *scene.stop_steps]() -> std::optional<std::string> {
-                              if (sim.step >= s) return "step count reached";
-                              return std::nullopt;
-                            },
-                            [&sim, s = *scene.stop_steps] { return static_cast<double>(sim.step) / s; }});
-
-  std::ostringstream head;
-  head << rep.text(sim.interfaces) << "\n";
-  head << "time step " << sim.dt_s << " s ("
-       << (scene.time_step.fixed_s ? "fixed" : "safety factor " + std::to_string(scene.time_step.safety_factor))
-       << ", stability limit " << sim.critical_dt() << " s), damping alpha_d = " << sim.damping_alpha << "\n";
-  if (platen)
-    head << "platen: strain rate " << platen_spec->strain_rate_per_s << " 1/s, H0 = " << platen->height_m() * 1e3
-         << " mm, speed " << platen->platen_speed_m_s() << " m/s, loaded area " << platen->area_m2() << " m^2\n";
   if (opt.explain) {
-    std::cout << head.str() << sim.pipeline.explain();
+    std::cout << run.header() << sim.pipeline.explain();
     return 0;
   }
 
@@ -154,7 +103,7 @@ int run_dimension(const EngineScene& scene, const std::optional<PlatenSpec>& pla
                {"porosity", rep.porosity}},
               scene.text, rec.columns());
   rec.open(&file, csv);
-  if (!opt.quiet) std::cerr << head.str();
+  if (!opt.quiet) std::cerr << run.header();
 
   const RunResult res = runner.run();
   rec.close(res.status);
@@ -191,20 +140,8 @@ int run_dimension(const EngineScene& scene, const std::optional<PlatenSpec>& pla
 int run_command(const RunOptions& opt) {
   try {
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
-    SceneReader reader(opt.scene_path);
-    EngineScene scene = read_engine_scene(reader);
-    auto platen = read_platen_scene(reader, scene.dimension);
-    reader.finish();
-    if (!scene.stop_time_s && !scene.stop_steps && !(platen && (platen->stop_strain || platen->stop_post_peak_fraction)))
-      reader.fail("stop", "at least one stop condition (stop.time, stop.steps, stop.strain, stop.post_peak_fraction)",
-                  "none");
-    if (platen && platen->stop_post_peak_fraction && !platen->stop_strain && !scene.stop_time_s && !scene.stop_steps)
-      reader.fail("stop", "stop.strain, stop.time or stop.steps as well (a specimen may never soften)",
-                  "stop.post_peak_fraction alone");
-    if (!platen && reader.has("stop.strain"))
-      reader.fail("stop.strain", "a [platen] section (strain is defined by the platen)", "no [platen]");
-    return scene.dimension == 2 ? run_dimension<2>(scene, platen, reader, opt)
-                                : run_dimension<3>(scene, platen, reader, opt);
+    const ParsedScene parsed = parse_scene(opt.scene_path);
+    return parsed.engine.dimension == 2 ? run_dimension<2>(parsed, opt) : run_dimension<3>(parsed, opt);
   } catch (const InputError& e) {
     std::cerr << "kolsky: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,45 @@
+#pragma once
+// One run of a scene, assembled: specimen, loading, pipeline, recorder, stop conditions. The CLI and
+// the tests both use it, so what is tested is what `kolsky run` does.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine_series.hpp"
+#include "platen.hpp"
+#include "runner.hpp"
+#include "scene.hpp"
+#include "scene_reader.hpp"
+#include "series_recorder.hpp"
+#include "simulation.hpp"
+#include "specimen.hpp"
+
+namespace kolsky {
+
+// A parsed scene: the engine part and the loading sections, after SceneReader::finish().
+struct ParsedScene {
+  std::unique_ptr<SceneReader> reader;
+  EngineScene engine;
+  std::optional<PlatenSpec> platen;
+};
+
+// Parses and validates a scene file; throws InputError (exit status 2) for anything wrong.
+ParsedScene parse_scene(const std::string& path);
+
+template <int D>
+class SceneRun {
+ public:
+  explicit SceneRun(const ParsedScene& scene);
+  Simulation<D> sim;
+  SpecimenReport specimen;
+  std::optional<PlatenTest<D>> platen;
+  SeriesRecorder recorder;
+  Runner<D> runner{sim, recorder};
+  // Text shown before a run and by --explain: specimen, time step, loading.
+  std::string header() const;
+};
+
+extern template class SceneRun<2>;
+extern template class SceneRun<3>;
+
+}  // namespace kolsky

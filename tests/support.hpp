@@ -1,0 +1,87 @@
+#pragma once
+// Small builders shared by the tests: hand-made particle systems with known answers.
+#include <cmath>
+
+#include "simulation.hpp"
+
+namespace kolsky::test {
+
+inline InterfaceParams interface(double E, double nu, double mu_deg, double C, double T) {
+  InterfaceParams p;
+  p.name = "test";
+  p.E_c_Pa = E;
+  p.nu_c = nu;
+  p.tan_mu = std::tan(mu_deg * M_PI / 180.0);
+  p.C_Pa = C;
+  p.T_Pa = T;
+  return p;
+}
+
+// One phase, one interface.
+template <int D>
+void single_material(Simulation<D>& sim, double density, const InterfaceParams& p) {
+  sim.interfaces = InterfaceTable{};
+  const auto ph = sim.interfaces.add_phase({"solid", density});
+  const auto k = sim.interfaces.add_interface(p);
+  sim.interfaces.set_rule(ph, ph, k);
+}
+
+template <int D>
+std::size_t add_sphere(Simulation<D>& sim, const typename Dim<D>::Vec& x, double r,
+                       const typename Dim<D>::Vec& v = Dim<D>::Vec::Zero()) {
+  auto& P = sim.particles;
+  const std::size_t i = P.size();
+  P.position.push_back(x);
+  P.velocity.push_back(v);
+  P.angular_velocity.push_back(Dim<D>::zero_ang());
+  P.force.push_back(Dim<D>::Vec::Zero());
+  P.torque.push_back(Dim<D>::zero_ang());
+  P.radius.push_back(r);
+  P.mass.push_back(0);
+  P.inv_mass.push_back(0);
+  P.inv_inertia.push_back(0);
+  P.phase.push_back(0);
+  P.clump.push_back(-1);
+  P.id.push_back(static_cast<std::int32_t>(i));
+  P.set_sphere_mass(i, sim.interfaces.phases()[0].density_kg_m3);
+  return i;
+}
+
+}  // namespace kolsky::test
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace kolsky::test {
+
+// Writes a scene text to a fresh file in the temp directory and returns its path.
+inline std::string write_scene(const std::string& text, const std::string& stem = "scene") {
+  static std::atomic<int> counter{0};
+  const auto dir = std::filesystem::temp_directory_path() / "kolsky-tests";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".toml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+// A bonded mortar specimen compressed by a platen; `extra` is appended (more sections or keys).
+inline std::string platen_scene(int dimension, double side_mm, const std::string& extra, double T_MPa = 24,
+                                double C_MPa = 48, double rate = 10.0, double strain = 5e-4) {
+  std::string size = dimension == 2 ? "[\"" + std::to_string(side_mm) + " mm\", \"" + std::to_string(side_mm) + " mm\"]"
+                                    : "[\"" + std::to_string(side_mm) + " mm\", \"" + std::to_string(side_mm) +
+                                          " mm\", \"" + std::to_string(side_mm) + " mm\"]";
+  return "dimension = " + std::to_string(dimension) +
+         "\nseed = 3\n[materials.mortar]\ndensity = 2400\n"
+         "[interfaces.mortar]\nphases = [\"mortar\", \"mortar\"]\nE_c = \"11.2 GPa\"\nnu_c = 0.2\nmu_c = 18\n"
+         "C = \"" + std::to_string(C_MPa) + " MPa\"\nT = \"" + std::to_string(T_MPa) + " MPa\"\n"
+         "[particles]\nsource = \"generate\"\ncoordination = 4.6\n"
+         "[particles.generate]\nsize = " + size + "\nr_min = \"0.125 mm\"\nr_max = \"0.25 mm\"\nphase = \"mortar\"\n"
+         "[platen]\nstrain_rate = " + std::to_string(rate) + "\n"
+         "[stop]\nstrain = " + std::to_string(strain) + "\n" + extra;
+}
+
+}  // namespace kolsky::test
