@@ -52,8 +52,12 @@ inline typename Dim<D>::Vec rotate_shear(const typename Dim<D>::Vec& fs, const t
   return t2 > 0.0 ? Vec(t * std::sqrt(norm2 / t2)) : Vec::Zero();
 }
 
-// One pair, one step. `bonded` and `fs` are the pair's state and are updated in place; `u0` is the
-// bond's initial overlap. Returns false when the pair does not touch (no force).
+// One pair, one step. `bonded` and `fs` are the pair's state and are updated in place. `u0` is the
+// bond's initial overlap U_0 for an intact bond, and for a frictional contact its stress-free
+// overlap: 0 for a new contact, max(U_0, 0) for the contact left by a broken bond, so that a bond
+// made on overlapping spheres does not push them apart with K_n U_0 once it breaks (MODEL.md says
+// "frictional contacts use U itself"; that would create energy at every such break).
+// Returns false when the pair does not touch (no force).
 template <int D, bool Bonds, bool Shear>
 inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bool& bonded, double u0,
                         typename Dim<D>::Vec& fs, double dt, PairForce<D>& out, PairEvents& ev) {
@@ -66,7 +70,8 @@ inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bo
   const double kn = p.E_c_Pa * 2.0 * k.r_a * k.r_b / r_sum;  // eq. 3
   const double ks = p.nu_c * kn;                             // eq. 3
 
-  if (!is_bond && d2 >= r_sum * r_sum) {
+  const double u_ref = is_bond ? 0.0 : std::max(u0, 0.0);  // frictional reference
+  if (!is_bond && d2 >= (r_sum - u_ref) * (r_sum - u_ref)) {
     // A frictional contact that separates is deleted; what its shear spring held is lost to friction.
     if constexpr (Shear) {
       if (ks > 0.0) ev.friction_J += 0.5 * fs.squaredNorm() / ks;
@@ -79,7 +84,8 @@ inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bo
   const double overlap = r_sum - d;  // U > 0 in compression
   const double r_min = std::min(k.r_a, k.r_b);
   // Normal force, positive in compression: eq. 1 with U - U_0 for a bond.
-  double fn = kn * (is_bond ? overlap - u0 : overlap);
+  double fn = kn * (is_bond ? overlap - u0 : overlap - u_ref);
+  const double u_after = std::max(u0, 0.0);  // reference of the contact a broken bond leaves
 
   double stored_before = 0.0;  // elastic energy the bond held, for the ledger when it breaks
   if constexpr (Bonds) {
@@ -87,9 +93,9 @@ inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bo
       bonded = false;
       ev.broke = FailureMode::tensile;
       stored_before = 0.5 * fn * fn / kn;
-      fn = overlap > 0.0 ? kn * overlap : 0.0;  // continues as a frictional contact, if touching
+      fn = overlap > u_after ? kn * (overlap - u_after) : 0.0;  // continues as frictional, if touching
       if constexpr (!Shear) ev.bond_release_J += stored_before - 0.5 * fn * fn / kn;
-      if (overlap <= 0.0) {
+      if (overlap <= u_after) {
         if constexpr (Shear) {
           ev.bond_release_J += stored_before + (ks > 0.0 ? 0.5 * fs.squaredNorm() / ks : 0.0);
           fs.setZero();
@@ -121,10 +127,10 @@ inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bo
         bonded = false;
         ev.broke = FailureMode::shear;
         stored_before = 0.5 * fn * fn / kn + (ks > 0.0 ? 0.5 * trial2 / ks : 0.0);
-        fn = overlap > 0.0 ? kn * overlap : 0.0;
+        fn = overlap > u_after ? kn * (overlap - u_after) : 0.0;
         f = fn * n;
         frictional = true;
-        if (overlap <= 0.0) {
+        if (overlap <= u_after) {
           fs.setZero();
           ev.bond_release_J += stored_before;
           return false;

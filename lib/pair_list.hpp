@@ -18,7 +18,12 @@ struct PairList {
   // rows: pairs of particle i are [row_start[i], row_start[i+1])
   std::vector<std::int32_t> row_start;
   std::vector<std::int32_t> j;
-  std::vector<std::int32_t> bond;            // index into BondTable, -1: no intact bond
+  // Bond of the pair: b >= 0 intact bond b; kNoBond; or broken_code(b) for bond b after it broke
+  // (the contact it leaves keeps the bond's reference overlap, and the pair stays in the list).
+  std::vector<std::int32_t> bond;
+  static constexpr std::int32_t kNoBond = -1;
+  static constexpr std::int32_t broken_code(std::int32_t b) { return -2 - b; }
+  static constexpr std::int32_t broken_index(std::int32_t code) { return -2 - code; }
   std::vector<std::uint8_t> interface_type;  // resolved when the pair entered the list
   std::vector<Vec> shear_force_N;            // tangential spring force on j (on i: minus)
   // Outputs of the force stage.

@@ -87,8 +87,10 @@ SceneReader::SceneReader(const std::string& path) : path_(path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   text_ = ss.str();
-  if (text_.find('\0') != std::string::npos)
-    throw InputError(path + ": expected a TOML text file, found binary data (a NUL byte)");
+  if (const auto nul = text_.find('\0'); nul != std::string::npos) {
+    const auto line = 1 + std::count(text_.begin(), text_.begin() + static_cast<long>(nul), '\n');
+    throw InputError(path + ":" + std::to_string(line) + ": expected a TOML text file, found binary data (a NUL byte)");
+  }
   try {
     root_ = new toml::table(toml::parse(text_, path));
   } catch (const toml::parse_error& e) {

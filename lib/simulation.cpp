@@ -128,7 +128,8 @@ void Simulation<D>::seed_pairs_from_bonds() {
   for (std::size_t b = 0; b < bonds.size(); ++b) {
     const auto s = fill[bonds.i[b]]++;
     pairs.j[s] = bonds.j[b];
-    pairs.bond[s] = bonds.failure[b] == FailureMode::intact ? static_cast<std::int32_t>(b) : -1;
+    pairs.bond[s] = bonds.failure[b] == FailureMode::intact ? static_cast<std::int32_t>(b)
+                                                            : PairList<D>::broken_code(static_cast<std::int32_t>(b));
     pairs.interface_type[s] = bonds.interface_type[b];
     pairs.shear_force_N[s].setZero();
   }
@@ -208,7 +209,8 @@ void Simulation<D>::rebuild_pairs() {
         if ((x[j] - x[i]).squaredNorm() < reach * reach) cand.push_back(j);
       });
       std::sort(cand.begin(), cand.end());
-      // Merge with the old row: keep state of pairs that stay, keep intact bonds at any distance.
+      // Merge with the old row: keep state of pairs that stay; keep bonds, intact or broken, at any
+      // distance (a broken bond's contact keeps its reference overlap).
       std::size_t c = 0;
       std::int32_t o = old.row_start.empty() ? 0 : old.row_start[i];
       const std::int32_t o_end = old.row_start.empty() ? 0 : old.row_start[i + 1];
@@ -217,7 +219,7 @@ void Simulation<D>::rebuild_pairs() {
         const std::int32_t jc = c < cand.size() ? cand[c] : INT32_MAX;
         const std::int32_t jo = o < o_end ? old.j[o] : INT32_MAX;
         if (jo <= jc) {
-          if (jo == jc || old.bond[o] >= 0) {
+          if (jo == jc || old.bond[o] != PairList<D>::kNoBond) {
             B.j.push_back(jo);
             B.bond.push_back(old.bond[o]);
             B.iface.push_back(old.interface_type[o]);
@@ -300,7 +302,7 @@ double Simulation<D>::critical_dt() const {
     double kn_sum = 0.0, ks_sum = 0.0;
     auto add = [&](std::size_t a, std::size_t b, std::int32_t p) {
       const double rs = r[a] + r[b];
-      const bool touching = pairs.bond[p] >= 0 || (x[b] - x[a]).squaredNorm() < rs * rs;
+      const bool touching = pairs.bond[p] >= 0 || (x[b] - x[a]).squaredNorm() < rs * rs;  // conservative
       if (!touching) return;
       const auto& ip = interfaces[pairs.interface_type[p]];
       const double kn = ip.E_c_Pa * 2.0 * r[a] * r[b] / rs;
@@ -365,9 +367,10 @@ void Simulation<D>::contact_forces() {
             const PairKinematics<D> kin{P.position[i],         P.position[j],         P.velocity[i],
                                         P.velocity[j],         P.angular_velocity[i], P.angular_velocity[j],
                                         P.radius[i],           P.radius[j]};
-            const std::int32_t bond = Bonds ? pairs.bond[p] : -1;
-            bool bonded = bond >= 0;
-            const double u0 = bonded ? bonds.initial_overlap_m[bond] : 0.0;
+            const std::int32_t code = Bonds ? pairs.bond[p] : PairList<D>::kNoBond;
+            bool bonded = code >= 0;
+            const std::int32_t bond = bonded ? code : PairList<D>::broken_index(code);
+            const double u0 = code != PairList<D>::kNoBond ? bonds.initial_overlap_m[bond] : 0.0;
             PairForce<D> f;
             PairEvents ev;
             const auto& ip = table[pairs.interface_type[p]];
@@ -388,7 +391,7 @@ void Simulation<D>::contact_forces() {
             if constexpr (Bonds) {
               if (ev.broke != FailureMode::intact) {
                 acc.bond_release_J += ev.bond_release_J;
-                pairs.bond[p] = -1;
+                pairs.bond[p] = PairList<D>::broken_code(bond);
                 bonds.step_broken[bond] = now;
                 bonds.failure[bond] = ev.broke;
                 ++acc.broken[pairs.interface_type[p] * 2 + (static_cast<int>(ev.broke) - 1)];
@@ -625,11 +628,14 @@ void Simulation<D>::sample_energy() {
             const std::size_t j = pairs.j[p];
             const double rs = P.radius[i] + P.radius[j];
             const double overlap = rs - (P.position[j] - P.position[i]).norm();
-            const auto bond = pairs.bond[p];
-            if (bond < 0 && overlap <= 0.0) continue;
+            const auto code = pairs.bond[p];
+            double u = overlap;  // overlap beyond the pair's stress-free reference
+            if (code >= 0) u = overlap - bonds.initial_overlap_m[code];
+            else if (code != PairList<D>::kNoBond)
+              u = overlap - std::max(0.0, bonds.initial_overlap_m[PairList<D>::broken_index(code)]);
+            if (code < 0 && u <= 0.0) continue;
             const auto& ip = interfaces[pairs.interface_type[p]];
             const double kn = ip.E_c_Pa * 2.0 * P.radius[i] * P.radius[j] / rs;
-            const double u = bond >= 0 ? overlap - bonds.initial_overlap_m[bond] : overlap;
             acc.normal += 0.5 * kn * u * u;
             if (shear && ip.nu_c > 0.0) acc.shear += 0.5 * pairs.shear_force_N[p].squaredNorm() / (ip.nu_c * kn);
             acc.max_overlap = std::max(acc.max_overlap, u / std::min(P.radius[i], P.radius[j]));

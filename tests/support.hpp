@@ -85,3 +85,44 @@ inline std::string platen_scene(int dimension, double side_mm, const std::string
 }
 
 }  // namespace kolsky::test
+
+#include <iostream>
+#include <sstream>
+
+#include "run_command.hpp"
+
+namespace kolsky::test {
+
+struct CommandResult {
+  int status = 0;
+  std::string out, err;
+};
+
+// Runs `kolsky run` in-process with stdout and stderr captured.
+inline CommandResult run_kolsky(const std::string& scene, const std::string& out_dir, int threads = 0) {
+  std::ostringstream o, e;
+  auto* old_out = std::cout.rdbuf(o.rdbuf());
+  auto* old_err = std::cerr.rdbuf(e.rdbuf());
+  RunOptions opt;
+  opt.scene_path = scene;
+  opt.output_dir = out_dir;
+  opt.threads = threads;
+  opt.quiet = true;
+  CommandResult r;
+  r.status = run_command(opt);
+  std::cout.rdbuf(old_out);
+  std::cerr.rdbuf(old_err);
+  r.out = o.str();
+  r.err = e.str();
+  return r;
+}
+
+inline std::string temp_dir(const std::string& stem) {
+  static std::atomic<int> counter{0};
+  const auto dir = std::filesystem::temp_directory_path() / "kolsky-tests" /
+                   (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+}  // namespace kolsky::test

@@ -69,9 +69,14 @@ TEMPLATE_TEST_CASE_SIG("a bond breaks in tension when F_n crosses -T R^2, then n
     p.step(mortar, 1e-8);
     CHECK(p.fn() == 0.0);
   }
-  p.xb[0] = p.ra + p.rb - 1e-7;
+  // The contact left by the bond is stress-free at the bond's initial overlap U_0 = 1e-6: none at
+  // U < U_0, K_n (U - U_0) beyond (so breaking releases energy instead of creating it).
+  p.xb[0] = p.ra + p.rb - 0.5e-6;
   p.step(mortar, 1e-8);
-  CHECK(p.fn() == Approx(kn * 1e-7).epsilon(1e-12));  // frictional contact uses U itself
+  CHECK(p.fn() == 0.0);
+  p.xb[0] = p.ra + p.rb - 1.1e-6;
+  p.step(mortar, 1e-8);
+  CHECK(p.fn() == Approx(kn * 1e-7).epsilon(1e-6));
   CHECK_FALSE(p.bonded);
 }
 

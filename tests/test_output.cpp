@@ -1,0 +1,124 @@
+// The run's HDF5 file and CSV: the documented layout, 2D runs exactly in the plane, and a run killed
+// mid-way leaves its series readable.
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "support.hpp"
+
+using namespace kolsky;
+
+namespace {
+
+std::vector<double> read_doubles(hid_t f, const char* name, hsize_t* cols = nullptr) {
+  hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  REQUIRE(d >= 0);
+  hid_t s = H5Dget_space(d);
+  hsize_t dims[2] = {0, 1};
+  const int rank = H5Sget_simple_extent_dims(s, dims, nullptr);
+  if (cols) *cols = rank == 2 ? dims[1] : 1;
+  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+  if (!v.empty()) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(s);
+  H5Dclose(d);
+  return v;
+}
+
+std::string read_text_attribute(hid_t f, const char* obj, const char* name) {
+  hid_t o = H5Oopen(f, obj, H5P_DEFAULT);
+  hid_t a = H5Aopen(o, name, H5P_DEFAULT);
+  hid_t t = H5Aget_type(a);
+  std::string s(H5Tget_size(t), '\0');
+  H5Aread(a, t, s.data());
+  H5Tclose(t);
+  H5Aclose(a);
+  H5Oclose(o);
+  return s.c_str();
+}
+
+}  // namespace
+
+TEST_CASE("a 2D run writes the documented layout and stays exactly in the plane", "[output]") {
+  const std::string text = test::platen_scene(2, 6.0, "[damping]\nalpha = 0.05\n", 24, 48, 100.0, 0.004);
+  const auto scene = test::write_scene(text, "layout");
+  const auto out = test::temp_dir("layout");
+  const auto r = test::run_kolsky(scene, out);
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Catch::Contains("peak stress f_c") && Catch::Contains(out + "/run.h5"));
+  hid_t f = H5Fopen((out + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  CHECK(read_text_attribute(f, "/meta", "status") == "completed");
+  CHECK_FALSE(read_text_attribute(f, "/meta", "git_revision").empty());
+  CHECK_FALSE(read_text_attribute(f, "/meta", "version").empty());
+  for (const char* a : {"seed", "threads", "dt"}) CHECK(H5Aexists_by_name(f, "/meta", a, H5P_DEFAULT) > 0);
+  const auto time = read_doubles(f, "/series/time");
+  const auto stress = read_doubles(f, "/series/stress");
+  REQUIRE(time.size() > 100);
+  CHECK(stress.size() == time.size());
+  for (const char* s : {"/series/strain", "/series/work_walls", "/series/energy_damping",
+                        "/series/broken_mortar_tensile", "/series/broken_mortar_shear", "/series/wall_top_force_y",
+                        "/series/energy_balance_error"})
+    CHECK(read_doubles(f, s).size() == time.size());
+  hsize_t cols = 0;
+  const auto pos = read_doubles(f, "/particles/position", &cols);
+  REQUIRE(cols == 3);
+  const auto ang = read_doubles(f, "/particles/angular_velocity", &cols);
+  // 2D: every z coordinate and every x/y rotation exactly zero.
+  bool spun = false;
+  for (std::size_t i = 0; i < pos.size() / 3; ++i) {
+    CHECK(pos[3 * i + 2] == 0.0);
+    CHECK(ang[3 * i] == 0.0);
+    CHECK(ang[3 * i + 1] == 0.0);
+    spun = spun || ang[3 * i + 2] != 0.0;
+  }
+  CHECK(spun);  // rotation about z does happen
+  for (const char* b : {"/bonds/particles", "/bonds/interface", "/bonds/step_broken", "/bonds/failure_mode"})
+    CHECK(H5Lexists(f, b, H5P_DEFAULT) > 0);
+  H5Fclose(f);
+  // The CSV has a header and one line per series row.
+  std::ifstream csv(out + "/series.csv");
+  std::string line;
+  std::getline(csv, line);
+  CHECK_THAT(line, Catch::StartsWith("step,time [s],dt [s]"));
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) rows += !line.empty() && line[0] != '#';
+  CHECK(rows == time.size());
+}
+
+TEST_CASE("a run killed mid-way leaves the series recorded so far readable", "[output]") {
+  std::string text = test::platen_scene(2, 12.0, "[output]\nsample_every = 20\n", 24, 48, 0.01, 0.5);
+  const auto scene = test::write_scene(text, "killed");
+  const auto out = test::temp_dir("killed");
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    // exec, not a forked copy of this process: OpenMP's thread pool does not survive fork().
+    execl(KOLSKY_BINARY, KOLSKY_BINARY, "run", scene.c_str(), "-o", out.c_str(), "-q", static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  // Let it record a few batches, then kill it without warning.
+  const auto h5 = out + "/run.h5";
+  for (int k = 0; k < 200; ++k) {
+    usleep(50000);
+    if (std::filesystem::exists(h5) && std::filesystem::file_size(h5) > 200000) break;
+  }
+  usleep(300000);
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(WIFSIGNALED(status));
+  hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  const auto time = read_doubles(f, "/series/time");
+  CHECK(time.size() >= 200);  // at least one batch
+  for (std::size_t k = 1; k < time.size(); ++k) CHECK(time[k] > time[k - 1]);
+  CHECK(read_text_attribute(f, "/meta", "status") == "running");  // it never claims to be complete
+  H5Fclose(f);
+}

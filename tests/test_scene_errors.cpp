@@ -1,0 +1,58 @@
+// Bad input gets a clear error naming the file, the line and the key, exit status 2, and nothing
+// written. Every file in tests/malformed/ is one kind of mistake; the table says what the message
+// must name.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <map>
+#include <regex>
+
+#include "support.hpp"
+
+using namespace kolsky;
+
+TEST_CASE("every malformed scene file gives exit status 2 and a message naming line and key", "[input]") {
+  const std::map<std::string, std::vector<std::string>> expect = {
+      {"wrong_type.toml", {":1:", "'dimension'", "expected an integer", "found \"two\""}},
+      {"unknown_key.toml", {"unknown key 'damping.alpah'", "did you mean 'damping.alpha'"}},
+      {"negative_modulus.toml", {":7:", "'interfaces.mortar.E_c'", "> 0", "-11.2 GPa"}},
+      {"missing_section.toml", {"'materials'", "missing"}},
+      {"empty.toml", {":1:", "'dimension'", "missing"}},
+      {"binary_garbage.toml", {"binary data"}},
+      {"huge_number.toml", {":7:", "1e400"}},
+      {"rmin_above_rmax.toml", {":17:", "'particles.generate.r_max'", "r_max >= r_min"}},
+      {"wrong_unit.toml", {":16:", "'particles.generate.r_min'", "a length", "0.125 MPa"}},
+      {"bad_syntax.toml", {":2:", "not valid TOML"}},
+      {"unknown_phase.toml", {":6:", "'interfaces.mortar.phases'", "morter"}},
+      {"misspelt_section.toml", {"'particles.source'", "partciles", "misspelt"}},
+      {"no_stop.toml", {"'stop'", "stop condition"}},
+      {"bool_for_number.toml", {":8:", "'interfaces.mortar.nu_c'", "found true"}},
+      {"bad_sphere_list.toml", {"bad_spheres.csv:3:", "column r", "-1e-4"}},
+      {"bad_choice.toml", {":13:", "'particles.source'", "did you mean \"generate\""}},
+      {"safety_above_one.toml", {":22:", "'time_step.safety_factor'", "1.5"}},
+  };
+  const std::filesystem::path dir = std::filesystem::path(KOLSKY_SOURCE_DIR) / "tests" / "malformed";
+  std::size_t seen = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".toml") continue;
+    const std::string name = entry.path().filename().string();
+    INFO(name);
+    REQUIRE(expect.count(name) == 1);  // every file in the directory has its expectation
+    const auto out = test::temp_dir("malformed");
+    const auto r = test::run_kolsky(entry.path().string(), out);
+    INFO(r.err);
+    CHECK(r.status == 2);
+    // "file:line:" at the start of the message.
+    CHECK(std::regex_search(r.err, std::regex(":[0-9]+: ")));
+    for (const auto& s : expect.at(name)) CHECK_THAT(r.err, Catch::Contains(s));
+    CHECK(r.out.empty());
+    CHECK_FALSE(std::filesystem::exists(out));
+    ++seen;
+  }
+  CHECK(seen == expect.size());
+}
+
+TEST_CASE("a scene file that does not exist is bad input too", "[input]") {
+  const auto r = test::run_kolsky("/nonexistent/scene.toml", test::temp_dir("none"));
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("/nonexistent/scene.toml") && Catch::Contains("cannot open"));
+}
