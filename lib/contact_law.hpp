@@ -38,20 +38,6 @@ struct PairForce {
   typename Dim<D>::Ang torque_b;
 };
 
-// Rotates the previous shear force into the current tangent plane, keeping its magnitude
-// (the "F_s,prev rotated" of eq. 2), and applies the twist about the normal in 3D.
-template <int D>
-inline typename Dim<D>::Vec rotate_shear(const typename Dim<D>::Vec& fs, const typename Dim<D>::Vec& n,
-                                         const typename Dim<D>::Ang& w_mean, double dt) {
-  using Vec = typename Dim<D>::Vec;
-  const double norm2 = fs.squaredNorm();
-  if (norm2 == 0.0) return fs;
-  Vec t = fs - fs.dot(n) * n;
-  if constexpr (D == 3) t += (w_mean.dot(n) * dt) * n.cross(t);  // twist (small rotation)
-  const double t2 = t.squaredNorm();
-  return t2 > 0.0 ? Vec(t * std::sqrt(norm2 / t2)) : Vec::Zero();
-}
-
 // One pair, one step. `bonded` and `fs` are the pair's state and are updated in place. `u0` is the
 // bond's initial overlap U_0 for an intact bond, and for a frictional contact its stress-free
 // overlap: 0 for a new contact, max(U_0, 0) for the contact left by a broken bond, so that a bond
@@ -59,10 +45,12 @@ inline typename Dim<D>::Vec rotate_shear(const typename Dim<D>::Vec& fs, const t
 // "frictional contacts use U itself"; that would create energy at every such break).
 // Returns false when the pair does not touch (no force).
 template <int D, bool Bonds, bool Shear>
-inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bool& bonded, double u0,
-                        typename Dim<D>::Vec& fs, double dt, PairForce<D>& out, PairEvents& ev) {
+[[gnu::always_inline]] inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bool& bonded,
+                                               double u0, typename Dim<D>::Shear& fs, double dt, PairForce<D>& out,
+                                               PairEvents& ev) {
   using Vec = typename Dim<D>::Vec;
   using Ang = typename Dim<D>::Ang;
+  using S = Dim<D>;
   const Vec dx = k.x_b - k.x_a;
   const double d2 = dx.squaredNorm();
   const double r_sum = k.r_a + k.r_b;
@@ -74,13 +62,14 @@ inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bo
   if (!is_bond && d2 >= (r_sum - u_ref) * (r_sum - u_ref)) {
     // A frictional contact that separates is deleted; what its shear spring held is lost to friction.
     if constexpr (Shear) {
-      if (ks > 0.0) ev.friction_J += 0.5 * fs.squaredNorm() / ks;
-      fs.setZero();
+      if (ks > 0.0) ev.friction_J += 0.5 * S::norm2(fs) / ks;
+      fs = S::zero_shear();
     }
     return false;
   }
-  const double d = std::sqrt(d2);
-  const Vec n = dx / d;             // unit normal A -> B
+  const double inv_d = 1.0 / std::sqrt(d2);
+  const double d = d2 * inv_d;
+  const Vec n = dx * inv_d;          // unit normal A -> B
   const double overlap = r_sum - d;  // U > 0 in compression
   const double r_min = std::min(k.r_a, k.r_b);
   // Normal force, positive in compression: eq. 1 with U - U_0 for a bond.
@@ -97,8 +86,8 @@ inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bo
       if constexpr (!Shear) ev.bond_release_J += stored_before - 0.5 * fn * fn / kn;
       if (overlap <= u_after) {
         if constexpr (Shear) {
-          ev.bond_release_J += stored_before + (ks > 0.0 ? 0.5 * fs.squaredNorm() / ks : 0.0);
-          fs.setZero();
+          ev.bond_release_J += stored_before + (ks > 0.0 ? 0.5 * S::norm2(fs) / ks : 0.0);
+          fs = S::zero_shear();
         }
         return false;
       }
@@ -110,14 +99,14 @@ inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bo
     Ang w_mean;
     if constexpr (D == 3) w_mean = 0.5 * (k.w_a + k.w_b);
     else w_mean = 0.0;
-    const Vec fs_prev = rotate_shear<D>(fs, n, w_mean, dt);
+    const auto fs_prev = S::rotate_shear(fs, n, w_mean, dt);
     // Relative velocity at the contact point (middle of the overlap), rotations included.
     const Vec arm_a = (k.r_a - 0.5 * overlap) * n;
     const Vec arm_b = -(k.r_b - 0.5 * overlap) * n;
     const Vec v_rel = (k.v_b + Dim<D>::cross(k.w_b, arm_b)) - (k.v_a + Dim<D>::cross(k.w_a, arm_a));
-    const Vec v_t = v_rel - v_rel.dot(n) * n;
-    const Vec fs_trial = fs_prev - (ks * dt) * v_t;  // eq. 2: F_s = F_s,prev + K_s dX_s
-    const double trial2 = fs_trial.squaredNorm();
+    const auto v_t = S::tangential(v_rel, n);
+    const typename S::Shear fs_trial = fs_prev - (ks * dt) * v_t;  // eq. 2: F_s = F_s,prev + K_s dX_s
+    const double trial2 = S::norm2(fs_trial);
 
     bool frictional = !is_bond || ev.broke != FailureMode::intact;
     if (Bonds && !frictional) {
@@ -131,7 +120,7 @@ inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bo
         f = fn * n;
         frictional = true;
         if (overlap <= u_after) {
-          fs.setZero();
+          fs = S::zero_shear();
           ev.bond_release_J += stored_before;
           return false;
         }
@@ -142,21 +131,21 @@ inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bo
     if (frictional) {
       const double limit = fn * p.tan_mu;  // eq. 5
       if (trial2 > limit * limit) {
-        fs = trial2 > 0.0 ? Vec(fs_trial * (limit / std::sqrt(trial2))) : Vec::Zero();
+        fs = trial2 > 0.0 ? typename S::Shear(fs_trial * (limit / std::sqrt(trial2))) : S::zero_shear();
         // Trapezoidal work into the spring minus what it stores: exact for the leapfrog ledger.
         if (ks > 0.0 && ev.broke == FailureMode::intact)
-          ev.friction_J += 0.5 * (fs_prev + fs).dot(fs_trial - fs) / ks;
+          ev.friction_J += 0.5 * S::dot_shear(fs_prev + fs, fs_trial - fs) / ks;
       } else {
         fs = fs_trial;
       }
       if (ev.broke != FailureMode::intact) {
         // Released = what the bond held (its trial shear spring included) - what the contact keeps.
         const double shear_held = ev.broke == FailureMode::tensile && ks > 0.0 ? 0.5 * trial2 / ks : 0.0;
-        const double kept = 0.5 * fn * fn / kn + (ks > 0.0 ? 0.5 * fs.squaredNorm() / ks : 0.0);
+        const double kept = 0.5 * fn * fn / kn + (ks > 0.0 ? 0.5 * S::norm2(fs) / ks : 0.0);
         ev.bond_release_J += stored_before + shear_held - kept;
       }
     }
-    f += fs;
+    f += S::shear_vector(fs, n);
     // Torques about each centre from the force at the contact point.
     const auto nxf = Dim<D>::cross(n, f);
     out.torque_a = -(k.r_a - 0.5 * overlap) * nxf;

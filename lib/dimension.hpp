@@ -16,6 +16,17 @@ template <> struct Dim<2> {
   using Vec = Eigen::Vector2d;
   using Ang = double;  // angular velocity / torque about z
 
+  // The shear force lies on the tangent t = perp(n) and is stored as its signed component along t,
+  // so turning it with the contact ("rotated into the current tangent plane") is exact and free.
+  using Shear = double;
+  static Shear zero_shear() { return 0.0; }
+  static Vec perp(const Vec& n) { return Vec(-n.y(), n.x()); }
+  static Vec shear_vector(Shear s, const Vec& n) { return s * perp(n); }
+  static Shear tangential(const Vec& v, const Vec& n) { return v.dot(perp(n)); }
+  static Shear rotate_shear(Shear s, const Vec&, Ang, double) { return s; }
+  static double norm2(Shear s) { return s * s; }
+  static double dot_shear(Shear a, Shear b) { return a * b; }
+
   static Ang zero_ang() { return 0.0; }
   // a x b for in-plane vectors: the z component.
   static double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -30,6 +41,23 @@ template <> struct Dim<3> {
   static constexpr int rot_dofs = 3;
   using Vec = Eigen::Vector3d;
   using Ang = Eigen::Vector3d;
+
+  // The shear force vector; turned into the current tangent plane by projection, keeping its
+  // magnitude, and twisted about the normal with the pair's mean spin.
+  using Shear = Eigen::Vector3d;
+  static Shear zero_shear() { return Shear::Zero(); }
+  static Vec shear_vector(const Shear& s, const Vec&) { return s; }
+  static Shear tangential(const Vec& v, const Vec& n) { return v - v.dot(n) * n; }
+  static Shear rotate_shear(const Shear& fs, const Vec& n, const Ang& w_mean, double dt) {
+    const double norm2 = fs.squaredNorm();
+    if (norm2 == 0.0) return fs;
+    Vec t = fs - fs.dot(n) * n;
+    t += (w_mean.dot(n) * dt) * n.cross(t);  // twist (small rotation)
+    const double t2 = t.squaredNorm();
+    return t2 > 0.0 ? Vec(t * std::sqrt(norm2 / t2)) : Vec::Zero();
+  }
+  static double norm2(const Shear& s) { return s.squaredNorm(); }
+  static double dot_shear(const Shear& a, const Shear& b) { return a.dot(b); }
 
   static Ang zero_ang() { return Ang::Zero(); }
   static Vec cross(const Vec& a, const Vec& b) { return a.cross(b); }

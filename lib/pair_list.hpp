@@ -1,8 +1,9 @@
 #pragma once
 // The pair list: every pair i < j that may interact before the next rebuild (within R_i + R_j + skin),
-// plus every intact bond, in compressed rows by i with j ascending. Each pair carries its contact state
-// (shear spring, bond) and, after the force stage, its force and torques, so that the gather stage can
-// sum them per particle in a fixed order (bit-reproducible for any thread count, no atomics).
+// plus every bond (intact or broken), in compressed rows by i with j ascending. Each pair carries its
+// contact state (shear spring, bond). The force stage sums each row into particle i and leaves the
+// j-side force and torque on the pair, which the gather stage adds per particle j in a fixed order
+// (bit-reproducible for any thread count, no atomics).
 #include <cstdint>
 #include <vector>
 
@@ -25,10 +26,11 @@ struct PairList {
   static constexpr std::int32_t broken_code(std::int32_t b) { return -2 - b; }
   static constexpr std::int32_t broken_index(std::int32_t code) { return -2 - code; }
   std::vector<std::uint8_t> interface_type;  // resolved when the pair entered the list
-  std::vector<Vec> shear_force_N;            // tangential spring force on j (on i: minus)
-  // Outputs of the force stage.
+  std::vector<typename Dim<D>::Shear> shear_force_N;  // tangential spring force on j (on i: minus)
+  // Outputs of the force stage for the j side (the i side is summed into particle i directly,
+  // since one thread owns each row).
   std::vector<Vec> force_on_j_N;
-  std::vector<Ang> torque_i_Nm, torque_j_Nm;
+  std::vector<Ang> torque_j_Nm;
   // columns: pairs in which particle k is the j side, for the gather.
   std::vector<std::int32_t> col_start, col_pairs;
 
@@ -39,7 +41,6 @@ struct PairList {
     interface_type.resize(n);
     shear_force_N.resize(n);
     force_on_j_N.resize(n);
-    torque_i_Nm.resize(n);
     torque_j_Nm.resize(n);
   }
 };

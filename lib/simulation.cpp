@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -51,7 +52,7 @@ void Simulation<D>::initialise() {
   for (auto& w : walls) {
     if (w.frictional()) {
       wall_friction = true;
-      w.shear_force_N.assign(n, Vec::Zero());
+      w.shear_force_N.assign(n, Dim<D>::zero_shear());
     }
   }
   needs_rotation_ = needs_shear_ || wall_friction;
@@ -131,7 +132,7 @@ void Simulation<D>::seed_pairs_from_bonds() {
     pairs.bond[s] = bonds.failure[b] == FailureMode::intact ? static_cast<std::int32_t>(b)
                                                             : PairList<D>::broken_code(static_cast<std::int32_t>(b));
     pairs.interface_type[s] = bonds.interface_type[b];
-    pairs.shear_force_N[s].setZero();
+    pairs.shear_force_N[s] = Dim<D>::zero_shear();
   }
   for (std::size_t i = 0; i < n; ++i) {
     const auto b = pairs.row_start[i], e = pairs.row_start[i + 1];
@@ -180,27 +181,29 @@ void Simulation<D>::update_neighbours() {
 
 template <int D>
 void Simulation<D>::rebuild_pairs() {
+  const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = particles.size();
   const auto& x = particles.position;
   const auto& r = particles.radius;
   const double r_max = n ? *std::max_element(r.begin(), r.end()) : 0.0;
   cells_.build(x, 2.0 * r_max + skin_m);
 
-  PairList<D> old = std::move(pairs);
+  PairList<D> old;
+  std::swap(old, pairs);
   const int nt = omp_get_max_threads();
-  struct Buffer {
-    std::vector<std::int32_t> j, bond, count;
-    std::vector<std::uint8_t> iface;
-    std::vector<Vec> shear;
-  };
-  std::vector<Buffer> buf(nt);
+  if (static_cast<int>(row_buffers_.size()) < nt) row_buffers_.resize(nt);
+  pairs.row_start.assign(n + 1, 0);
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
+    const int threads = omp_get_num_threads();
     std::size_t b, e;
-    thread_range(n, t, omp_get_num_threads(), b, e);
-    Buffer& B = buf[t];
-    std::vector<std::int32_t> cand;
+    thread_range(n, t, threads, b, e);
+    RowBuffer& B = row_buffers_[t];
+    B.j.clear();
+    B.source.clear();
+    auto& cand = B.candidates;
+    // Pass 1: the new rows of this thread's particles, as (j, old pair or -1).
     for (std::size_t i = b; i < e; ++i) {
       cand.clear();
       cells_.for_each_near(i, [&](std::int32_t j) {
@@ -209,52 +212,55 @@ void Simulation<D>::rebuild_pairs() {
         if ((x[j] - x[i]).squaredNorm() < reach * reach) cand.push_back(j);
       });
       std::sort(cand.begin(), cand.end());
-      // Merge with the old row: keep state of pairs that stay; keep bonds, intact or broken, at any
-      // distance (a broken bond's contact keeps its reference overlap).
+      // Merge with the old row: keep the state of pairs that stay; keep bonds, intact or broken, at
+      // any distance (a broken bond's contact keeps its reference overlap).
       std::size_t c = 0;
       std::int32_t o = old.row_start.empty() ? 0 : old.row_start[i];
       const std::int32_t o_end = old.row_start.empty() ? 0 : old.row_start[i + 1];
-      std::int32_t count = 0;
+      const std::size_t before = B.j.size();
       while (c < cand.size() || o < o_end) {
         const std::int32_t jc = c < cand.size() ? cand[c] : INT32_MAX;
         const std::int32_t jo = o < o_end ? old.j[o] : INT32_MAX;
         if (jo <= jc) {
           if (jo == jc || old.bond[o] != PairList<D>::kNoBond) {
             B.j.push_back(jo);
-            B.bond.push_back(old.bond[o]);
-            B.iface.push_back(old.interface_type[o]);
-            B.shear.push_back(old.shear_force_N[o]);
-            ++count;
+            B.source.push_back(o);
           }
           if (jo == jc) ++c;
           ++o;
         } else {
           B.j.push_back(jc);
-          B.bond.push_back(-1);
-          B.iface.push_back(interfaces.resolve(particles.phase[i], particles.phase[jc]));
-          B.shear.push_back(Vec::Zero());
-          ++count;
+          B.source.push_back(-1);
           ++c;
         }
       }
-      B.count.push_back(count);
+      pairs.row_start[i + 1] = static_cast<std::int32_t>(B.j.size() - before);
     }
-  }
-  pairs.row_start.assign(n + 1, 0);
-  std::size_t row = 0;
-  for (const auto& B : buf)
-    for (auto c : B.count) {
-      pairs.row_start[row + 1] = pairs.row_start[row] + c;
-      ++row;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) pairs.row_start[i + 1] += pairs.row_start[i];
+      pairs.resize_pairs(pairs.row_start[n]);
     }
-  pairs.resize_pairs(pairs.row_start[n]);
-  std::size_t at = 0;
-  for (const auto& B : buf) {
-    std::copy(B.j.begin(), B.j.end(), pairs.j.begin() + at);
-    std::copy(B.bond.begin(), B.bond.end(), pairs.bond.begin() + at);
-    std::copy(B.iface.begin(), B.iface.end(), pairs.interface_type.begin() + at);
-    std::copy(B.shear.begin(), B.shear.end(), pairs.shear_force_N.begin() + at);
-    at += B.j.size();
+    // Pass 2: write the rows in place, with the old state where the pair existed.
+    std::size_t at = b < n ? pairs.row_start[b] : 0;
+    for (std::size_t k = 0; k < B.j.size(); ++k, ++at) {
+      const auto o = B.source[k];
+      pairs.j[at] = B.j[k];
+      if (o >= 0) {
+        pairs.bond[at] = old.bond[o];
+        pairs.interface_type[at] = old.interface_type[o];
+        pairs.shear_force_N[at] = old.shear_force_N[o];
+      } else {
+        pairs.bond[at] = PairList<D>::kNoBond;
+        pairs.shear_force_N[at] = Dim<D>::zero_shear();
+      }
+    }
+    // Interfaces of new pairs need the row owner: resolve them per row.
+    for (std::size_t i = b; i < e; ++i)
+      for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p)
+        if (B.source[p - pairs.row_start[b]] < 0)
+          pairs.interface_type[p] = interfaces.resolve(particles.phase[i], particles.phase[pairs.j[p]]);
   }
   build_columns();
 
@@ -263,12 +269,13 @@ void Simulation<D>::rebuild_pairs() {
     for (std::size_t i = 0; i < n; ++i) {
       const double gap = (x[i] - w.point).dot(w.normal) - r[i];
       if (gap < skin_m) w.candidates.push_back(static_cast<int>(i));
-      else if (w.frictional()) w.shear_force_N[i].setZero();
+      else if (w.frictional()) w.shear_force_N[i] = Dim<D>::zero_shear();
     }
   }
   reference_position_ = x;
   wall_travel_since_rebuild_ = 0.0;
   ++rebuilds;
+  rebuild_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 template <int D>
@@ -278,8 +285,8 @@ void Simulation<D>::build_columns() {
   for (auto j : pairs.j) ++pairs.col_start[j + 1];
   for (std::size_t i = 0; i < n; ++i) pairs.col_start[i + 1] += pairs.col_start[i];
   pairs.col_pairs.resize(pairs.j.size());
-  std::vector<std::int32_t> fill(pairs.col_start.begin(), pairs.col_start.end() - 1);
-  for (std::size_t p = 0; p < pairs.j.size(); ++p) pairs.col_pairs[fill[pairs.j[p]]++] = static_cast<std::int32_t>(p);
+  fill_.assign(pairs.col_start.begin(), pairs.col_start.end() - 1);
+  for (std::size_t p = 0; p < pairs.j.size(); ++p) pairs.col_pairs[fill_[pairs.j[p]]++] = static_cast<std::int32_t>(p);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -296,27 +303,27 @@ double Simulation<D>::critical_dt() const {
   const auto& r = particles.radius;
   double e_max = interfaces.max_modulus_Pa();
   for (const auto& w : walls) e_max = std::max(e_max, w.E_c_Pa);
+  // Pass 1, per pair (rows): K_n of each touching pair, 0 otherwise.
+  std::vector<double> kn_pair(pairs.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+      const std::size_t j = pairs.j[p];
+      const double rs = r[i] + r[j];
+      const bool touching = pairs.bond[p] >= 0 || (x[j] - x[i]).squaredNorm() < rs * rs;
+      kn_pair[p] = touching ? interfaces[pairs.interface_type[p]].E_c_Pa * 2.0 * r[i] * r[j] / rs : 0.0;
+    }
+  // Pass 2, per particle: rows and columns.
   double dt_min = INFINITY;
 #pragma omp parallel for reduction(min : dt_min) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double kn_sum = 0.0, ks_sum = 0.0;
-    auto add = [&](std::size_t a, std::size_t b, std::int32_t p) {
-      const double rs = r[a] + r[b];
-      const bool touching = pairs.bond[p] >= 0 || (x[b] - x[a]).squaredNorm() < rs * rs;  // conservative
-      if (!touching) return;
-      const auto& ip = interfaces[pairs.interface_type[p]];
-      const double kn = ip.E_c_Pa * 2.0 * r[a] * r[b] / rs;
-      kn_sum += kn;
-      ks_sum += ip.nu_c * kn;
+    auto add = [&](std::int32_t p) {
+      kn_sum += kn_pair[p];
+      ks_sum += interfaces[pairs.interface_type[p]].nu_c * kn_pair[p];
     };
-    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) add(i, pairs.j[p], p);
-    for (auto c = pairs.col_start[i]; c < pairs.col_start[i + 1]; ++c) {
-      const auto p = pairs.col_pairs[c];
-      std::size_t a = 0;
-      // find the row owner of pair p: binary search on row_start
-      a = std::upper_bound(pairs.row_start.begin(), pairs.row_start.end(), p) - pairs.row_start.begin() - 1;
-      add(a, i, p);
-    }
+    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) add(p);
+    for (auto c = pairs.col_start[i]; c < pairs.col_start[i + 1]; ++c) add(pairs.col_pairs[c]);
     for (const auto& w : walls)
       if ((x[i] - w.point).dot(w.normal) < r[i]) {
         kn_sum += w.E_c_Pa * 2.0 * r[i];
@@ -358,46 +365,64 @@ void Simulation<D>::contact_forces() {
   const double dt = dt_s;
   const std::int64_t now = step;
   const auto& table = interfaces;
+  // Raw restrict pointers: the compiler may keep them in registers (no aliasing through vectors).
+  const Vec* __restrict x = P.position.data();
+  const Vec* __restrict v = P.velocity.data();
+  const Ang* __restrict w = P.angular_velocity.data();
+  const double* __restrict r = P.radius.data();
+  Vec* __restrict F = particles.force.data();
+  Ang* __restrict T = particles.torque.data();
+  const std::int32_t* __restrict row = pairs.row_start.data();
+  const std::int32_t* __restrict pj = pairs.j.data();
+  std::int32_t* __restrict pbond = pairs.bond.data();
+  const std::uint8_t* __restrict piface = pairs.interface_type.data();
+  typename Dim<D>::Shear* __restrict shear = pairs.shear_force_N.data();
+  Vec* __restrict fj = pairs.force_on_j_N.data();
+  Ang* __restrict tj = pairs.torque_j_Nm.data();
+  const double* __restrict u0s = bonds.initial_overlap_m.data();
+  const InterfaceParams* __restrict ifaces = table.interfaces().data();
   auto total = block_reduce<ContactBlock>(
       n,
       [&](std::size_t b, std::size_t e, ContactBlock& acc) {
         for (std::size_t i = b; i < e; ++i) {
-          for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
-            const std::size_t j = pairs.j[p];
-            const PairKinematics<D> kin{P.position[i],         P.position[j],         P.velocity[i],
-                                        P.velocity[j],         P.angular_velocity[i], P.angular_velocity[j],
-                                        P.radius[i],           P.radius[j]};
-            const std::int32_t code = Bonds ? pairs.bond[p] : PairList<D>::kNoBond;
+          Vec f_i = Vec::Zero();
+          Ang t_i = Dim<D>::zero_ang();
+          const Vec xi = x[i], vi = v[i];
+          const Ang wi = w[i];
+          const double ri = r[i];
+          for (auto p = row[i]; p < row[i + 1]; ++p) {
+            const std::size_t j = pj[p];
+            const PairKinematics<D> kin{xi, x[j], vi, v[j], wi, w[j], ri, r[j]};
+            const std::int32_t code = Bonds ? pbond[p] : PairList<D>::kNoBond;
             bool bonded = code >= 0;
             const std::int32_t bond = bonded ? code : PairList<D>::broken_index(code);
-            const double u0 = code != PairList<D>::kNoBond ? bonds.initial_overlap_m[bond] : 0.0;
+            const double u0 = code != PairList<D>::kNoBond ? u0s[bond] : 0.0;
             PairForce<D> f;
             PairEvents ev;
-            const auto& ip = table[pairs.interface_type[p]];
-            if (contact_law<D, Bonds, Shear>(kin, ip, bonded, u0, pairs.shear_force_N[p], dt, f, ev)) {
-              pairs.force_on_j_N[p] = f.on_b;
+            if (contact_law<D, Bonds, Shear>(kin, ifaces[piface[p]], bonded, u0, shear[p], dt, f, ev)) {
+              fj[p] = f.on_b;
+              f_i -= f.on_b;
               if constexpr (Shear) {
-                pairs.torque_i_Nm[p] = f.torque_a;
-                pairs.torque_j_Nm[p] = f.torque_b;
+                tj[p] = f.torque_b;
+                t_i += f.torque_a;
               }
             } else {
-              pairs.force_on_j_N[p].setZero();
-              if constexpr (Shear) {
-                pairs.torque_i_Nm[p] = Dim<D>::zero_ang();
-                pairs.torque_j_Nm[p] = Dim<D>::zero_ang();
-              }
+              fj[p].setZero();
+              if constexpr (Shear) tj[p] = Dim<D>::zero_ang();
             }
             acc.friction_J += ev.friction_J;
             if constexpr (Bonds) {
-              if (ev.broke != FailureMode::intact) {
+              if (ev.broke != FailureMode::intact) [[unlikely]] {
                 acc.bond_release_J += ev.bond_release_J;
-                pairs.bond[p] = PairList<D>::broken_code(bond);
+                pbond[p] = PairList<D>::broken_code(bond);
                 bonds.step_broken[bond] = now;
                 bonds.failure[bond] = ev.broke;
-                ++acc.broken[pairs.interface_type[p] * 2 + (static_cast<int>(ev.broke) - 1)];
+                ++acc.broken[piface[p] * 2 + (static_cast<int>(ev.broke) - 1)];
               }
             }
           }
+          F[i] = f_i;
+          T[i] = t_i;
         }
       },
       [](ContactBlock& t, const ContactBlock& p) {
@@ -412,25 +437,34 @@ void Simulation<D>::contact_forces() {
 
 template <int D>
 void Simulation<D>::gather_pair_forces() {
+  // Adds the j-side of every pair to what the force stage summed for the rows: F_i = rows + columns,
+  // in a fixed order.
   const std::size_t n = particles.size();
-  auto& F = particles.force;
-  auto& T = particles.torque;
-  const bool rot = needs_shear_;
+  Vec* __restrict F = particles.force.data();
+  Ang* __restrict T = particles.torque.data();
+  const std::int32_t* __restrict col = pairs.col_start.data();
+  const std::int32_t* __restrict cp = pairs.col_pairs.data();
+  const Vec* __restrict fj = pairs.force_on_j_N.data();
+  const Ang* __restrict tj = pairs.torque_j_Nm.data();
+  if (needs_shear_) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec f = Vec::Zero();
-    Ang t = Dim<D>::zero_ang();
-    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
-      f -= pairs.force_on_j_N[p];
-      if (rot) t += pairs.torque_i_Nm[p];
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec f = F[i];
+      Ang t = T[i];
+      for (auto c = col[i]; c < col[i + 1]; ++c) {
+        f += fj[cp[c]];
+        t += tj[cp[c]];
+      }
+      F[i] = f;
+      T[i] = t;
     }
-    for (auto c = pairs.col_start[i]; c < pairs.col_start[i + 1]; ++c) {
-      const auto p = pairs.col_pairs[c];
-      f += pairs.force_on_j_N[p];
-      if (rot) t += pairs.torque_j_Nm[p];
+  } else {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec f = F[i];
+      for (auto c = col[i]; c < col[i + 1]; ++c) f += fj[cp[c]];
+      F[i] = f;
     }
-    F[i] = f;
-    T[i] = t;
   }
 }
 
@@ -456,10 +490,10 @@ void Simulation<D>::wall_forces() {
             const double kn = kn_per_r * r;
             if (overlap <= 0.0) {
               if constexpr (Friction) {
-                Vec& fs = w.shear_force_N[i];
-                if (fs.squaredNorm() > 0.0) {
-                  a.friction_J += 0.5 * fs.squaredNorm() / (w.nu_c * kn);
-                  fs.setZero();
+                auto& fs = w.shear_force_N[i];
+                if (Dim<D>::norm2(fs) > 0.0) {
+                  a.friction_J += 0.5 * Dim<D>::norm2(fs) / (w.nu_c * kn);
+                  fs = Dim<D>::zero_shear();
                 }
               }
               continue;
@@ -471,22 +505,23 @@ void Simulation<D>::wall_forces() {
               Ang w_half;
               if constexpr (D == 3) w_half = 0.5 * P.angular_velocity[i];
               else w_half = 0.0;
-              Vec& fs = w.shear_force_N[i];
-              const Vec fs_prev = rotate_shear<D>(fs, w.normal, w_half, dt);
+              using S = Dim<D>;
+              auto& fs = w.shear_force_N[i];
+              const auto fs_prev = S::rotate_shear(fs, w.normal, w_half, dt);
               const Vec arm = -(r - 0.5 * overlap) * w.normal;
               const Vec v_rel = P.velocity[i] + Dim<D>::cross(P.angular_velocity[i], arm) - w.velocity_m_s;
-              const Vec v_t = v_rel - v_rel.dot(w.normal) * w.normal;
-              const Vec trial = fs_prev - (ks * dt) * v_t;
+              const typename S::Shear trial = fs_prev - (ks * dt) * S::tangential(v_rel, w.normal);
               const double limit = fn * w.tan_mu;
-              const double t2 = trial.squaredNorm();
+              const double t2 = S::norm2(trial);
               if (t2 > limit * limit) {
                 fs = trial * (limit / std::sqrt(t2));
-                a.friction_J += 0.5 * (fs_prev + fs).dot(trial - fs) / ks;
+                a.friction_J += 0.5 * S::dot_shear(fs_prev + fs, trial - fs) / ks;
               } else {
                 fs = trial;
               }
-              f += fs;
-              P.torque[i] += Dim<D>::cross(arm, fs);
+              const Vec fs_vec = S::shear_vector(fs, w.normal);
+              f += fs_vec;
+              P.torque[i] += Dim<D>::cross(arm, fs_vec);
             }
             P.force[i] += f;
             a.force += f;
@@ -530,7 +565,8 @@ void Simulation<D>::damping() {
         double& f = P.force[i][k];
         const double v = P.velocity[i][k];
         const double v_now = v + 0.5 * dt * f * im;
-        const double df = -a * f * (f * v_now > 0.0 ? 1.0 : (f * v_now < 0.0 ? -1.0 : 0.0));
+        const double fv = f * v_now;
+        const double df = -a * f * static_cast<double>((fv > 0.0) - (fv < 0.0));  // branch-free sgn
         f += df;
         sum -= df * (v + 0.5 * dt * f * im) * dt;
       }
@@ -540,7 +576,8 @@ void Simulation<D>::damping() {
           double& t = ang_component(P.torque[i], k);
           const double w = ang_component(P.angular_velocity[i], k);
           const double w_now = w + 0.5 * dt * t * iI;
-          const double dt_ = -a * t * (t * w_now > 0.0 ? 1.0 : (t * w_now < 0.0 ? -1.0 : 0.0));
+          const double tw = t * w_now;
+          const double dt_ = -a * t * static_cast<double>((tw > 0.0) - (tw < 0.0));
           t += dt_;
           sum -= dt_ * (w + 0.5 * dt * t * iI) * dt;
         }
@@ -637,7 +674,7 @@ void Simulation<D>::sample_energy() {
             const auto& ip = interfaces[pairs.interface_type[p]];
             const double kn = ip.E_c_Pa * 2.0 * P.radius[i] * P.radius[j] / rs;
             acc.normal += 0.5 * kn * u * u;
-            if (shear && ip.nu_c > 0.0) acc.shear += 0.5 * pairs.shear_force_N[p].squaredNorm() / (ip.nu_c * kn);
+            if (shear && ip.nu_c > 0.0) acc.shear += 0.5 * Dim<D>::norm2(pairs.shear_force_N[p]) / (ip.nu_c * kn);
             acc.max_overlap = std::max(acc.max_overlap, u / std::min(P.radius[i], P.radius[j]));
           }
       },
@@ -653,7 +690,7 @@ void Simulation<D>::sample_energy() {
       if (overlap <= 0.0) continue;
       const double kn = 2.0 * w.E_c_Pa * r;
       a.normal += 0.5 * kn * overlap * overlap;
-      if (w.frictional()) a.shear += 0.5 * w.shear_force_N[i].squaredNorm() / (w.nu_c * kn);
+      if (w.frictional()) a.shear += 0.5 * Dim<D>::norm2(w.shear_force_N[i]) / (w.nu_c * kn);
       a.max_overlap = std::max(a.max_overlap, overlap / r);
     }
   }

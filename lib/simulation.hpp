@@ -57,6 +57,7 @@ class Simulation {
   double time_s = 0.0;
   std::int64_t step = 0;
   std::int64_t rebuilds = 0;
+  double rebuild_seconds = 0.0;  // time spent rebuilding the pair list (part of the neighbours stage)
   // Broken bonds by interface type and failure mode: [interface * 2 + (mode - 1)].
   std::vector<std::int64_t> broken;
   std::vector<std::int64_t> initial_bonds_per_interface;
@@ -94,6 +95,12 @@ class Simulation {
   void build_columns();
   void choose_time_step();
 
+  // Rebuild scratch, kept between rebuilds so that a rebuild allocates nothing once warmed up.
+  struct RowBuffer {
+    std::vector<std::int32_t> j, source, candidates;
+  };
+  std::vector<RowBuffer> row_buffers_;
+  std::vector<std::int32_t> fill_;
   CellList<D> cells_;
   std::vector<Vec> reference_position_;
   double wall_travel_since_rebuild_ = 0.0;

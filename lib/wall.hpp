@@ -31,7 +31,7 @@ struct Wall {
   // Particles close enough to touch before the next neighbour rebuild.
   std::vector<int> candidates;
   // Tangential spring per particle, allocated only for a frictional wall.
-  std::vector<Vec> shear_force_N;
+  std::vector<typename Dim<D>::Shear> shear_force_N;
 
   bool frictional() const { return tan_mu > 0.0 && nu_c > 0.0; }
 };

@@ -19,8 +19,9 @@ struct Pair {
   double ra = 1e-3, rb = 0.8e-3;
   bool bonded = true;
   double u0 = 0.0;
-  Vec fs = Vec::Zero();
+  typename Dim<D>::Shear fs = Dim<D>::zero_shear();
   PairForce<D> out{};
+  Vec shear_vector() const { return Dim<D>::shear_vector(fs, (xb - xa).normalized()); }
   PairEvents step(const InterfaceParams& p, double dt) {
     PairEvents ev;
     PairKinematics<D> k{xa, xb, va, vb, wa, wb, ra, rb};
@@ -127,7 +128,7 @@ TEMPLATE_TEST_CASE_SIG("a bonded pair rotated rigidly by 90 degrees keeps |F_s| 
   p.vb.setZero();
   p.step(strong, dt);
   const double fn0 = p.fn(), fs0 = p.fs_norm();
-  const Vec fs_start = p.fs;
+  const Vec fs_start = p.shear_vector();
   REQUIRE(fs0 > 0.0);
   // Rigid rotation about z through the pair's midpoint: positions on the exact circle, velocities
   // omega x (x - c) and spins omega, so the relative velocity at the contact point is zero.
@@ -168,5 +169,5 @@ TEMPLATE_TEST_CASE_SIG("a bonded pair rotated rigidly by 90 degrees keeps |F_s| 
   // projection onto the new tangent plane is first order; its error per step is at most
   // (omega dt)^2 of |F_s|, so n (omega dt)^2 = 1.2e-4 bounds the direction after n steps.
   const double bound = D == 2 ? 1e-9 : n * std::pow(omega * dt, 2);
-  CHECK((p.fs - expect).norm() <= bound * fs0);
+  CHECK((p.shear_vector() - expect).norm() <= bound * fs0);
 }

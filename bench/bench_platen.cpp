@@ -1,0 +1,139 @@
+// Cost of the engine on the seed's specimen sizes: a 2D bonded plate (30,000 spheres, d = 0.25-0.50
+// mm, coordination 4.6) and a 3D bonded block (200,000 spheres) under platen compression with the
+// compression study's damping. Prints ns per particle-step, particle-steps per second, memory per
+// particle and the share of each pipeline stage, for each thread count.
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "scene_run.hpp"
+
+using namespace kolsky;
+
+namespace {
+
+std::string scene_text(int dim, std::size_t particles) {
+  // Side from the target count at the generator's default solid fraction.
+  const double a = 0.125e-3, b = 0.25e-3;
+  const double mean_area = M_PI * (a * a + a * b + b * b) / 3.0;
+  const double mean_vol = 4.0 / 3.0 * M_PI * (a + b) * (a * a + b * b) / 4.0;
+  const double side = dim == 2 ? std::sqrt(particles * mean_area / 0.80) : std::cbrt(particles * mean_vol / 0.58);
+  std::ostringstream s;
+  s << "dimension = " << dim << "\nseed = 1\n[materials.mortar]\ndensity = 2400\n"
+    << "[interfaces.mortar]\nphases = [\"mortar\", \"mortar\"]\nE_c = \"11.2 GPa\"\nnu_c = 0.2\nmu_c = 18\n"
+    << "C = \"48 MPa\"\nT = \"24 MPa\"\n[particles]\nsource = \"generate\"\ncoordination = 4.6\n"
+    << "[particles.generate]\nsize = [" << side << ", " << side << (dim == 3 ? ", " + std::to_string(side) : "")
+    << "]\nr_min = " << a << "\nr_max = " << b << "\nphase = \"mortar\"\n"
+    << "[platen]\nstrain_rate = 100\n[damping]\nalpha = 0.05\n[stop]\nsteps = 1000000000\n";
+  return s.str();
+}
+
+double peak_rss_bytes() {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while (in >> key) {
+    if (key == "VmHWM:") {
+      double kb;
+      in >> kb;
+      return kb * 1024.0;
+    }
+    std::getline(in, key);
+  }
+  return 0.0;
+}
+
+template <class V>
+double bytes(const V& v) {
+  return static_cast<double>(v.capacity() * sizeof(typename V::value_type));
+}
+
+template <int D>
+double engine_bytes(const Simulation<D>& s) {
+  const auto& P = s.particles;
+  double b = bytes(P.position) + bytes(P.velocity) + bytes(P.angular_velocity) + bytes(P.force) + bytes(P.torque) +
+             bytes(P.radius) + bytes(P.mass) + bytes(P.inv_mass) + bytes(P.inv_inertia) + bytes(P.phase) +
+             bytes(P.clump) + bytes(P.id);
+  const auto& Q = s.pairs;
+  b += bytes(Q.row_start) + bytes(Q.j) + bytes(Q.bond) + bytes(Q.interface_type) + bytes(Q.shear_force_N) +
+       bytes(Q.force_on_j_N) + bytes(Q.torque_j_Nm) + bytes(Q.col_start) + bytes(Q.col_pairs);
+  const auto& B = s.bonds;
+  b += bytes(B.i) + bytes(B.j) + bytes(B.interface_type) + bytes(B.initial_overlap_m) + bytes(B.step_broken) +
+       bytes(B.failure);
+  b += static_cast<double>(P.size()) * sizeof(typename Dim<D>::Vec);  // neighbour reference positions
+  return b;
+}
+
+template <int D>
+void bench(std::size_t particles, std::int64_t steps, const std::vector<int>& threads) {
+  const std::string path = "/tmp/kolsky-bench-" + std::to_string(D) + "d.toml";
+  std::ofstream(path) << scene_text(D, particles);
+  const auto parsed = parse_scene(path);
+  omp_set_num_threads(threads.back());
+  const auto t0 = std::chrono::steady_clock::now();
+  SceneRun<D> run(parsed);
+  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  auto& sim = run.sim;
+  const std::size_t n = sim.particles.size();
+  std::printf("\n%dD bonded %s: %zu spheres, %zu bonds, coordination %.2f, built in %.1f s; %zu pairs in the list\n", D,
+              D == 2 ? "plate" : "block", n, sim.bonds.size(), run.specimen.coordination, build_s, sim.pairs.size());
+  // Warm up (first neighbour rebuilds, page faults), then time each thread count on the same state.
+  for (int k = 0; k < 50; ++k) sim.advance();
+  std::printf("| threads | ns / particle-step | particle-steps / s | speed-up | engine bytes / particle |\n");
+  std::printf("|---|---|---|---|---|\n");
+  double one = 0.0;
+  std::string shares;
+  for (int t : threads) {
+    omp_set_num_threads(t);
+    for (auto& s : const_cast<std::vector<Stage>&>(sim.pipeline.stages())) s.seconds = 0.0;
+    const auto a = std::chrono::steady_clock::now();
+    const auto rebuilds0 = sim.rebuilds;
+    const double rebuild_s0 = sim.rebuild_seconds;
+    for (std::int64_t k = 0; k < steps; ++k) sim.advance();
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    const double ns = sec / (static_cast<double>(steps) * n) * 1e9;
+    if (t == threads.front()) one = ns;
+    std::printf("| %d | %.1f | %.3g | %.2fx | %.0f |\n", t, ns, 1e9 / ns, one / ns, engine_bytes(sim) / n);
+    std::ostringstream o;
+    double total = 0.0;
+    for (const auto& s : sim.pipeline.stages()) total += s.seconds;
+    o << "  stage shares at " << t << " thread(s):";
+    for (const auto& s : sim.pipeline.stages())
+      if (s.seconds > 0.005 * total) o << " " << s.name << " " << std::lround(100.0 * s.seconds / total) << "%";
+    o << " (" << sim.rebuilds - rebuilds0 << " pair-list rebuilds, " << std::lround(1e3 * (sim.rebuild_seconds - rebuild_s0))
+      << " ms)";
+    shares += o.str() + "\n";
+  }
+  std::printf("%s  peak resident memory of the process so far: %.0f bytes / particle (includes the generator)\n",
+              shares.c_str(), peak_rss_bytes() / n);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"kolsky_bench: engine cost on the seed's specimen sizes"};
+  std::size_t n2 = 30000, n3 = 200000;
+  std::int64_t s2 = 2000, s3 = 200;
+  std::vector<int> threads{1, 2};
+  std::string which = "both";
+  app.add_option("--2d-particles", n2, "spheres in the 2D plate");
+  app.add_option("--3d-particles", n3, "spheres in the 3D block");
+  app.add_option("--2d-steps", s2, "timed steps, 2D");
+  app.add_option("--3d-steps", s3, "timed steps, 3D");
+  app.add_option("--threads", threads, "thread counts to time");
+  app.add_option("--only", which, "2d, 3d or both")->check(CLI::IsMember({"2d", "3d", "both"}));
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (which != "3d") bench<2>(n2, s2, threads);
+    if (which != "2d") bench<3>(n3, s3, threads);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "kolsky_bench: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
