@@ -70,7 +70,7 @@ std::string SceneRun<D>::header() const {
   std::ostringstream head;
   head << specimen.text(sim.interfaces) << "\n";
   head << "time step " << sim.dt_s << " s ("
-       << (sim.time_step.fixed_s ? "fixed" : "safety factor " + std::to_string(sim.time_step.safety_factor))
+       << (sim.time_step.fixed_s ? "fixed" : "safety factor " + num(sim.time_step.safety_factor))
        << ", stability limit " << sim.critical_dt() << " s), damping alpha_d = " << sim.damping_alpha << "\n";
   if (platen)
     head << "platen: strain rate " << platen->platen_speed_m_s() / platen->height_m() << " 1/s, H0 = "

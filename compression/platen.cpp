@@ -91,7 +91,7 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
                       if (s > peak_.stress_Pa) peak_ = {s, strain(), sim_->time_s, sim_->step};
                     }});
   if (spec_.ramp_time_s > 0.0)
-    sim.pipeline.add({"platen_ramp", "top platen speed ramps in over " + std::to_string(spec_.ramp_time_s) + " s",
+    sim.pipeline.add({"platen_ramp", "top platen speed ramps in over " + num(spec_.ramp_time_s) + " s",
                       Hook::integrate, [this](std::int64_t) {
                         const double f = std::min(1.0, (sim_->time_s + sim_->dt_s) / spec_.ramp_time_s);
                         sim_->walls[top_].velocity_m_s[spec_.axis] = -f * platen_speed_m_s();
@@ -102,7 +102,7 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
   rec.add({"stress", "Pa", "mean of top and bottom platen stresses (MODEL.md section 7)"}, [this] { return stress_Pa(); });
   if (spec_.stop_strain)
     runner.stops.push_back({[this]() -> std::optional<std::string> {
-                              if (strain() >= *spec_.stop_strain) return "strain reached " + std::to_string(*spec_.stop_strain);
+                              if (strain() >= *spec_.stop_strain) return "strain reached " + num(*spec_.stop_strain);
                               return std::nullopt;
                             },
                             [this] { return strain() / *spec_.stop_strain; }});
@@ -111,7 +111,7 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
                               // After the peak, past 1.1 times its strain (so oscillations do not stop it).
                               if (peak_.stress_Pa > 0.0 && strain() > 1.1 * peak_.strain &&
                                   stress_Pa() < *spec_.stop_post_peak_fraction * peak_.stress_Pa)
-                                return "stress fell below " + std::to_string(*spec_.stop_post_peak_fraction) +
+                                return "stress fell below " + num(*spec_.stop_post_peak_fraction) +
                                        " of the peak";
                               return std::nullopt;
                             },

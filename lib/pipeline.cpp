@@ -44,6 +44,20 @@ std::string Pipeline::explain() const {
     if (s.every > 1) o << " [every " << s.every << " steps]";
     o << "\n";
   }
+  if (!skipped_.empty()) {
+    o << "not in the pipeline (the scene does not call for them):\n";
+    for (const auto& [name, why] : skipped_) {
+      char head[96];
+      std::snprintf(head, sizeof head, "      %-22s", name.c_str());
+      o << head << why << "\n";
+    }
+  }
+  return o.str();
+}
+
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
   return o.str();
 }
 

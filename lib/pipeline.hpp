@@ -25,6 +25,8 @@ struct Stage {
 class Pipeline {
  public:
   void add(Stage s);
+  // Records an effect the scene does not call for, and why, for --explain.
+  void skip(const std::string& name, const std::string& reason) { skipped_.push_back({name, reason}); }
   void run_step(std::int64_t step);
   const std::vector<Stage>& stages() const { return stages_; }
   bool has(const std::string& name) const;
@@ -34,6 +36,10 @@ class Pipeline {
 
  private:
   std::vector<Stage> stages_;
+  std::vector<std::pair<std::string, std::string>> skipped_;
 };
+
+// Short decimal text of a number ("0.05", "5.6e-05"), for messages.
+std::string num(double v);
 
 }  // namespace kolsky

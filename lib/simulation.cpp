@@ -62,7 +62,7 @@ void Simulation<D>::initialise() {
   choose_time_step();
 
   pipeline = Pipeline{};
-  pipeline.add({"neighbours", "cell list with skin " + std::to_string(skin_m) +
+  pipeline.add({"neighbours", "cell list with skin " + num(skin_m) +
                                   " m; rebuilt when a particle moved more than half the skin",
                 Hook::neighbours, [this](std::int64_t) { update_neighbours(); }});
   const bool b = has_bonds();
@@ -91,9 +91,17 @@ void Simulation<D>::initialise() {
   const bool gravity = gravity_m_s2.squaredNorm() > 0.0;
   if (gravity)
     pipeline.add({"gravity", "gravity is set", Hook::after_forces, [this](std::int64_t) { gravity_force(); }});
+  else
+    pipeline.skip("gravity", "no gravity set");
   if (damping_alpha > 0.0)
-    pipeline.add({"cundall_damping", "alpha_d = " + std::to_string(damping_alpha) + " (eq. 7)", Hook::damping,
+    pipeline.add({"cundall_damping", "alpha_d = " + num(damping_alpha) + " (eq. 7)", Hook::damping,
                   [this](std::int64_t) { damping(); }});
+  else
+    pipeline.skip("cundall_damping", "alpha_d = 0");
+  if (!b) pipeline.skip("bond breakage", "no bonds in the specimen");
+  if (!needs_shear_) pipeline.skip("shear springs", "no interface with nu_c > 0 and (bonds or friction)");
+  if (!needs_rotation_) pipeline.skip("rotation", "no shear forces, so no torques");
+  if (walls.empty()) pipeline.skip("wall_forces", "no walls");
   pipeline.add({"energy_ledger", "kinetic and elastic energy for the ledger and the watchdog", Hook::sample,
                 [this](std::int64_t) { sample_energy(); }, sample_every});
   pipeline.add({"integrate", needs_rotation_ ? "leapfrog, translation and rotation"

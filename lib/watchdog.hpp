@@ -22,7 +22,7 @@ void install_watchdog(Simulation<D>& sim, WatchdogSettings ws = {}) {
   double floor = 0.0;
   for (double r : sim.particles.radius) floor += 1e-9 * e_max * r * r * r;
   sim.pipeline.add({"watchdog", "stops on non-finite values, energy created without work, overlaps > " +
-                                    std::to_string(sim.overlap_limit) + " radius",
+                                    num(sim.overlap_limit) + " radius",
                     Hook::sample,
                     [&sim, ws, floor](std::int64_t) {
                       const auto& L = sim.ledger;

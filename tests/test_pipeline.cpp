@@ -1,0 +1,73 @@
+// The step pipeline is assembled from what the scene needs (principle 3): a scene without bonds,
+// shear stiffness, walls, damping or gravity has no stage for them.
+#include <catch2/catch.hpp>
+
+#include "support.hpp"
+
+using namespace kolsky;
+
+namespace {
+
+Simulation<2> pair_of_spheres(double nu, double mu_deg, bool bond) {
+  Simulation<2> sim;
+  test::single_material(sim, 2500.0, test::interface(1e9, nu, mu_deg, 1e6, 1e6));
+  test::add_sphere(sim, Dim<2>::Vec(0, 0), 1e-3);
+  test::add_sphere(sim, Dim<2>::Vec(2e-3, 0), 1e-3);
+  if (bond) sim.bonds.add(0, 1, 0, 0.0);
+  return sim;
+}
+
+std::string reason(const Simulation<2>& sim, const std::string& name) {
+  for (const auto& s : sim.pipeline.stages())
+    if (s.name == name) return s.reason;
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("a frictionless, unbonded scene without walls pays only for normal contacts", "[pipeline]") {
+  auto sim = pair_of_spheres(0.0, 0.0, false);
+  sim.initialise();
+  CHECK(sim.pipeline.has("contact_forces"));
+  CHECK_THAT(reason(sim, "contact_forces"), Catch::Contains("normal-only") && !Catch::Contains("bonded"));
+  CHECK_THAT(reason(sim, "integrate"), Catch::Contains("translation only"));
+  CHECK_FALSE(sim.needs_rotation());
+  for (const char* absent : {"cundall_damping", "wall_forces", "move_walls", "gravity", "gravity_work"})
+    CHECK_FALSE(sim.pipeline.has(absent));
+  CHECK_THAT(sim.pipeline.explain(), Catch::Contains("not in the pipeline") && Catch::Contains("alpha_d = 0"));
+}
+
+TEST_CASE("friction without bonds adds shear springs and rotation, not breakage", "[pipeline]") {
+  auto sim = pair_of_spheres(0.2, 18.0, false);
+  sim.initialise();
+  CHECK(sim.needs_rotation());
+  CHECK_THAT(reason(sim, "contact_forces"), Catch::Contains("shear springs") && !Catch::Contains("bonded"));
+}
+
+TEST_CASE("bonds, walls, damping and gravity each add their stage", "[pipeline]") {
+  auto sim = pair_of_spheres(0.2, 18.0, true);
+  Wall<2> w;
+  w.name = "floor";
+  w.normal = Dim<2>::Vec(0, 1);
+  w.point = Dim<2>::Vec(0, -1e-3);
+  w.E_c_Pa = 1e9;
+  sim.walls.push_back(w);
+  sim.damping_alpha = 0.05;
+  sim.gravity_m_s2 = Dim<2>::Vec(0, -9.81);
+  sim.initialise();
+  CHECK_THAT(reason(sim, "contact_forces"), Catch::Contains("bonded"));
+  for (const char* present : {"cundall_damping", "wall_forces", "move_walls", "gravity", "gravity_work"})
+    CHECK(sim.pipeline.has(present));
+  // Stages run in hook order: forces before damping before integration.
+  std::vector<std::string> order;
+  for (const auto& s : sim.pipeline.stages()) order.push_back(s.name);
+  auto at = [&](const std::string& n) { return std::find(order.begin(), order.end(), n) - order.begin(); };
+  CHECK(at("contact_forces") < at("gather_forces"));
+  CHECK(at("gather_forces") < at("cundall_damping"));
+  CHECK(at("cundall_damping") < at("integrate"));
+  // Every stage is timed: after a few steps each has calls and the table lists it.
+  for (int k = 0; k < 10; ++k) sim.advance();
+  for (const auto& s : sim.pipeline.stages())
+    if (s.every == 1) CHECK(s.calls == 10);
+  CHECK_THAT(sim.pipeline.timing_table(1.0), Catch::Contains("cundall_damping"));
+}
