@@ -9,6 +9,9 @@
 namespace kolsky {
 
 inline constexpr std::size_t kReduceBlock = 512;
+// Below this many items a loop runs on one thread: forking costs more than it saves. Results do not
+// depend on it (block boundaries and row ranges are fixed).
+inline constexpr std::size_t kParallelMin = 2048;
 
 inline std::size_t block_count(std::size_t n) { return (n + kReduceBlock - 1) / kReduceBlock; }
 
@@ -17,7 +20,7 @@ template <class Acc, class BlockFn, class MergeFn>
 Acc block_reduce(std::size_t n, BlockFn&& f, MergeFn&& merge) {
   const std::size_t nb = block_count(n);
   std::vector<Acc> partial(nb);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t b = 0; b < nb; ++b) f(b * kReduceBlock, std::min(n, (b + 1) * kReduceBlock), partial[b]);
   Acc total{};
   for (const auto& p : partial) merge(total, p);

@@ -129,38 +129,32 @@ void RunFile::close_series() {
   if (file_ < 0) throw std::runtime_error("cannot reopen " + path_);
 }
 
+hid_t RunFile::write_array(const std::string& name, hid_t type, const void* data, std::size_t count,
+                           std::size_t cols) {
+  const auto slash = name.rfind('/');
+  H5Gclose(ensure_group(name.substr(0, slash)));
+  hsize_t dims[2] = {cols ? count / cols : 0, cols};
+  hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  hid_t d = checked(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "dataset");
+  if (count > 0) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write");
+  H5Sclose(space);
+  return d;
+}
+
 void RunFile::write_doubles(const std::string& name, const std::vector<double>& data, std::size_t cols,
                             const std::string& unit) {
-  const auto slash = name.rfind('/');
-  hid_t g = ensure_group(name.substr(0, slash));
-  H5Gclose(g);
-  hsize_t dims[2] = {cols ? data.size() / cols : 0, cols};
-  hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
-  hid_t d = checked(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                    "dataset");
-  if (!data.empty()) check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write");
+  hid_t d = write_array(name, H5T_NATIVE_DOUBLE, data.data(), data.size(), cols);
   if (!unit.empty()) attr_text(d, "unit", unit);
   H5Dclose(d);
-  H5Sclose(space);
 }
 
 void RunFile::write_ints(const std::string& name, const std::vector<std::int64_t>& data, std::size_t cols) {
-  const auto slash = name.rfind('/');
-  hid_t g = ensure_group(name.substr(0, slash));
-  H5Gclose(g);
-  hsize_t dims[2] = {cols ? data.size() / cols : 0, cols};
-  hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
-  hid_t d = checked(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                    "dataset");
-  if (!data.empty()) check(H5Dwrite(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write");
-  H5Dclose(d);
-  H5Sclose(space);
+  H5Dclose(write_array(name, H5T_NATIVE_INT64, data.data(), data.size(), cols));
 }
 
 void RunFile::write_strings(const std::string& name, const std::vector<std::string>& data) {
   const auto slash = name.rfind('/');
-  hid_t g = ensure_group(name.substr(0, slash));
-  H5Gclose(g);
+  H5Gclose(ensure_group(name.substr(0, slash)));
   hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, H5T_VARIABLE);
   hsize_t dims[1] = {data.size()};

@@ -40,6 +40,7 @@ class RunFile {
 
  private:
   hid_t ensure_group(const std::string& path);
+  hid_t write_array(const std::string& name, hid_t type, const void* data, std::size_t count, std::size_t cols);
   std::string path_;
   hid_t file_ = -1;
   std::vector<hid_t> series_;

@@ -167,7 +167,7 @@ void Simulation<D>::update_neighbours() {
   const std::size_t n = particles.size();
   const auto& x = particles.position;
   double max_d2 = 0.0;
-#pragma omp parallel for reduction(max : max_d2) schedule(static)
+#pragma omp parallel for reduction(max : max_d2) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) max_d2 = std::max(max_d2, (x[i] - reference_position_[i]).squaredNorm());
   const double max_d = std::sqrt(max_d2);
   if (2.0 * max_d > skin_m || max_d + wall_travel_since_rebuild_ > skin_m) {
@@ -201,7 +201,7 @@ void Simulation<D>::rebuild_pairs() {
   const int nt = omp_get_max_threads();
   if (static_cast<int>(row_buffers_.size()) < nt) row_buffers_.resize(nt);
   pairs.row_start.assign(n + 1, 0);
-#pragma omp parallel num_threads(nt)
+#pragma omp parallel num_threads(nt) if (n > kParallelMin)
   {
     const int t = omp_get_thread_num();
     const int threads = omp_get_num_threads();
@@ -313,7 +313,7 @@ double Simulation<D>::critical_dt() const {
   for (const auto& w : walls) e_max = std::max(e_max, w.E_c_Pa);
   // Pass 1, per pair (rows): K_n of each touching pair, 0 otherwise.
   std::vector<double> kn_pair(pairs.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i)
     for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
       const std::size_t j = pairs.j[p];
@@ -323,7 +323,7 @@ double Simulation<D>::critical_dt() const {
     }
   // Pass 2, per particle: rows and columns.
   double dt_min = INFINITY;
-#pragma omp parallel for reduction(min : dt_min) schedule(static)
+#pragma omp parallel for reduction(min : dt_min) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     double kn_sum = 0.0, ks_sum = 0.0;
     auto add = [&](std::int32_t p) {
@@ -455,7 +455,7 @@ void Simulation<D>::gather_pair_forces() {
   const Vec* __restrict fj = pairs.force_on_j_N.data();
   const Ang* __restrict tj = pairs.torque_j_Nm.data();
   if (needs_shear_) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       Vec f = F[i];
       Ang t = T[i];
@@ -467,7 +467,7 @@ void Simulation<D>::gather_pair_forces() {
       T[i] = t;
     }
   } else {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       Vec f = F[i];
       for (auto c = col[i]; c < col[i + 1]; ++c) f += fj[cp[c]];
@@ -552,7 +552,7 @@ void Simulation<D>::wall_forces() {
 template <int D>
 void Simulation<D>::gravity_force() {
   const std::size_t n = particles.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) particles.force[i] += particles.mass[i] * gravity_m_s2;
 }
 
@@ -604,7 +604,7 @@ void Simulation<D>::integrate() {
   auto& P = particles;
   const double dt = dt_s;
   const bool rot = needs_rotation_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     P.velocity[i] += (dt * P.inv_mass[i]) * P.force[i];
     P.position[i] += dt * P.velocity[i];

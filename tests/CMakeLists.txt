@@ -10,9 +10,13 @@ add_executable(kolsky_tests
   test_scene_errors.cpp
   test_output.cpp
   test_pipeline.cpp
+  test_sphere_csv.cpp
 )
 target_link_libraries(kolsky_tests PRIVATE kolsky_app Catch2::Catch2)
 target_compile_definitions(kolsky_tests PRIVATE KOLSKY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                KOLSKY_BINARY="$<TARGET_FILE:kolsky>")
 add_dependencies(kolsky_tests kolsky)
-catch_discover_tests(kolsky_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+# ctest -j2 runs two test processes on two cores: one OpenMP thread each, passive waiting, so they
+# do not spin against each other (tests that need two threads set them explicitly).
+catch_discover_tests(kolsky_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
