@@ -61,7 +61,7 @@ double engine_bytes(const Simulation<D>& s) {
              bytes(P.clump) + bytes(P.id);
   const auto& Q = s.pairs;
   b += bytes(Q.row_start) + bytes(Q.j) + bytes(Q.bond) + bytes(Q.interface_type) + bytes(Q.shear_force_N) +
-       bytes(Q.force_on_j_N) + bytes(Q.torque_j_Nm) + bytes(Q.col_start) + bytes(Q.col_pairs);
+       bytes(Q.force_on_j_N) + bytes(Q.torque_j_Nm) + bytes(Q.col_start) + bytes(Q.column_slot);
   const auto& B = s.bonds;
   b += bytes(B.i) + bytes(B.j) + bytes(B.interface_type) + bytes(B.initial_overlap_m) + bytes(B.step_broken) +
        bytes(B.failure);

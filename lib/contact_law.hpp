@@ -100,11 +100,10 @@ template <int D, bool Bonds, bool Shear>
     if constexpr (D == 3) w_mean = 0.5 * (k.w_a + k.w_b);
     else w_mean = 0.0;
     const auto fs_prev = S::rotate_shear(fs, n, w_mean, dt);
-    // Relative velocity at the contact point (middle of the overlap), rotations included.
-    const Vec arm_a = (k.r_a - 0.5 * overlap) * n;
-    const Vec arm_b = -(k.r_b - 0.5 * overlap) * n;
-    const Vec v_rel = (k.v_b + Dim<D>::cross(k.w_b, arm_b)) - (k.v_a + Dim<D>::cross(k.w_a, arm_a));
-    const auto v_t = S::tangential(v_rel, n);
+    // Relative velocity at the contact point (middle of the overlap), rotations included; the arms
+    // from the centres to that point are l_a n and -l_b n.
+    const double l_a = k.r_a - 0.5 * overlap, l_b = k.r_b - 0.5 * overlap;
+    const auto v_t = S::contact_slip_velocity(k.v_b - k.v_a, k.w_a, k.w_b, l_a, l_b, n);
     const typename S::Shear fs_trial = fs_prev - (ks * dt) * v_t;  // eq. 2: F_s = F_s,prev + K_s dX_s
     const double trial2 = S::norm2(fs_trial);
 
@@ -146,10 +145,10 @@ template <int D, bool Bonds, bool Shear>
       }
     }
     f += S::shear_vector(fs, n);
-    // Torques about each centre from the force at the contact point.
-    const auto nxf = Dim<D>::cross(n, f);
-    out.torque_a = -(k.r_a - 0.5 * overlap) * nxf;
-    out.torque_b = -(k.r_b - 0.5 * overlap) * nxf;
+    // Torques about each centre from the force at the contact point: arm x force.
+    const auto nxf = S::normal_cross_shear(fs, n);
+    out.torque_a = -l_a * nxf;
+    out.torque_b = -l_b * nxf;
   }
   out.on_b = f;
   return true;

@@ -24,6 +24,13 @@ template <> struct Dim<2> {
   static Vec shear_vector(Shear s, const Vec& n) { return s * perp(n); }
   static Shear tangential(const Vec& v, const Vec& n) { return v.dot(perp(n)); }
   static Shear rotate_shear(Shear s, const Vec&, Ang, double) { return s; }
+  // Tangential relative velocity at the contact point, dv + w_b x arm_b - w_a x arm_a with
+  // arm_a = l_a n, arm_b = -l_b n; in 2D w x n = w t, so it reduces to a scalar.
+  static Shear contact_slip_velocity(const Vec& dv, Ang w_a, Ang w_b, double l_a, double l_b, const Vec& n) {
+    return dv.dot(perp(n)) - (l_a * w_a + l_b * w_b);
+  }
+  // n x F for F = F_n n + F_s: n x n = 0 and n x t = 1.
+  static Ang normal_cross_shear(Shear s, const Vec&) { return s; }
   static double norm2(Shear s) { return s * s; }
   static double dot_shear(Shear a, Shear b) { return a * b; }
 
@@ -58,6 +65,12 @@ template <> struct Dim<3> {
   }
   static double norm2(const Shear& s) { return s.squaredNorm(); }
   static double dot_shear(const Shear& a, const Shear& b) { return a.dot(b); }
+  static Shear contact_slip_velocity(const Vec& dv, const Ang& w_a, const Ang& w_b, double l_a, double l_b,
+                                     const Vec& n) {
+    const Vec v_rel = dv - (l_a * w_a + l_b * w_b).cross(n);
+    return v_rel - v_rel.dot(n) * n;
+  }
+  static Ang normal_cross_shear(const Shear& s, const Vec& n) { return n.cross(s); }
 
   static Ang zero_ang() { return Ang::Zero(); }
   static Vec cross(const Vec& a, const Vec& b) { return a.cross(b); }

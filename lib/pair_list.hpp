@@ -27,12 +27,13 @@ struct PairList {
   static constexpr std::int32_t broken_index(std::int32_t code) { return -2 - code; }
   std::vector<std::uint8_t> interface_type;  // resolved when the pair entered the list
   std::vector<typename Dim<D>::Shear> shear_force_N;  // tangential spring force on j (on i: minus)
-  // Outputs of the force stage for the j side (the i side is summed into particle i directly,
-  // since one thread owns each row).
+  // Columns: the pairs in which particle k is the j side are slots [col_start[k], col_start[k+1]);
+  // column_slot[p] is pair p's slot.
+  std::vector<std::int32_t> col_start, column_slot;
+  // Outputs of the force stage for the j side, indexed by slot (the i side is summed into particle
+  // i directly, since one thread owns each row), so the gather reads them in sequence.
   std::vector<Vec> force_on_j_N;
   std::vector<Ang> torque_j_Nm;
-  // columns: pairs in which particle k is the j side, for the gather.
-  std::vector<std::int32_t> col_start, col_pairs;
 
   std::size_t size() const { return j.size(); }
   void resize_pairs(std::size_t n) {

@@ -292,9 +292,9 @@ void Simulation<D>::build_columns() {
   pairs.col_start.assign(n + 1, 0);
   for (auto j : pairs.j) ++pairs.col_start[j + 1];
   for (std::size_t i = 0; i < n; ++i) pairs.col_start[i + 1] += pairs.col_start[i];
-  pairs.col_pairs.resize(pairs.j.size());
+  pairs.column_slot.resize(pairs.j.size());
   fill_.assign(pairs.col_start.begin(), pairs.col_start.end() - 1);
-  for (std::size_t p = 0; p < pairs.j.size(); ++p) pairs.col_pairs[fill_[pairs.j[p]]++] = static_cast<std::int32_t>(p);
+  for (std::size_t p = 0; p < pairs.j.size(); ++p) pairs.column_slot[p] = fill_[pairs.j[p]]++;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -322,6 +322,8 @@ double Simulation<D>::critical_dt() const {
       kn_pair[p] = touching ? interfaces[pairs.interface_type[p]].E_c_Pa * 2.0 * r[i] * r[j] / rs : 0.0;
     }
   // Pass 2, per particle: rows and columns.
+  std::vector<std::int32_t> pair_of_slot(pairs.size());
+  for (std::size_t p = 0; p < pairs.size(); ++p) pair_of_slot[pairs.column_slot[p]] = static_cast<std::int32_t>(p);
   double dt_min = INFINITY;
 #pragma omp parallel for reduction(min : dt_min) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
@@ -331,7 +333,7 @@ double Simulation<D>::critical_dt() const {
       ks_sum += interfaces[pairs.interface_type[p]].nu_c * kn_pair[p];
     };
     for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) add(p);
-    for (auto c = pairs.col_start[i]; c < pairs.col_start[i + 1]; ++c) add(pairs.col_pairs[c]);
+    for (auto c = pairs.col_start[i]; c < pairs.col_start[i + 1]; ++c) add(pair_of_slot[c]);
     for (const auto& w : walls)
       if ((x[i] - w.point).dot(w.normal) < r[i]) {
         kn_sum += w.E_c_Pa * 2.0 * r[i];
@@ -385,6 +387,8 @@ void Simulation<D>::contact_forces() {
   std::int32_t* __restrict pbond = pairs.bond.data();
   const std::uint8_t* __restrict piface = pairs.interface_type.data();
   typename Dim<D>::Shear* __restrict shear = pairs.shear_force_N.data();
+  // j-side outputs go to the pair's slot in column order, so the gather reads them in sequence.
+  const std::int32_t* __restrict slot = pairs.column_slot.data();
   Vec* __restrict fj = pairs.force_on_j_N.data();
   Ang* __restrict tj = pairs.torque_j_Nm.data();
   const double* __restrict u0s = bonds.initial_overlap_m.data();
@@ -392,6 +396,8 @@ void Simulation<D>::contact_forces() {
   auto total = block_reduce<ContactBlock>(
       n,
       [&](std::size_t b, std::size_t e, ContactBlock& acc) {
+        // Sums in locals: through `acc` every store to a double array could alias them.
+        double friction_J = 0.0, release_J = 0.0;
         for (std::size_t i = b; i < e; ++i) {
           Vec f_i = Vec::Zero();
           Ang t_i = Dim<D>::zero_ang();
@@ -408,20 +414,20 @@ void Simulation<D>::contact_forces() {
             PairForce<D> f;
             PairEvents ev;
             if (contact_law<D, Bonds, Shear>(kin, ifaces[piface[p]], bonded, u0, shear[p], dt, f, ev)) {
-              fj[p] = f.on_b;
+              fj[slot[p]] = f.on_b;
               f_i -= f.on_b;
               if constexpr (Shear) {
-                tj[p] = f.torque_b;
+                tj[slot[p]] = f.torque_b;
                 t_i += f.torque_a;
               }
             } else {
-              fj[p].setZero();
-              if constexpr (Shear) tj[p] = Dim<D>::zero_ang();
+              fj[slot[p]].setZero();
+              if constexpr (Shear) tj[slot[p]] = Dim<D>::zero_ang();
             }
-            acc.friction_J += ev.friction_J;
+            friction_J += ev.friction_J;
             if constexpr (Bonds) {
               if (ev.broke != FailureMode::intact) [[unlikely]] {
-                acc.bond_release_J += ev.bond_release_J;
+                release_J += ev.bond_release_J;
                 pbond[p] = PairList<D>::broken_code(bond);
                 bonds.step_broken[bond] = now;
                 bonds.failure[bond] = ev.broke;
@@ -432,6 +438,8 @@ void Simulation<D>::contact_forces() {
           F[i] = f_i;
           T[i] = t_i;
         }
+        acc.friction_J = friction_J;
+        acc.bond_release_J = release_J;
       },
       [](ContactBlock& t, const ContactBlock& p) {
         t.friction_J += p.friction_J;
@@ -451,7 +459,6 @@ void Simulation<D>::gather_pair_forces() {
   Vec* __restrict F = particles.force.data();
   Ang* __restrict T = particles.torque.data();
   const std::int32_t* __restrict col = pairs.col_start.data();
-  const std::int32_t* __restrict cp = pairs.col_pairs.data();
   const Vec* __restrict fj = pairs.force_on_j_N.data();
   const Ang* __restrict tj = pairs.torque_j_Nm.data();
   if (needs_shear_) {
@@ -460,8 +467,8 @@ void Simulation<D>::gather_pair_forces() {
       Vec f = F[i];
       Ang t = T[i];
       for (auto c = col[i]; c < col[i + 1]; ++c) {
-        f += fj[cp[c]];
-        t += tj[cp[c]];
+        f += fj[c];
+        t += tj[c];
       }
       F[i] = f;
       T[i] = t;
@@ -470,7 +477,7 @@ void Simulation<D>::gather_pair_forces() {
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       Vec f = F[i];
-      for (auto c = col[i]; c < col[i + 1]; ++c) f += fj[cp[c]];
+      for (auto c = col[i]; c < col[i + 1]; ++c) f += fj[c];
       F[i] = f;
     }
   }
