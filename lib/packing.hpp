@@ -2,7 +2,8 @@
 // Dense random packing of polydisperse spheres (radii uniform in [r_min, r_max]) in a rectangle (2D)
 // or box (3D), by collective rearrangement: spheres are dropped at random with shrunken radii, the
 // radii grow to full size in stages, and after every growth step overlaps are removed by moving each
-// pair apart (Jacobi sweeps, larger spheres move less). Deterministic for a seed and any thread count.
+// pair apart (Jacobi sweeps with momentum, larger spheres move less). Deterministic for a seed and
+// any thread count.
 #include <cstdint>
 #include <string>
 #include <vector>
