@@ -90,7 +90,10 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   std::filesystem::path out = opt.output_dir;
   if (out.empty()) out = scene.output_directory;
   if (out.empty()) out = std::filesystem::path("out") / std::filesystem::path(scene.path).stem();
-  std::filesystem::create_directories(out);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out))
+    throw InputError("output directory " + out.string() + ": cannot be created (" + ec.message() + ")");
   const std::string h5 = (out / "run.h5").string(), csv = (out / "series.csv").string();
   RunFile file;
   file.create(h5,
@@ -108,7 +111,12 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   const RunResult res = runner.run();
   rec.close(res.status);
   file.close_series();
-  write_final_state(file, sim);
+  // A state with non-finite values is not written: it could pass for a result.
+  bool finite = true;
+  for (std::size_t i = 0; i < sim.particles.size() && finite; ++i)
+    finite = sim.particles.position[i].allFinite() && sim.particles.velocity[i].allFinite();
+  if (finite) write_final_state(file, sim);
+  else file.set_text_attribute("/meta", "final_state", "not written: non-finite positions or velocities");
   file.set_text_attribute("/meta", "stop_reason", res.stop_reason);
   file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
   file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
@@ -145,6 +153,10 @@ int run_command(const RunOptions& opt) {
   } catch (const InputError& e) {
     std::cerr << "kolsky: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    // Output failures (disk full, file removed): what was flushed stays readable.
+    std::cerr << "kolsky: run failed: " << e.what() << "\n";
+    return 1;
   }
 }
 

@@ -12,7 +12,8 @@ struct RunOptions {
   bool quiet = false;      // no progress line
 };
 
-// Exit status: 0 completed, 2 bad input (nothing written), 3 run stopped by the watchdog.
+// Exit status: 0 completed, 1 output failed (disk full, ...), 2 bad input (nothing written),
+// 3 run stopped by the watchdog.
 int run_command(const RunOptions& options);
 
 }  // namespace kolsky

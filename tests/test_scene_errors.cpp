@@ -56,3 +56,10 @@ TEST_CASE("a scene file that does not exist is bad input too", "[input]") {
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("/nonexistent/scene.toml") && Catch::Contains("cannot open"));
 }
+
+TEST_CASE("an output directory that cannot be created is bad input, not a crash", "[input]") {
+  const auto scene = std::filesystem::path(KOLSKY_SOURCE_DIR) / "cases" / "quickstart.toml";
+  const auto r = test::run_kolsky(scene.string(), "/proc/kolsky-cannot-write-here");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("/proc/kolsky-cannot-write-here") && Catch::Contains("cannot be created"));
+}

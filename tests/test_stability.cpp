@@ -63,6 +63,16 @@ TEST_CASE("a run that becomes unstable stops with the likely cause and no NaN in
     H5Sclose(s);
     H5Dclose(d);
   }
+  // The final state, if written, is finite too.
+  if (H5Lexists(f, "/particles", H5P_DEFAULT) > 0) {
+    hid_t d = H5Dopen2(f, "/particles/position", H5P_DEFAULT);
+    hid_t s = H5Dget_space(d);
+    std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    for (double x : v) CHECK(std::isfinite(x));
+    H5Sclose(s);
+    H5Dclose(d);
+  }
   hid_t meta = H5Gopen2(f, "/meta", H5P_DEFAULT);
   hid_t a = H5Aopen(meta, "status", H5P_DEFAULT);
   hid_t t = H5Aget_type(a);
