@@ -112,9 +112,11 @@ PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
 #pragma omp parallel for reduction(max : moved) schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const double ri = lambda * radius[i];
-      momentum[i] = beta * momentum[i] + 1.2 * shift[i];  // over-relaxed step plus momentum
-      Vec x = out.position[i] + momentum[i];
+      // Over-relaxed step plus momentum; the momentum keeps only the move actually made, so a
+      // sphere held by a box face does not keep pushing into it.
+      Vec x = out.position[i] + beta * momentum[i] + 1.2 * shift[i];
       for (int k = 0; k < D; ++k) x[k] = std::clamp(x[k], ri, hi[k] - ri);
+      momentum[i] = x - out.position[i];
       out.position[i] = x;
       moved = std::max(moved, (x - at_build[i]).squaredNorm());
     }
@@ -230,6 +232,7 @@ BondReport make_bonds_to_coordination(const ParticleStore<D>& p, const Interface
     return a.ratio != b.ratio ? a.ratio < b.ratio : (a.i != b.i ? a.i < b.i : a.j < b.j);
   });
   const std::size_t want = std::min(cand.size(), static_cast<std::size_t>(std::llround(coordination * n / 2.0)));
+  for (std::size_t k = want; k < cand.size(); ++k) rep.unbonded_overlaps += cand[k].ratio < 1.0;
   std::sort(cand.begin(), cand.begin() + static_cast<long>(want),
             [](const Candidate& a, const Candidate& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   for (std::size_t k = 0; k < want; ++k) {

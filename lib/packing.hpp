@@ -47,6 +47,7 @@ struct BondReport {
   double coordination = 0.0;  // 2 * bonds / particles
   std::vector<std::size_t> per_interface;
   double equivalent_range = 0.0;
+  std::size_t unbonded_overlaps = 0;  // overlapping pairs left without a bond: they start prestressed
 };
 
 // Bonds every pair with centre distance < range (R_A + R_B), stress-free (stores U_0). Pairs whose

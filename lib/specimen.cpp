@@ -20,9 +20,17 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
   o << ")\n  coordination " << coordination << " (bonded up to d = " << bond_range << " (R_A + R_B)), porosity "
     << 100.0 * porosity << " %, mean diameter " << mean_diameter_m * 1e3 << " mm";
   if (depth_m > 0) o << ", depth " << depth_m * 1e3 << " mm";
-  if (generator_sweeps > 0)
+  if (unbonded_overlaps > 0)
+    o << "\n  note: " << unbonded_overlaps
+      << " overlapping pairs are left without a bond by the coordination target; they start with a repulsive"
+         " force (raise particles.coordination or use particles.bond_range to bond them)";
+  if (generator_sweeps > 0) {
     o << "\n  generated in " << build_seconds << " s (" << generator_sweeps << " relaxation sweeps, largest residual overlap "
       << generator_max_overlap << " of a radius)";
+    if (!generator_converged)
+      o << "\n  note: the packing did not relax below the overlap tolerance: the target fraction is too dense for this box"
+           " (the layer along the walls packs looser); lower particles.generate.packing_fraction";
+  }
   return o.str();
 }
 
@@ -46,6 +54,7 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
     const auto g = generate_packing<D>(spec, P);
     rep.generator_max_overlap = g.max_overlap_ratio;
     rep.generator_sweeps = g.sweeps;
+    rep.generator_converged = g.max_overlap_ratio <= spec.overlap_tolerance;
     box_measure = 1.0;
     for (double s : src.box_m) box_measure *= s;
   } else {
@@ -61,6 +70,7 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
   rep.bonds = b.bonds;
   rep.coordination = b.coordination;
   rep.bond_range = b.equivalent_range;
+  rep.unbonded_overlaps = b.unbonded_overlaps;
   rep.bonds_per_interface = b.per_interface;
   rep.per_phase.assign(scene.interfaces.phases().size(), 0);
   for (auto ph : P.phase) ++rep.per_phase[ph];

@@ -19,8 +19,10 @@ struct SpecimenReport {
   double porosity = 0.0;           // 1 - solid fraction of the bounding box (overlaps ignored)
   double mean_diameter_m = 0.0;
   double depth_m = 0.0;            // 2D: the thickness used for stresses
+  std::size_t unbonded_overlaps = 0;  // overlapping pairs without a bond (start with a repulsive force)
   double generator_max_overlap = 0.0;
   int generator_sweeps = 0;
+  bool generator_converged = true;
   double build_seconds = 0.0;
   std::vector<double> box_min, box_max;  // bounding box of the spheres (surfaces included)
   std::string text(const InterfaceTable& table) const;
