@@ -63,7 +63,7 @@ void Simulation<D>::initialise() {
 
   pipeline = Pipeline{};
   pipeline.add({"neighbours", "cell list with skin " + num(skin_m) +
-                                  " m; rebuilt when a particle moved more than half the skin",
+                                  " m; rebuilt when a particle moved more than half the skin (measured by integrate)",
                 Hook::neighbours, [this](std::int64_t) { update_neighbours(); }});
   const bool b = has_bonds();
   std::string law = std::string(b ? "bonded (tension T R^2, shear C R^2 + F_n tan mu) and " : "") +
@@ -164,12 +164,7 @@ void Simulation<D>::seed_pairs_from_bonds() {
 
 template <int D>
 void Simulation<D>::update_neighbours() {
-  const std::size_t n = particles.size();
-  const auto& x = particles.position;
-  double max_d2 = 0.0;
-#pragma omp parallel for reduction(max : max_d2) schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) max_d2 = std::max(max_d2, (x[i] - reference_position_[i]).squaredNorm());
-  const double max_d = std::sqrt(max_d2);
+  const double max_d = std::sqrt(max_displacement2_);  // measured by the integrator
   if (2.0 * max_d > skin_m || max_d + wall_travel_since_rebuild_ > skin_m) {
     rebuild_pairs();
     const double limit = critical_dt();
@@ -281,6 +276,7 @@ void Simulation<D>::rebuild_pairs() {
     }
   }
   reference_position_ = x;
+  max_displacement2_ = 0.0;
   wall_travel_since_rebuild_ = 0.0;
   ++rebuilds;
   rebuild_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -607,16 +603,37 @@ void Simulation<D>::damping() {
 
 template <int D>
 void Simulation<D>::integrate() {
+  // Leapfrog update; it also measures the largest displacement since the last pair-list rebuild,
+  // so the neighbours stage does not read every position again.
   const std::size_t n = particles.size();
   auto& P = particles;
   const double dt = dt_s;
-  const bool rot = needs_rotation_;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    P.velocity[i] += (dt * P.inv_mass[i]) * P.force[i];
-    P.position[i] += dt * P.velocity[i];
-    if (rot) P.angular_velocity[i] += (dt * P.inv_inertia[i]) * P.torque[i];
+  Vec* __restrict x = P.position.data();
+  Vec* __restrict v = P.velocity.data();
+  const Vec* __restrict f = P.force.data();
+  const double* __restrict im = P.inv_mass.data();
+  const Vec* __restrict ref = reference_position_.data();
+  double max_d2 = 0.0;
+  if (needs_rotation_) {
+    Ang* __restrict w = P.angular_velocity.data();
+    const Ang* __restrict t = P.torque.data();
+    const double* __restrict iI = P.inv_inertia.data();
+#pragma omp parallel for reduction(max : max_d2) schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += (dt * im[i]) * f[i];
+      x[i] += dt * v[i];
+      w[i] += (dt * iI[i]) * t[i];
+      max_d2 = std::max(max_d2, (x[i] - ref[i]).squaredNorm());
+    }
+  } else {
+#pragma omp parallel for reduction(max : max_d2) schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += (dt * im[i]) * f[i];
+      x[i] += dt * v[i];
+      max_d2 = std::max(max_d2, (x[i] - ref[i]).squaredNorm());
+    }
   }
+  max_displacement2_ = max_d2;
 }
 
 template <int D>

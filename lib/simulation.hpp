@@ -104,6 +104,7 @@ class Simulation {
   CellList<D> cells_;
   std::vector<Vec> reference_position_;
   double wall_travel_since_rebuild_ = 0.0;
+  double max_displacement2_ = 0.0;  // largest squared displacement since the last rebuild
   bool needs_shear_ = false;
   bool needs_rotation_ = false;
 };
