@@ -18,7 +18,7 @@ using namespace kolsky;
 
 namespace {
 
-std::string scene_text(int dim, std::size_t particles) {
+std::string scene_text(int dim, std::size_t particles, double rate) {
   // Side from the target count at the generator's default solid fraction.
   const double a = 0.125e-3, b = 0.25e-3;
   const double mean_area = M_PI * (a * a + a * b + b * b) / 3.0;
@@ -30,7 +30,7 @@ std::string scene_text(int dim, std::size_t particles) {
     << "C = \"48 MPa\"\nT = \"24 MPa\"\n[particles]\nsource = \"generate\"\ncoordination = 4.6\n"
     << "[particles.generate]\nsize = [" << side << ", " << side << (dim == 3 ? ", " + std::to_string(side) : "")
     << "]\nr_min = " << a << "\nr_max = " << b << "\nphase = \"mortar\"\n"
-    << "[platen]\nstrain_rate = 100\n[damping]\nalpha = 0.05\n[stop]\nsteps = 1000000000\n";
+    << "[platen]\nstrain_rate = " << rate << "\n[damping]\nalpha = 0.05\n[stop]\nsteps = 1000000000\n";
   return s.str();
 }
 
@@ -70,9 +70,9 @@ double engine_bytes(const Simulation<D>& s) {
 }
 
 template <int D>
-void bench(std::size_t particles, std::int64_t steps, const std::vector<int>& threads) {
+void bench(std::size_t particles, std::int64_t steps, const std::vector<int>& threads, double rate) {
   const std::string path = "/tmp/kolsky-bench-" + std::to_string(D) + "d.toml";
-  std::ofstream(path) << scene_text(D, particles);
+  std::ofstream(path) << scene_text(D, particles, rate);
   const auto parsed = parse_scene(path);
   omp_set_num_threads(threads.back());
   const auto t0 = std::chrono::steady_clock::now();
@@ -80,8 +80,9 @@ void bench(std::size_t particles, std::int64_t steps, const std::vector<int>& th
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto& sim = run.sim;
   const std::size_t n = sim.particles.size();
-  std::printf("\n%dD bonded %s: %zu spheres, %zu bonds, coordination %.2f, built in %.1f s; %zu pairs in the list\n", D,
-              D == 2 ? "plate" : "block", n, sim.bonds.size(), run.specimen.coordination, build_s, sim.pairs.size());
+  std::printf("\n%dD bonded %s: %zu spheres, %zu bonds, coordination %.2f, built in %.1f s; %zu pairs in the list;"
+              " platen at %g 1/s\n", D, D == 2 ? "plate" : "block", n, sim.bonds.size(), run.specimen.coordination, build_s,
+              sim.pairs.size(), rate);
   // Warm up (first neighbour rebuilds, page faults), then time each thread count on the same state.
   for (int k = 0; k < 50; ++k) sim.advance();
   std::printf("| threads | ns / particle-step | particle-steps / s | speed-up | engine bytes / particle |\n");
@@ -121,16 +122,19 @@ int main(int argc, char** argv) {
   std::int64_t s2 = 2000, s3 = 200;
   std::vector<int> threads{1, 2};
   std::string which = "both";
+  double rate = 100.0;
   app.add_option("--2d-particles", n2, "spheres in the 2D plate");
   app.add_option("--3d-particles", n3, "spheres in the 3D block");
   app.add_option("--2d-steps", s2, "timed steps, 2D");
   app.add_option("--3d-steps", s3, "timed steps, 3D");
   app.add_option("--threads", threads, "thread counts to time");
   app.add_option("--only", which, "2d, 3d or both")->check(CLI::IsMember({"2d", "3d", "both"}));
+  app.add_option("--rate", rate, "platen strain rate in 1/s (high rates rebuild the pair list more often)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
-    if (which != "3d") bench<2>(n2, s2, threads);
-    if (which != "2d") bench<3>(n3, s3, threads);
+    if (which != "3d") bench<2>(n2, s2, threads, rate);
+    if (which != "2d") bench<3>(n3, s3, threads, rate);
   } catch (const InputError& e) {
     std::fprintf(stderr, "kolsky_bench: %s\n", e.what());
     return 2;
