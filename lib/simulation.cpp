@@ -567,32 +567,30 @@ void Simulation<D>::damping() {
   const std::size_t n = particles.size();
   auto& P = particles;
   const double a = damping_alpha, dt = dt_s;
+  double* __restrict F = P.force.data()->data();  // D doubles per particle
+  const double* __restrict v = P.velocity.data()->data();
+  const double* __restrict im = P.inv_mass.data();
+  const double* __restrict iI = P.inv_inertia.data();
   const bool rot = needs_rotation_;
+  // One damped degree of freedom; returns the energy it dissipates this step.
+  auto damp = [a, dt](double& f, double vel, double h) {
+    const double fv = f * (vel + h * f);
+    const double df = -a * f * static_cast<double>((fv > 0.0) - (fv < 0.0));  // branch-free sgn
+    f += df;
+    return -df * (vel + h * f) * dt;
+  };
   ledger.damping_J += block_sum(n, [&](std::size_t b, std::size_t e) {
     double sum = 0.0;
     for (std::size_t i = b; i < e; ++i) {
-      const double im = P.inv_mass[i];
-      for (int k = 0; k < D; ++k) {
-        double& f = P.force[i][k];
-        const double v = P.velocity[i][k];
-        const double v_now = v + 0.5 * dt * f * im;
-        const double fv = f * v_now;
-        const double df = -a * f * static_cast<double>((fv > 0.0) - (fv < 0.0));  // branch-free sgn
-        f += df;
-        sum -= df * (v + 0.5 * dt * f * im) * dt;
-      }
+      const double h = 0.5 * dt * im[i];
+      double particle = 0.0;  // per-particle partial sum: shorter dependency chain on `sum`
+      for (int k = 0; k < D; ++k) particle += damp(F[D * i + k], v[D * i + k], h);
       if (rot) {
-        const double iI = P.inv_inertia[i];
-        for (int k = 0; k < Dim<D>::rot_dofs; ++k) {
-          double& t = ang_component(P.torque[i], k);
-          const double w = ang_component(P.angular_velocity[i], k);
-          const double w_now = w + 0.5 * dt * t * iI;
-          const double tw = t * w_now;
-          const double dt_ = -a * t * static_cast<double>((tw > 0.0) - (tw < 0.0));
-          t += dt_;
-          sum -= dt_ * (w + 0.5 * dt * t * iI) * dt;
-        }
+        const double hr = 0.5 * dt * iI[i];
+        for (int k = 0; k < Dim<D>::rot_dofs; ++k)
+          particle += damp(ang_component(P.torque[i], k), ang_component(P.angular_velocity[i], k), hr);
       }
+      sum += particle;
     }
     return sum;
   });
