@@ -63,3 +63,25 @@ TEST_CASE("an output directory that cannot be created is bad input, not a crash"
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("/proc/kolsky-cannot-write-here") && Catch::Contains("cannot be created"));
 }
+
+TEST_CASE("every scene shipped in cases/ parses, builds and explains", "[input]") {
+  std::size_t seen = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(KOLSKY_SOURCE_DIR) / "cases")) {
+    if (entry.path().extension() != ".toml") continue;
+    INFO(entry.path().string());
+    RunOptions opt;
+    opt.scene_path = entry.path().string();
+    opt.explain = true;
+    std::ostringstream o, e;
+    auto* old_out = std::cout.rdbuf(o.rdbuf());
+    auto* old_err = std::cerr.rdbuf(e.rdbuf());
+    const int status = run_command(opt);
+    std::cout.rdbuf(old_out);
+    std::cerr.rdbuf(old_err);
+    INFO(e.str());
+    CHECK(status == 0);
+    CHECK_THAT(o.str(), Catch::Contains("pipeline (") && Catch::Contains("specimen:"));
+    ++seen;
+  }
+  CHECK(seen >= 2);
+}
