@@ -286,8 +286,6 @@ std::vector<std::string> SceneReader::subtables(const std::string& key) {
   return out;
 }
 
-void SceneReader::accept(const std::string& key) { known_.insert(key); }
-
 void SceneReader::finish() {
   std::vector<std::pair<std::string, int>> all;
   collect_keys(*root_, "", all);

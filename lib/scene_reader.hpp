@@ -53,8 +53,6 @@ class SceneReader {
   std::vector<std::string> string_list(const std::string& key, std::size_t size);
   // Names of the sub-tables of a table ("materials" -> {"mortar", ...}), in file order.
   std::vector<std::string> subtables(const std::string& key);
-  // Marks a table as known even if none of its keys is read (e.g. an optional empty section).
-  void accept(const std::string& key);
 
   // Raises for the first key that no getter asked for.
   void finish();

@@ -734,13 +734,6 @@ void Simulation<D>::sample_energy() {
 }
 
 template <int D>
-std::int64_t Simulation<D>::intact_bonds() const {
-  std::int64_t k = 0;
-  for (auto f : bonds.failure) k += f == FailureMode::intact;
-  return k;
-}
-
-template <int D>
 std::string Simulation<D>::describe_instability(const std::string& what) const {
   std::ostringstream m;
   const double limit = critical_dt();

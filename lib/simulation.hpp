@@ -75,7 +75,6 @@ class Simulation {
   double critical_dt() const;
   // Kinetic and elastic energy now, into the ledger (called by the sample stage).
   void sample_energy();
-  std::int64_t intact_bonds() const;
   std::string describe_instability(const std::string& what) const;
 
  private:
