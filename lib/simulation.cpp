@@ -40,8 +40,6 @@ void Simulation<D>::initialise() {
     skin_m = 0.3 * mean_r;
   }
   broken.assign(InterfaceTable::kMaxInterfaces * 2, 0);
-  initial_bonds_per_interface.assign(InterfaceTable::kMaxInterfaces, 0);
-  for (auto t : bonds.interface_type) ++initial_bonds_per_interface[t];
 
   // Shear springs exist if any interface (or wall) has K_s > 0 and either bonds (which carry shear
   // up to C R^2) or friction; rotations are driven only by shear forces.
@@ -127,38 +125,24 @@ void Simulation<D>::advance() {
 
 template <int D>
 void Simulation<D>::seed_pairs_from_bonds() {
-  // The first pair list holds the bonds only; rebuild_pairs() merges the cell-list candidates in.
-  const std::size_t n = particles.size();
+  // The first pair list holds the bonds only, in rows by i with j ascending; rebuild_pairs() merges
+  // the cell-list candidates in.
+  const std::size_t n = particles.size(), nb = bonds.size();
+  std::vector<std::int32_t> order(nb);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) {
+    return bonds.i[x] != bonds.i[y] ? bonds.i[x] < bonds.i[y] : bonds.j[x] < bonds.j[y];
+  });
   pairs.row_start.assign(n + 1, 0);
-  for (std::size_t b = 0; b < bonds.size(); ++b) ++pairs.row_start[bonds.i[b] + 1];
+  for (std::size_t b = 0; b < nb; ++b) ++pairs.row_start[bonds.i[b] + 1];
   for (std::size_t i = 0; i < n; ++i) pairs.row_start[i + 1] += pairs.row_start[i];
-  pairs.resize_pairs(bonds.size());
-  std::vector<std::int32_t> fill(pairs.row_start.begin(), pairs.row_start.end() - 1);
-  for (std::size_t b = 0; b < bonds.size(); ++b) {
-    const auto s = fill[bonds.i[b]]++;
+  pairs.resize_pairs(nb);
+  for (std::size_t s = 0; s < nb; ++s) {
+    const auto b = order[s];
     pairs.j[s] = bonds.j[b];
-    pairs.bond[s] = bonds.failure[b] == FailureMode::intact ? static_cast<std::int32_t>(b)
-                                                            : PairList<D>::broken_code(static_cast<std::int32_t>(b));
+    pairs.bond[s] = bonds.failure[b] == FailureMode::intact ? b : PairList<D>::broken_code(b);
     pairs.interface_type[s] = bonds.interface_type[b];
     pairs.shear_force_N[s] = Dim<D>::zero_shear();
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto b = pairs.row_start[i], e = pairs.row_start[i + 1];
-    std::vector<std::int32_t> order(e - b);
-    std::iota(order.begin(), order.end(), b);
-    std::sort(order.begin(), order.end(), [&](int x, int y) { return pairs.j[x] < pairs.j[y]; });
-    std::vector<std::int32_t> js, bs;
-    std::vector<std::uint8_t> is;
-    for (int s : order) {
-      js.push_back(pairs.j[s]);
-      bs.push_back(pairs.bond[s]);
-      is.push_back(pairs.interface_type[s]);
-    }
-    for (std::size_t k = 0; k < js.size(); ++k) {
-      pairs.j[b + k] = js[k];
-      pairs.bond[b + k] = bs[k];
-      pairs.interface_type[b + k] = is[k];
-    }
   }
 }
 

@@ -60,7 +60,6 @@ class Simulation {
   double rebuild_seconds = 0.0;  // time spent rebuilding the pair list (part of the neighbours stage)
   // Broken bonds by interface type and failure mode: [interface * 2 + (mode - 1)].
   std::vector<std::int64_t> broken;
-  std::vector<std::int64_t> initial_bonds_per_interface;
   double max_overlap_ratio = 0.0;  // at the last sample
   Pipeline pipeline;
 

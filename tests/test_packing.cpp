@@ -21,14 +21,21 @@ InterfaceTable one_phase() {
   return t;
 }
 
+// The seed's sphere sizes (d = 0.25-0.50 mm) in a cube or square of the given side.
+template <int D>
+PackingSpec seed_sizes(double side_m) {
+  PackingSpec spec;
+  spec.box_m = std::vector<double>(D, side_m);
+  spec.r_min_m = 0.125e-3;
+  spec.r_max_m = 0.25e-3;
+  return spec;
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("the packing generator gives a dense packing with small overlaps inside its box", "[packing]",
                        ((int D), D), 2, 3) {
-  PackingSpec spec;
-  spec.box_m = std::vector<double>(D, D == 2 ? 8e-3 : 4e-3);
-  spec.r_min_m = 0.125e-3;
-  spec.r_max_m = 0.25e-3;
+  PackingSpec spec = seed_sizes<D>(D == 2 ? 8e-3 : 4e-3);
   spec.seed = 11;
   ParticleStore<D> p;
   const auto rep = generate_packing<D>(spec, p);
@@ -73,10 +80,7 @@ TEMPLATE_TEST_CASE_SIG("the packing generator gives a dense packing with small o
 
 TEMPLATE_TEST_CASE_SIG("bonds follow the range rule exactly and the coordination target to one bond", "[packing]",
                        ((int D), D), 2, 3) {
-  PackingSpec spec;
-  spec.box_m = std::vector<double>(D, D == 2 ? 6e-3 : 3e-3);
-  spec.r_min_m = 0.125e-3;
-  spec.r_max_m = 0.25e-3;
+  const PackingSpec spec = seed_sizes<D>(D == 2 ? 6e-3 : 3e-3);
   ParticleStore<D> p;
   generate_packing<D>(spec, p);
   const auto table = one_phase();
