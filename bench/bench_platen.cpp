@@ -60,8 +60,8 @@ double engine_bytes(const Simulation<D>& s) {
              bytes(P.radius) + bytes(P.mass) + bytes(P.inv_mass) + bytes(P.inv_inertia) + bytes(P.phase) +
              bytes(P.clump) + bytes(P.id);
   const auto& Q = s.pairs;
-  b += bytes(Q.row_start) + bytes(Q.j) + bytes(Q.bond) + bytes(Q.interface_type) + bytes(Q.shear_force_N) +
-       bytes(Q.force_on_j_N) + bytes(Q.torque_j_Nm) + bytes(Q.col_start) + bytes(Q.column_slot);
+  b += bytes(Q.j) + bytes(Q.bond) + bytes(Q.interface_type) + bytes(Q.shear_force_N) +
+       bytes(Q.row_start);
   const auto& B = s.bonds;
   b += bytes(B.i) + bytes(B.j) + bytes(B.interface_type) + bytes(B.initial_overlap_m) + bytes(B.step_broken) +
        bytes(B.failure);
@@ -119,7 +119,7 @@ void bench(std::size_t particles, std::int64_t steps, const std::vector<int>& th
 int main(int argc, char** argv) {
   CLI::App app{"kolsky_bench: engine cost on the seed's specimen sizes"};
   std::size_t n2 = 30000, n3 = 200000;
-  std::int64_t s2 = 2000, s3 = 200;
+  std::int64_t s2 = 3000, s3 = 400;
   std::vector<int> threads{1, 2};
   std::string which = "both";
   double rate = 100.0;

@@ -24,12 +24,6 @@ inline void thread_range(std::size_t n, int t, int nt, std::size_t& b, std::size
   e = std::min(n, b + chunk);
 }
 
-struct ContactBlock {
-  double friction_J = 0.0;
-  double bond_release_J = 0.0;
-  std::int32_t broken[InterfaceTable::kMaxInterfaces * 2] = {};
-};
-
 }  // namespace
 
 template <int D>
@@ -74,8 +68,6 @@ void Simulation<D>::initialise() {
     pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<false, true>(); }});
   else
     pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<false, false>(); }});
-  pipeline.add({"gather_forces", "sum pair forces per particle in a fixed order (thread-count independent)",
-                Hook::forces, [this](std::int64_t) { gather_pair_forces(); }});
   if (!walls.empty()) {
     std::string names;
     for (const auto& w : walls) names += (names.empty() ? "" : ", ") + w.name;
@@ -249,7 +241,7 @@ void Simulation<D>::rebuild_pairs() {
         if (B.source[p - pairs.row_start[b]] < 0)
           pairs.interface_type[p] = interfaces.resolve(particles.phase[i], particles.phase[pairs.j[p]]);
   }
-  build_columns();
+  build_force_blocks();
 
   for (auto& w : walls) {
     w.candidates.clear();
@@ -267,14 +259,12 @@ void Simulation<D>::rebuild_pairs() {
 }
 
 template <int D>
-void Simulation<D>::build_columns() {
-  const std::size_t n = particles.size();
-  pairs.col_start.assign(n + 1, 0);
-  for (auto j : pairs.j) ++pairs.col_start[j + 1];
-  for (std::size_t i = 0; i < n; ++i) pairs.col_start[i + 1] += pairs.col_start[i];
-  pairs.column_slot.resize(pairs.j.size());
-  fill_.assign(pairs.col_start.begin(), pairs.col_start.end() - 1);
-  for (std::size_t p = 0; p < pairs.j.size(); ++p) pairs.column_slot[p] = fill_[pairs.j[p]]++;
+void Simulation<D>::build_force_blocks() {
+  std::size_t gap = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (pairs.row_start[i + 1] > pairs.row_start[i])  // rows are sorted: the last j is the farthest
+      gap = std::max(gap, static_cast<std::size_t>(pairs.j[pairs.row_start[i + 1] - 1]) - i);
+  force_blocks_.build(particles.size(), gap);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -291,29 +281,24 @@ double Simulation<D>::critical_dt() const {
   const auto& r = particles.radius;
   double e_max = interfaces.max_modulus_Pa();
   for (const auto& w : walls) e_max = std::max(e_max, w.E_c_Pa);
-  // Pass 1, per pair (rows): K_n of each touching pair, 0 otherwise.
-  std::vector<double> kn_pair(pairs.size());
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  // Sum K_n and K_s of the touching pairs per particle (serial over pairs: runs at rebuilds only).
+  std::vector<double> kn_sum_of(n, 0.0), ks_sum_of(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
       const std::size_t j = pairs.j[p];
       const double rs = r[i] + r[j];
-      const bool touching = pairs.bond[p] >= 0 || (x[j] - x[i]).squaredNorm() < rs * rs;
-      kn_pair[p] = touching ? interfaces[pairs.interface_type[p]].E_c_Pa * 2.0 * r[i] * r[j] / rs : 0.0;
+      if (pairs.bond[p] < 0 && (x[j] - x[i]).squaredNorm() >= rs * rs) continue;
+      const auto& ip = interfaces[pairs.interface_type[p]];
+      const double kn = ip.E_c_Pa * 2.0 * r[i] * r[j] / rs;
+      kn_sum_of[i] += kn;
+      kn_sum_of[j] += kn;
+      ks_sum_of[i] += ip.nu_c * kn;
+      ks_sum_of[j] += ip.nu_c * kn;
     }
-  // Pass 2, per particle: rows and columns.
-  std::vector<std::int32_t> pair_of_slot(pairs.size());
-  for (std::size_t p = 0; p < pairs.size(); ++p) pair_of_slot[pairs.column_slot[p]] = static_cast<std::int32_t>(p);
   double dt_min = INFINITY;
 #pragma omp parallel for reduction(min : dt_min) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
-    double kn_sum = 0.0, ks_sum = 0.0;
-    auto add = [&](std::int32_t p) {
-      kn_sum += kn_pair[p];
-      ks_sum += interfaces[pairs.interface_type[p]].nu_c * kn_pair[p];
-    };
-    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) add(p);
-    for (auto c = pairs.col_start[i]; c < pairs.col_start[i + 1]; ++c) add(pair_of_slot[c]);
+    double kn_sum = kn_sum_of[i], ks_sum = ks_sum_of[i];
     for (const auto& w : walls)
       if ((x[i] - w.point).dot(w.normal) < r[i]) {
         kn_sum += w.E_c_Pa * 2.0 * r[i];
@@ -367,99 +352,66 @@ void Simulation<D>::contact_forces() {
   std::int32_t* __restrict pbond = pairs.bond.data();
   const std::uint8_t* __restrict piface = pairs.interface_type.data();
   typename Dim<D>::Shear* __restrict shear = pairs.shear_force_N.data();
-  // j-side outputs go to the pair's slot in column order, so the gather reads them in sequence.
-  const std::int32_t* __restrict slot = pairs.column_slot.data();
-  Vec* __restrict fj = pairs.force_on_j_N.data();
-  Ang* __restrict tj = pairs.torque_j_Nm.data();
   const double* __restrict u0s = bonds.initial_overlap_m.data();
   const InterfaceParams* __restrict ifaces = table.interfaces().data();
-  auto total = block_reduce<ContactBlock>(
-      n,
-      [&](std::size_t b, std::size_t e, ContactBlock& acc) {
-        // Sums in locals: through `acc` every store to a double array could alias them.
-        double friction_J = 0.0, release_J = 0.0;
-        for (std::size_t i = b; i < e; ++i) {
-          Vec f_i = Vec::Zero();
-          Ang t_i = Dim<D>::zero_ang();
-          const Vec xi = x[i], vi = v[i];
-          const Ang wi = w[i];
-          const double ri = r[i];
-          for (auto p = row[i]; p < row[i + 1]; ++p) {
-            const std::size_t j = pj[p];
-            const PairKinematics<D> kin{xi, x[j], vi, v[j], wi, w[j], ri, r[j]};
-            const std::int32_t code = Bonds ? pbond[p] : PairList<D>::kNoBond;
-            bool bonded = code >= 0;
-            const std::int32_t bond = bonded ? code : PairList<D>::broken_index(code);
-            const double u0 = code != PairList<D>::kNoBond ? u0s[bond] : 0.0;
-            PairForce<D> f;
-            PairEvents ev;
-            if (contact_law<D, Bonds, Shear>(kin, ifaces[piface[p]], bonded, u0, shear[p], dt, f, ev)) {
-              fj[slot[p]] = f.on_b;
-              f_i -= f.on_b;
-              if constexpr (Shear) {
-                tj[slot[p]] = f.torque_b;
-                t_i += f.torque_a;
-              }
-            } else {
-              fj[slot[p]].setZero();
-              if constexpr (Shear) tj[slot[p]] = Dim<D>::zero_ang();
-            }
-            friction_J += ev.friction_J;
-            if constexpr (Bonds) {
-              if (ev.broke != FailureMode::intact) [[unlikely]] {
-                release_J += ev.bond_release_J;
-                pbond[p] = PairList<D>::broken_code(bond);
-                bonds.step_broken[bond] = now;
-                bonds.failure[bond] = ev.broke;
-                ++acc.broken[piface[p] * 2 + (static_cast<int>(ev.broke) - 1)];
-              }
-            }
+  const ForceBlocks& blocks = force_blocks_;
+  std::vector<ContactBlock>& per_block = contact_block_sums_;
+  per_block.assign(blocks.count(), ContactBlock{});
+  // Each pair adds to both particles, so every force starts from zero; blocks in two colours keep the
+  // order of the sums fixed (force_blocks.hpp).
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    F[i] = Vec::Zero();
+    T[i] = Dim<D>::zero_ang();
+  }
+  blocks.for_each_in_two_colours([&](std::size_t blk) {
+    // Sums in locals: through the block's accumulator every store to a double array could alias them.
+    double friction_J = 0.0, release_J = 0.0;
+    ContactBlock& acc = per_block[blk];
+    for (std::size_t i = blocks.begin(blk), e = blocks.end(blk); i < e; ++i) {
+      Vec f_i = Vec::Zero();
+      Ang t_i = Dim<D>::zero_ang();
+      const Vec xi = x[i], vi = v[i];
+      const Ang wi = w[i];
+      const double ri = r[i];
+      for (auto p = row[i]; p < row[i + 1]; ++p) {
+        const std::size_t j = pj[p];
+        const PairKinematics<D> kin{xi, x[j], vi, v[j], wi, w[j], ri, r[j]};
+        const std::int32_t code = Bonds ? pbond[p] : PairList<D>::kNoBond;
+        bool bonded = code >= 0;
+        const std::int32_t bond = bonded ? code : PairList<D>::broken_index(code);
+        const double u0 = code != PairList<D>::kNoBond ? u0s[bond] : 0.0;
+        PairForce<D> f;
+        PairEvents ev;
+        if (contact_law<D, Bonds, Shear>(kin, ifaces[piface[p]], bonded, u0, shear[p], dt, f, ev)) {
+          F[j] += f.on_b;
+          f_i -= f.on_b;
+          if constexpr (Shear) {
+            T[j] += f.torque_b;
+            t_i += f.torque_a;
           }
-          F[i] = f_i;
-          T[i] = t_i;
         }
-        acc.friction_J = friction_J;
-        acc.bond_release_J = release_J;
-      },
-      [](ContactBlock& t, const ContactBlock& p) {
-        t.friction_J += p.friction_J;
-        t.bond_release_J += p.bond_release_J;
-        for (int k = 0; k < InterfaceTable::kMaxInterfaces * 2; ++k) t.broken[k] += p.broken[k];
-      });
-  ledger.friction_J += total.friction_J;
-  ledger.bond_release_J += total.bond_release_J;
-  for (int k = 0; k < InterfaceTable::kMaxInterfaces * 2; ++k) broken[k] += total.broken[k];
-}
-
-template <int D>
-void Simulation<D>::gather_pair_forces() {
-  // Adds the j-side of every pair to what the force stage summed for the rows: F_i = rows + columns,
-  // in a fixed order.
-  const std::size_t n = particles.size();
-  Vec* __restrict F = particles.force.data();
-  Ang* __restrict T = particles.torque.data();
-  const std::int32_t* __restrict col = pairs.col_start.data();
-  const Vec* __restrict fj = pairs.force_on_j_N.data();
-  const Ang* __restrict tj = pairs.torque_j_Nm.data();
-  if (needs_shear_) {
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec f = F[i];
-      Ang t = T[i];
-      for (auto c = col[i]; c < col[i + 1]; ++c) {
-        f += fj[c];
-        t += tj[c];
+        friction_J += ev.friction_J;
+        if constexpr (Bonds) {
+          if (ev.broke != FailureMode::intact) [[unlikely]] {
+            release_J += ev.bond_release_J;
+            pbond[p] = PairList<D>::broken_code(bond);
+            bonds.step_broken[bond] = now;
+            bonds.failure[bond] = ev.broke;
+            ++acc.broken[piface[p] * 2 + (static_cast<int>(ev.broke) - 1)];
+          }
+        }
       }
-      F[i] = f;
-      T[i] = t;
+      F[i] += f_i;
+      T[i] += t_i;
     }
-  } else {
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec f = F[i];
-      for (auto c = col[i]; c < col[i + 1]; ++c) f += fj[c];
-      F[i] = f;
-    }
+    acc.friction_J = friction_J;
+    acc.bond_release_J = release_J;
+  });
+  for (const auto& acc : per_block) {  // in block order: the same sum for any thread count
+    ledger.friction_J += acc.friction_J;
+    ledger.bond_release_J += acc.bond_release_J;
+    for (int k = 0; k < InterfaceTable::kMaxInterfaces * 2; ++k) broken[k] += acc.broken[k];
   }
 }
 

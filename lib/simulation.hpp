@@ -13,6 +13,7 @@
 #include "cell_list.hpp"
 #include "dimension.hpp"
 #include "energy_ledger.hpp"
+#include "force_blocks.hpp"
 #include "interface_table.hpp"
 #include "pair_list.hpp"
 #include "particles.hpp"
@@ -79,7 +80,6 @@ class Simulation {
  private:
   template <bool Bonds, bool Shear>
   void contact_forces();
-  void gather_pair_forces();
   template <bool Friction>
   void wall_forces();
   void damping();
@@ -90,7 +90,7 @@ class Simulation {
   void update_neighbours();
   void rebuild_pairs();
   void seed_pairs_from_bonds();
-  void build_columns();
+  void build_force_blocks();
   void choose_time_step();
 
   // Rebuild scratch, kept between rebuilds so that a rebuild allocates nothing once warmed up.
@@ -98,7 +98,14 @@ class Simulation {
     std::vector<std::int32_t> j, source, candidates;
   };
   std::vector<RowBuffer> row_buffers_;
-  std::vector<std::int32_t> fill_;
+  ForceBlocks force_blocks_;
+  // What one force block adds to the ledger and the broken-bond counts; summed in block order.
+  struct ContactBlock {
+    double friction_J = 0.0;
+    double bond_release_J = 0.0;
+    std::int32_t broken[InterfaceTable::kMaxInterfaces * 2] = {};
+  };
+  std::vector<ContactBlock> contact_block_sums_;
   CellList<D> cells_;
   std::vector<Vec> reference_position_;
   double wall_travel_since_rebuild_ = 0.0;

@@ -62,8 +62,8 @@ TEST_CASE("bonds, walls, damping and gravity each add their stage", "[pipeline]"
   std::vector<std::string> order;
   for (const auto& s : sim.pipeline.stages()) order.push_back(s.name);
   auto at = [&](const std::string& n) { return std::find(order.begin(), order.end(), n) - order.begin(); };
-  CHECK(at("contact_forces") < at("gather_forces"));
-  CHECK(at("gather_forces") < at("cundall_damping"));
+  CHECK(at("contact_forces") < at("wall_forces"));
+  CHECK(at("wall_forces") < at("cundall_damping"));
   CHECK(at("cundall_damping") < at("integrate"));
   // Every stage is timed: after a few steps each has calls and the table lists it.
   for (int k = 0; k < 10; ++k) sim.advance();
