@@ -1,5 +1,6 @@
 #include "run_command.hpp"
 
+
 #include <omp.h>
 
 #include <cstdio>
@@ -9,11 +10,29 @@
 
 #include "run_file.hpp"
 #include "scene_run.hpp"
+#include "stress_strain.hpp"
 #include "version.hpp"
 
 namespace kolsky {
 
 namespace {
+
+// Broken bonds per interface type as percent of that type's initial bonds, tensile and shear apart
+// (MODEL.md section 7; the paper's Figs. 10-14).
+template <int D>
+void print_broken_fractions(const Simulation<D>& sim) {
+  const auto& table = sim.interfaces.interfaces();
+  std::vector<std::size_t> initial(table.size(), 0);
+  for (auto t : sim.bonds.interface_type) ++initial[t];
+  std::cout << "  broken bonds by interface (% of its initial bonds, tensile + shear):";
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    if (initial[k] == 0) continue;
+    const double t = 100.0 * sim.broken[k * 2] / initial[k], s = 100.0 * sim.broken[k * 2 + 1] / initial[k];
+    std::cout << " " << table[k].name << " " << t + s << " (" << t << " + " << s << ")";
+  }
+  std::cout << "\n";
+}
+
 
 template <int D>
 void write_final_state(RunFile& f, const Simulation<D>& sim) {
@@ -120,9 +139,17 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   file.set_text_attribute("/meta", "stop_reason", res.stop_reason);
   file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
   file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
+  std::optional<StressStrainMetrics> metrics;
   if (platen) {
+    metrics = stress_strain_metrics(platen->curve_strain(), platen->curve_stress_Pa());
+    const auto in = platen->inertia();
     file.set_number_attribute("/meta", "peak_stress_Pa", platen->peak().stress_Pa);
     file.set_number_attribute("/meta", "strain_at_peak", platen->peak().strain);
+    if (metrics->E_Pa) file.set_number_attribute("/meta", "E_secant_10_40_Pa", *metrics->E_Pa);
+    file.set_number_attribute("/meta", "density_kg_m3", in.density_kg_m3);
+    file.set_number_attribute("/meta", "wave_speed_m_s", in.wave_speed_m_s);
+    file.set_number_attribute("/meta", "wave_stress_ratio", in.wave_stress_ratio);
+    file.set_number_attribute("/meta", "transits_before_peak", in.transits_before_peak);
   }
   file.set_text_attribute("/meta", "status", res.status);
   file.close();
@@ -131,9 +158,21 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   std::cout << "  " << sim.step << " steps in " << res.wall_seconds << " s ("
             << (res.wall_seconds > 0 ? sim.step * static_cast<double>(sim.particles.size()) / res.wall_seconds / 1e6 : 0.0)
             << " M particle-steps/s, " << omp_get_max_threads() << " threads), simulated time " << sim.time_s << " s\n";
-  if (platen)
+  if (platen) {
     std::cout << "  peak stress f_c = " << platen->peak().stress_Pa / 1e6 << " MPa at strain " << platen->peak().strain
               << " (alpha_d = " << sim.damping_alpha << ")\n";
+    std::cout << "  E = " << (metrics->E_Pa ? std::to_string(*metrics->E_Pa / 1e9) + " GPa" : std::string("n/a"))
+              << " (secant of the rising branch between 10 % and 40 % of f_c)\n";
+    const auto in = platen->inertia();
+    std::cout << "  inertia: rho c v / f_c = " << in.wave_stress_ratio << ", " << in.transits_before_peak
+              << " wave transits before the peak (c = " << in.wave_speed_m_s << " m/s measured from the load's arrival"
+              << " at the bottom platen, rho = " << in.density_kg_m3 << " kg/m^3)";
+    if (in.wave_speed_m_s == 0.0) std::cout << " -- the load never reached the bottom platen";
+    else if (in.transits_before_peak < 2.0 || in.wave_stress_ratio > 0.5)
+      std::cout << " -- wave dominated (REFERENCES.md 6.2: N_tr < 2 or rho c v > f_c / 2): f_c is apparent";
+    std::cout << "\n";
+  }
+  print_broken_fractions(sim);
   std::int64_t nb = 0;
   for (auto b : sim.broken) nb += b;
   std::cout << "  broken bonds " << nb << " of " << sim.bonds.size() << ", energy balance error "

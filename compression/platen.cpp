@@ -89,7 +89,17 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
                     [this](std::int64_t) {
                       const double s = stress_Pa();
                       if (s > peak_.stress_Pa) peak_ = {s, strain(), sim_->time_s, sim_->step};
+                      max_top_stress_Pa_ = std::max(max_top_stress_Pa_, stress_top_Pa());
+                      if (!arrival_time_s_ && max_top_stress_Pa_ > 0.0 &&
+                          stress_bottom_Pa() > 0.05 * max_top_stress_Pa_)
+                        arrival_time_s_ = sim_->time_s;
                     }});
+  sim.pipeline.add({"platen_curve", "stress-strain point at every sample, for f_c and E", Hook::sample,
+                    [this](std::int64_t) {
+                      curve_strain_.push_back(strain());
+                      curve_stress_.push_back(stress_Pa());
+                    },
+                    sim.sample_every});
   if (spec_.ramp_time_s > 0.0)
     sim.pipeline.add({"platen_ramp", "top platen speed ramps in over " + num(spec_.ramp_time_s) + " s",
                       Hook::integrate, [this](std::int64_t) {
@@ -108,7 +118,9 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
                             [this] { return strain() / *spec_.stop_strain; }});
   if (spec_.stop_post_peak_fraction)
     runner.stops.push_back({[this]() -> std::optional<std::string> {
-                              // After the peak, past 1.1 times its strain (so oscillations do not stop it).
+                              // Armed after the load crossed the specimen and came back; then after the
+                              // peak, past 1.1 times its strain (so oscillations do not stop it).
+                              if (!arrival_time_s_ || sim_->time_s < 2.0 * *arrival_time_s_) return std::nullopt;
                               if (peak_.stress_Pa > 0.0 && strain() > 1.1 * peak_.strain &&
                                   stress_Pa() < *spec_.stop_post_peak_fraction * peak_.stress_Pa)
                                 return "stress fell below " + num(*spec_.stop_post_peak_fraction) +
@@ -116,6 +128,21 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
                               return std::nullopt;
                             },
                             [] { return 0.0; }});
+}
+
+template <int D>
+InertiaIndicators PlatenTest<D>::inertia() const {
+  InertiaIndicators in;
+  double mass = 0.0;
+  for (double m : sim_->particles.mass) mass += m;
+  in.density_kg_m3 = mass / (area_m2_ * height_m_);
+  if (arrival_time_s_ && *arrival_time_s_ > 0.0) {
+    in.wave_speed_m_s = height_m_ / *arrival_time_s_;
+    if (peak_.stress_Pa > 0.0)
+      in.wave_stress_ratio = in.density_kg_m3 * in.wave_speed_m_s * platen_speed_m_s() / peak_.stress_Pa;
+    in.transits_before_peak = peak_.time_s / *arrival_time_s_;
+  }
+  return in;
 }
 
 template class PlatenTest<2>;

@@ -2,9 +2,13 @@
 // Platen compression (MODEL.md sections 6 and 7): bottom platen fixed, top platen at
 // v = strain_rate * H0 (optionally ramped in), lateral faces free, platens frictionless unless set.
 // Stress = mean of the top and bottom platen forces / (width * depth) in 2D, / area in 3D; strain =
-// platen displacement / H0. Stops at a strain, or when the stress fell below a fraction of the peak.
+// platen displacement / H0. Stops at a strain, or when the stress fell below a fraction of the peak;
+// that rule is armed only after the load has crossed the specimen and come back (twice the arrival
+// time at the bottom platen), so the impact transient of a platen that starts at full speed, whose
+// top stress rises and falls before the bottom feels anything, is not taken for a failure.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "runner.hpp"
 #include "scene_reader.hpp"
@@ -33,6 +37,15 @@ struct PlatenPeak {
   std::int64_t step = 0;
 };
 
+// Whether the platen test is wave dominated (MODEL.md section 7, REFERENCES.md section 6.2): the
+// wave speed c is measured, H0 / the time the load took to reach the bottom platen.
+struct InertiaIndicators {
+  double density_kg_m3 = 0.0;     // specimen mass / (loaded area x H0)
+  double wave_speed_m_s = 0.0;    // 0 if the load never reached the bottom platen
+  double wave_stress_ratio = 0.0; // rho c v / f_c
+  double transits_before_peak = 0.0;  // t_peak c / H0 = eps_peak c / (rate H0)
+};
+
 template <int D>
 class PlatenTest {
  public:
@@ -50,6 +63,12 @@ class PlatenTest {
   double stress_bottom_Pa() const;
   double stress_Pa() const { return 0.5 * (stress_top_Pa() + stress_bottom_Pa()); }
   const PlatenPeak& peak() const { return peak_; }
+  // When the bottom platen first carried 5 % of the largest top stress so far: the load's arrival.
+  std::optional<double> arrival_time_s() const { return arrival_time_s_; }
+  InertiaIndicators inertia() const;
+  // (strain, stress) at every sample of the run, for the curve's metrics.
+  const std::vector<double>& curve_strain() const { return curve_strain_; }
+  const std::vector<double>& curve_stress_Pa() const { return curve_stress_; }
   // Steps to reach the stop strain (for choosing the sampling interval), if known.
   std::optional<double> expected_steps(double dt_s) const;
 
@@ -60,6 +79,9 @@ class PlatenTest {
   std::size_t bottom_ = 0, top_ = 0;
   double box_lo_ = 0.0, box_hi_ = 0.0;
   PlatenPeak peak_;
+  std::optional<double> arrival_time_s_;
+  double max_top_stress_Pa_ = 0.0;
+  std::vector<double> curve_strain_, curve_stress_;
 };
 
 extern template class PlatenTest<2>;

@@ -9,6 +9,9 @@ add_library(kolsky_engine
   series_recorder.cpp
   scene.cpp
   sphere_csv.cpp
+  grading.cpp
+  inclusion.cpp
+  mesostructure.cpp
   specimen.cpp
 )
 target_include_directories(kolsky_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

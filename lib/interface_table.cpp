@@ -23,6 +23,11 @@ void InterfaceTable::set_rule(std::uint8_t a, std::uint8_t b, std::uint8_t k) {
   rule_[b * kMaxPhases + a] = k;
 }
 
+void InterfaceTable::set_rule_between_clumps(std::uint8_t a, std::uint8_t b, std::uint8_t k) {
+  between_clumps_[a * kMaxPhases + b] = k;
+  between_clumps_[b * kMaxPhases + a] = k;
+}
+
 int InterfaceTable::phase_index(const std::string& name) const {
   for (std::size_t k = 0; k < phases_.size(); ++k)
     if (phases_[k].name == name) return static_cast<int>(k);

@@ -32,9 +32,20 @@ class InterfaceTable {
   std::uint8_t add_phase(const Phase& p);
   std::uint8_t add_interface(const InterfaceParams& p);
   void set_rule(std::uint8_t phase_a, std::uint8_t phase_b, std::uint8_t interface_index);
+  // The interface of two particles of these phases that belong to two different clumps (two
+  // aggregates touching: ITZ in MODEL.md section 4); without such a rule the phase rule applies.
+  void set_rule_between_clumps(std::uint8_t phase_a, std::uint8_t phase_b, std::uint8_t interface_index);
 
   // Interface of a pair of particles. Resolved once per new contact, not in the force loop.
   std::uint8_t resolve(std::uint8_t phase_a, std::uint8_t phase_b) const {
+    return rule_[phase_a * kMaxPhases + phase_b];
+  }
+  // With clump ids (-1: no clump).
+  std::uint8_t resolve(std::uint8_t phase_a, std::uint8_t phase_b, std::int32_t clump_a, std::int32_t clump_b) const {
+    if (clump_a >= 0 && clump_b >= 0 && clump_a != clump_b) {
+      const auto k = between_clumps_[phase_a * kMaxPhases + phase_b];
+      if (k != kNone) return k;
+    }
     return rule_[phase_a * kMaxPhases + phase_b];
   }
 
@@ -52,6 +63,7 @@ class InterfaceTable {
   std::vector<Phase> phases_;
   std::vector<InterfaceParams> interfaces_;
   std::vector<std::uint8_t> rule_ = std::vector<std::uint8_t>(kMaxPhases * kMaxPhases, kNone);
+  std::vector<std::uint8_t> between_clumps_ = std::vector<std::uint8_t>(kMaxPhases * kMaxPhases, kNone);
 };
 
 }  // namespace kolsky

@@ -193,7 +193,7 @@ BondReport make_bonds(const ParticleStore<D>& p, const InterfaceTable& table, do
       const double d = (p.position[j] - p.position[i]).norm();
       if (d >= range * rs) continue;
       rep.equivalent_range = std::max(rep.equivalent_range, d / rs);
-      const auto iface = table.resolve(p.phase[i], p.phase[j]);
+      const auto iface = table.resolve(p.phase[i], p.phase[j], p.clump[i], p.clump[j]);
       if (iface == InterfaceTable::kNone) continue;
       bonds.add(static_cast<std::int32_t>(i), j, iface, rs - d);
       ++rep.per_interface[iface];
@@ -225,7 +225,7 @@ BondReport make_bonds_to_coordination(const ParticleStore<D>& p, const Interface
       if (static_cast<std::size_t>(j) <= i) return;
       const double rs = p.radius[i] + p.radius[j];
       const double ratio = (p.position[j] - p.position[i]).norm() / rs;
-      if (ratio < reach && table.resolve(p.phase[i], p.phase[j]) != InterfaceTable::kNone)
+      if (ratio < reach && table.resolve(p.phase[i], p.phase[j], p.clump[i], p.clump[j]) != InterfaceTable::kNone)
         cand.push_back({ratio, static_cast<std::int32_t>(i), j});
     });
   std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) {
@@ -238,7 +238,7 @@ BondReport make_bonds_to_coordination(const ParticleStore<D>& p, const Interface
   for (std::size_t k = 0; k < want; ++k) {
     const auto& c = cand[k];
     const double rs = p.radius[c.i] + p.radius[c.j];
-    const auto iface = table.resolve(p.phase[c.i], p.phase[c.j]);
+    const auto iface = table.resolve(p.phase[c.i], p.phase[c.j], p.clump[c.i], p.clump[c.j]);
     bonds.add(c.i, c.j, iface, rs - c.ratio * rs);
     ++rep.per_interface[iface];
     rep.equivalent_range = std::max(rep.equivalent_range, c.ratio);

@@ -10,6 +10,151 @@ const Range positive{0.0, kBig, true};
 const Range non_negative{0.0, kBig, false};
 }  // namespace
 
+namespace {
+
+InterfaceParams read_interface_params(SceneReader& r, const std::string& k, const std::string& name,
+                                      const InterfaceParams* fallback) {
+  auto get = [&](const std::string& key, Unit u, Range range, double InterfaceParams::*field) {
+    return r.quantity(k + key, u, range, fallback ? std::optional<double>(fallback->*field) : std::nullopt);
+  };
+  InterfaceParams p;
+  p.name = name;
+  p.E_c_Pa = get("E_c", Unit::pressure, {0.0, 1e13, true}, &InterfaceParams::E_c_Pa);
+  p.nu_c = get("nu_c", Unit::none, {0.0, 10.0}, &InterfaceParams::nu_c);
+  const double mu = r.quantity(k + "mu_c", Unit::angle_deg, {0.0, 89.9},
+                               fallback ? std::optional<double>(std::atan(fallback->tan_mu) * 180.0 / M_PI) : std::nullopt);
+  p.tan_mu = std::tan(mu * M_PI / 180.0);
+  p.C_Pa = get("C", Unit::pressure, {0.0, 1e12}, &InterfaceParams::C_Pa);
+  p.T_Pa = get("T", Unit::pressure, {0.0, 1e12}, &InterfaceParams::T_Pa);
+  return p;
+}
+
+std::uint8_t phase_named(SceneReader& r, const EngineScene& s, const std::string& key, const std::string& name) {
+  const int k = s.interfaces.phase_index(name);
+  if (k < 0) r.fail(key, "names of phases defined under [materials]", "\"" + name + "\"");
+  return static_cast<std::uint8_t>(k);
+}
+
+void read_interface_table(SceneReader& r, EngineScene& s) {
+  for (const auto& name : r.subtables("materials")) {
+    const double rho = r.quantity("materials." + name + ".density", Unit::density, {1.0, 1e5});
+    s.interfaces.add_phase({name, rho});
+  }
+  for (const auto& name : r.subtables("interfaces")) {
+    const std::string k = "interfaces." + name + ".";
+    const auto idx = s.interfaces.add_interface(read_interface_params(r, k, name, nullptr));
+    const auto phases = r.string_list(k + "phases", 2);
+    s.interfaces.set_rule(phase_named(r, s, k + "phases", phases[0]), phase_named(r, s, k + "phases", phases[1]), idx);
+    if (r.has(k + "between_clumps")) {
+      // Spheres of these phases in two different clumps (two aggregates touching) use this interface.
+      const auto pair = r.string_list(k + "between_clumps", 2);
+      s.interfaces.set_rule_between_clumps(phase_named(r, s, k + "between_clumps", pair[0]),
+                                           phase_named(r, s, k + "between_clumps", pair[1]), idx);
+    }
+  }
+}
+
+// MODEL.md section 4, Table 1: mortar as given (defaults: the compression study's mortar), aggregate
+// E_c, C, T = factor x mortar, ITZ = itz_factor x mortar (0.7; E_c 7.84 GPa for Table 1's 7.8),
+// nu_c and mu_c as the mortar's. Mortar-mortar: mortar; spheres of one aggregate: aggregate;
+// mortar-aggregate and two different aggregates: ITZ.
+void read_concrete(SceneReader& r, EngineScene& s) {
+  auto& c = s.concrete;
+  c.given = true;
+  c.aggregate_factor = r.quantity("concrete.aggregate_factor", Unit::none, {0.0, 1000.0, true});
+  c.itz_factor = r.quantity("concrete.itz_factor", Unit::none, {0.0, 10.0, true}, 0.7);
+  c.aggregates = r.text_value("concrete.aggregates", {"breakable"}, std::string("breakable"));
+  InterfaceParams table1;
+  table1.E_c_Pa = 11.2e9;
+  table1.nu_c = 0.2;
+  table1.tan_mu = std::tan(18.0 * M_PI / 180.0);
+  table1.C_Pa = 48e6;
+  table1.T_Pa = 24e6;
+  const InterfaceParams mortar = read_interface_params(r, "concrete.mortar.", "mortar", &table1);
+  const double rho_m = r.quantity("concrete.mortar.density", Unit::density, {1.0, 1e5}, 2400.0);
+  const double rho_a = r.quantity("concrete.aggregate_density", Unit::density, {1.0, 1e5}, 2600.0);
+  auto scaled = [&](const std::string& name, double f) {
+    InterfaceParams p = mortar;
+    p.name = name;
+    p.E_c_Pa *= f;
+    p.C_Pa *= f;
+    p.T_Pa *= f;
+    return p;
+  };
+  auto& t = s.interfaces;
+  const auto ph_m = t.add_phase({"mortar", rho_m});
+  const auto ph_a = t.add_phase({"aggregate", rho_a});
+  const auto i_m = t.add_interface(mortar);
+  const auto i_a = t.add_interface(scaled("aggregate", c.aggregate_factor));
+  const auto i_itz = t.add_interface(scaled("itz", c.itz_factor));
+  t.set_rule(ph_m, ph_m, i_m);
+  t.set_rule(ph_a, ph_a, i_a);
+  t.set_rule(ph_m, ph_a, i_itz);
+  t.set_rule_between_clumps(ph_a, ph_a, i_itz);
+}
+
+// [mesostructure]: aggregates from a grading curve and macropores, in a generated packing.
+MesostructureSpec read_mesostructure(SceneReader& r, const EngineScene& s) {
+  const std::string m = "mesostructure.";
+  const int D = s.dimension;
+  MesostructureSpec spec;
+  spec.box_m = s.particles.box_m;
+  spec.seed = s.seed;
+  const Range positive{0.0, 1e300, true};
+  spec.aggregate_fraction = r.quantity(m + "aggregate_fraction", Unit::none, {0.0, 0.75}, 0.0);
+  if (spec.aggregate_fraction > 0.0) {
+    const std::string g = m + "grading.";
+    const auto kind = r.text_value(g + "kind", {"fuller", "sieve"});
+    try {
+      if (kind == "fuller") {
+        const double d_min = r.quantity(g + "d_min", Unit::length, positive);
+        const double d_max = r.quantity(g + "d_max", Unit::length, positive);
+        if (d_max <= d_min) r.fail(g + "d_max", "d_max > d_min", std::to_string(d_max) + " m");
+        spec.grading = GradingCurve::fuller(d_min, d_max, r.quantity(g + "exponent", Unit::none, {0.05, 5.0}, 0.5));
+      } else {
+        const auto sizes = r.vector(g + "sizes", Unit::length, SceneReader::kAnyLength, positive);
+        const auto passing = r.vector(g + "passing_percent", Unit::none, sizes.size(), {0.0, 100.0});
+        std::vector<double> fraction;
+        for (double p : passing) fraction.push_back(p / 100.0);
+        spec.grading = GradingCurve::sieve(sizes, fraction);
+      }
+    } catch (const std::invalid_argument& e) {
+      r.fail(g + "kind", "a valid grading curve", e.what());
+    }
+    const std::vector<std::string> shapes = D == 2 ? std::vector<std::string>{"circle", "ellipse", "polygon"}
+                                                   : std::vector<std::string>{"sphere", "ellipsoid", "polyhedron"};
+    const auto shape = r.text_value(m + "shape", shapes, shapes[2]);
+    auto& sh = spec.aggregate_shape;
+    const bool round = shape == shapes[0];
+    sh.shape = shape == shapes[2] ? InclusionShape::polytope : InclusionShape::ellipsoid;
+    const auto aspect = r.vector(m + "aspect_ratio", Unit::none, 2, {1.0, 10.0},
+                                 round ? std::vector<double>{1.0, 1.0} : std::vector<double>{1.0, 1.6});
+    if (round && aspect[1] != 1.0) r.fail(m + "aspect_ratio", "[1, 1] for " + shape + "s (use " + shapes[1] + ")", "a ratio above 1");
+    if (aspect[1] < aspect[0]) r.fail(m + "aspect_ratio", "[min, max] with min <= max", "max < min");
+    sh.aspect_min = aspect[0];
+    sh.aspect_max = aspect[1];
+    if (sh.shape == InclusionShape::polytope) {
+      const auto faces = r.vector(m + "faces", Unit::none, 2, {D == 2 ? 4.0 : 6.0, 64.0},
+                                  D == 2 ? std::vector<double>{6, 10} : std::vector<double>{10, 16});
+      if (faces[1] < faces[0]) r.fail(m + "faces", "[min, max] with min <= max", "max < min");
+      sh.faces_min = static_cast<int>(faces[0]);
+      sh.faces_max = static_cast<int>(faces[1]);
+    }
+  }
+  spec.min_gap_m = r.quantity(m + "min_gap", Unit::length, {0.0, 1.0}, s.particles.r_max_m);
+  spec.pore_fraction = r.quantity(m + "pore_fraction", Unit::none, {0.0, 0.3}, 0.0);
+  if (spec.pore_fraction > 0.0) {
+    spec.pore_d_min_m = r.quantity(m + "pore_d_min", Unit::length, positive);
+    spec.pore_d_max_m = r.quantity(m + "pore_d_max", Unit::length, positive, spec.pore_d_min_m);
+    if (spec.pore_d_max_m < spec.pore_d_min_m)
+      r.fail(m + "pore_d_max", "pore_d_max >= pore_d_min", std::to_string(spec.pore_d_max_m) + " m");
+  }
+  spec.attempts = static_cast<int>(r.integer(m + "attempts", 1, 1000000, 2000));
+  return spec;
+}
+
+}  // namespace
+
 EngineScene read_engine_scene(SceneReader& r) {
   EngineScene s;
   s.path = r.path();
@@ -18,28 +163,14 @@ EngineScene read_engine_scene(SceneReader& r) {
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 0, INT64_MAX, 1));
   const std::size_t D = static_cast<std::size_t>(s.dimension);
 
-  // Phases (materials) and the interface table (MODEL.md sections 2 and 4).
-  for (const auto& name : r.subtables("materials")) {
-    const double rho = r.quantity("materials." + name + ".density", Unit::density, {1.0, 1e5});
-    s.interfaces.add_phase({name, rho});
-  }
-  for (const auto& name : r.subtables("interfaces")) {
-    const std::string k = "interfaces." + name + ".";
-    InterfaceParams p;
-    p.name = name;
-    p.E_c_Pa = r.quantity(k + "E_c", Unit::pressure, {0.0, 1e13, true});
-    p.nu_c = r.quantity(k + "nu_c", Unit::none, {0.0, 10.0});
-    const double mu = r.quantity(k + "mu_c", Unit::angle_deg, {0.0, 89.9});
-    p.tan_mu = std::tan(mu * M_PI / 180.0);
-    p.C_Pa = r.quantity(k + "C", Unit::pressure, {0.0, 1e12});
-    p.T_Pa = r.quantity(k + "T", Unit::pressure, {0.0, 1e12});
-    const auto idx = s.interfaces.add_interface(p);
-    const auto phases = r.string_list(k + "phases", 2);
-    for (int side = 0; side < 2; ++side)
-      if (s.interfaces.phase_index(phases[side]) < 0)
-        r.fail(k + "phases", "names of phases defined under [materials]", "\"" + phases[side] + "\"");
-    s.interfaces.set_rule(static_cast<std::uint8_t>(s.interfaces.phase_index(phases[0])),
-                          static_cast<std::uint8_t>(s.interfaces.phase_index(phases[1])), idx);
+  // Phases (materials) and the interface table (MODEL.md sections 2 and 4): either spelled out, or
+  // the concrete preset.
+  if (r.has("concrete")) {
+    if (r.has("materials") || r.has("interfaces"))
+      r.fail("concrete", "either [concrete] or [materials] with [interfaces], not both", "both");
+    read_concrete(r, s);
+  } else {
+    read_interface_table(r, s);
   }
 
   // Particles.
@@ -65,6 +196,13 @@ EngineScene read_engine_scene(SceneReader& r) {
     ps.coordination = r.quantity("particles.coordination", Unit::none, {0.0, 20.0});
   } else {
     ps.bond_range = r.quantity("particles.bond_range", Unit::none, {0.0, 2.0}, 1.0);
+  }
+  if (r.has("mesostructure")) {
+    if (ps.kind != "generate")
+      r.fail("mesostructure", "particles.source = \"generate\" (imported spheres carry their own phases)", "\"" + ps.kind + "\"");
+    if (s.interfaces.phase_index("aggregate") < 0)
+      r.fail("mesostructure", "a phase named \"aggregate\" (use [concrete], or define it under [materials])", "none");
+    s.mesostructure = read_mesostructure(r, s);
   }
   if (D == 2 && r.has("particles.depth")) ps.depth_m = r.quantity("particles.depth", Unit::length, positive);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "interface_table.hpp"
+#include "mesostructure.hpp"
 #include "scene_reader.hpp"
 #include "simulation.hpp"
 
@@ -32,12 +33,23 @@ struct ParticleSource {
   std::optional<double> depth_m;  // 2D: thickness for stresses; default the mean diameter
 };
 
+// [concrete]: the four-phase table of MODEL.md section 4 (Table 1 of the compression study) built from
+// the mortar's parameters, an aggregate factor and an ITZ factor.
+struct ConcreteScene {
+  bool given = false;
+  double aggregate_factor = 0.0;
+  double itz_factor = 0.7;
+  std::string aggregates = "breakable";
+};
+
 struct EngineScene {
   std::string path, text;
   int dimension = 2;
   std::uint64_t seed = 1;
   InterfaceTable interfaces;
+  ConcreteScene concrete;
   ParticleSource particles;
+  std::optional<MesostructureSpec> mesostructure;  // aggregates and pores in a generated packing
   std::vector<WallSpec> walls;
   std::vector<double> gravity;
   double damping_alpha = 0.0;

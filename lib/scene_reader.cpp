@@ -232,12 +232,15 @@ std::vector<double> SceneReader::vector(const std::string& key, Unit unit, std::
                                         std::optional<std::vector<double>> fallback) {
   known_.insert(key);
   if (!find(key) && fallback) return *fallback;
-  const std::string expected = "an array of " + std::to_string(size) + " values, each " + unit_name(unit);
+  const std::string expected = (size == kAnyLength ? std::string("a non-empty array of values")
+                                                   : "an array of " + std::to_string(size) + " values") +
+                               ", each " + unit_name(unit);
   const auto& n = require(key, expected);
   const auto* a = n.as_array();
-  if (!a || a->size() != size) fail(key, expected, a ? "an array of " + std::to_string(a->size()) : describe(n));
+  if (!a || (size == kAnyLength ? a->empty() : a->size() != size))
+    fail(key, expected, a ? "an array of " + std::to_string(a->size()) : describe(n));
   std::vector<double> out;
-  for (std::size_t k = 0; k < size; ++k) {
+  for (std::size_t k = 0; k < a->size(); ++k) {
     const auto& e = *a->get(k);
     std::optional<double> v;
     if (e.is_integer()) v = static_cast<double>(e.as_integer()->get());

@@ -48,6 +48,7 @@ class SceneReader {
                          std::optional<std::string> fallback = {});
   std::string path_value(const std::string& key);  // a file name, resolved against the scene's folder
   bool boolean(const std::string& key, std::optional<bool> fallback = {});
+  static constexpr std::size_t kAnyLength = 0;  // vector(): any non-empty length
   std::vector<double> vector(const std::string& key, Unit unit, std::size_t size, Range range,
                              std::optional<std::vector<double>> fallback = {});
   std::vector<std::string> string_list(const std::string& key, std::size_t size);

@@ -239,7 +239,8 @@ void Simulation<D>::rebuild_pairs() {
     for (std::size_t i = b; i < e; ++i)
       for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p)
         if (B.source[p - pairs.row_start[b]] < 0)
-          pairs.interface_type[p] = interfaces.resolve(particles.phase[i], particles.phase[pairs.j[p]]);
+          pairs.interface_type[p] = interfaces.resolve(particles.phase[i], particles.phase[pairs.j[p]],
+                                                       particles.clump[i], particles.clump[pairs.j[p]]);
   }
   build_force_blocks();
 

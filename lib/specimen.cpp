@@ -5,6 +5,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "mesostructure.hpp"
 #include "packing.hpp"
 #include "sphere_csv.hpp"
 
@@ -24,6 +25,25 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
     o << "\n  note: " << unbonded_overlaps
       << " overlapping pairs are left without a bond by the coordination target; they start with a repulsive"
          " force (raise particles.coordination or use particles.bond_range to bond them)";
+  if (has_mesostructure) {
+    o << "\n  mesostructure: " << aggregates << " aggregates, " << 100.0 * aggregate_fraction_placed << " % of the specimen (asked "
+      << 100.0 * aggregate_fraction_requested << " %); aggregate spheres " << 100.0 * aggregate_sphere_fraction
+      << " % of the sphere volume; " << pores << " macropores, " << 100.0 * pore_fraction_placed << " % (asked "
+      << 100.0 * pore_fraction_requested << " %), " << removed_in_pores << " spheres removed from them";
+    if (!sieve_m.empty()) {
+      o << "\n  grading (sieve mm: passing placed / asked %):";
+      for (std::size_t k = 0; k < sieve_m.size(); ++k)
+        o << " " << sieve_m[k] * 1e3 << ": " << std::lround(100.0 * passing_placed[k]) << "/"
+          << std::lround(100.0 * passing_requested[k]);
+    }
+    if (aggregates_given_up + pores_given_up > 0)
+      o << "\n  note: " << aggregates_given_up << " aggregates and " << pores_given_up
+        << " pores found no free place and were left out (lower mesostructure.aggregate_fraction or min_gap,"
+           " or raise attempts)";
+    if (aggregates_without_spheres > 0)
+      o << "\n  note: " << aggregates_without_spheres
+        << " aggregates hold no sphere centre (smaller than the spheres) and are mortar in effect";
+  }
   if (generator_sweeps > 0) {
     o << "\n  generated in " << build_seconds << " s (" << generator_sweeps << " relaxation sweeps, largest residual overlap "
       << generator_max_overlap << " of a radius)";
@@ -33,6 +53,52 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
   }
   return o.str();
 }
+
+namespace {
+
+// Places aggregates and pores, assigns the spheres to them and fills the mesostructure part of the
+// report, with the grading of what was placed next to the requested curve.
+template <int D>
+void describe_mesostructure(const MesostructureSpec& spec, const InterfaceTable& table, ParticleStore<D>& P,
+                            SpecimenReport& rep) {
+  const auto meso = place_mesostructure<D>(spec);
+  const auto assigned =
+      assign_mesostructure<D>(meso, static_cast<std::uint8_t>(table.phase_index("aggregate")), P);
+  double box = 1.0;
+  for (double s : spec.box_m) box *= s;
+  rep.has_mesostructure = true;
+  rep.aggregates = meso.aggregates.size();
+  rep.aggregates_given_up = meso.aggregates_given_up;
+  rep.pores = meso.pores.size();
+  rep.pores_given_up = meso.pores_given_up;
+  rep.removed_in_pores = assigned.removed_in_pores;
+  rep.aggregate_fraction_requested = meso.aggregate_measure_requested / box;
+  rep.aggregate_fraction_placed = meso.aggregate_measure_placed / box;
+  rep.pore_fraction_requested = meso.pore_measure_requested / box;
+  rep.pore_fraction_placed = meso.pore_measure_placed / box;
+  rep.raster_cell_m = meso.raster_cell_m;
+  for (auto c : assigned.spheres_per_aggregate) rep.aggregates_without_spheres += c == 0;
+  double solid_all = 0.0, solid_agg = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double r = P.radius[i];
+    const double m = D == 2 ? r * r : r * r * r;
+    solid_all += m;
+    if (P.clump[i] >= 0) solid_agg += m;
+  }
+  rep.aggregate_sphere_fraction = solid_all > 0.0 ? solid_agg / solid_all : 0.0;
+  if (spec.grading && meso.aggregate_measure_placed > 0.0) {
+    rep.sieve_m = spec.grading->sizes_m();
+    for (double d : rep.sieve_m) {
+      rep.passing_requested.push_back(spec.grading->passing(d));
+      double below = 0.0;
+      for (const auto& a : meso.aggregates)
+        if (a.diameter_m <= d) below += equivalent_measure(D, a.diameter_m);
+      rep.passing_placed.push_back(below / meso.aggregate_measure_placed);
+    }
+  }
+}
+
+}  // namespace
 
 template <int D>
 SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
@@ -60,6 +126,7 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
   } else {
     read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
   }
+  if (scene.mesostructure) describe_mesostructure<D>(*scene.mesostructure, scene.interfaces, P, rep);
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) P.set_sphere_mass(i, scene.interfaces.phases()[P.phase[i]].density_kg_m3);
   sort_spatially(P);

@@ -25,6 +25,15 @@ struct SpecimenReport {
   bool generator_converged = true;
   double build_seconds = 0.0;
   std::vector<double> box_min, box_max;  // bounding box of the spheres (surfaces included)
+  // Mesostructure (when the scene has one): what was asked and what was placed.
+  bool has_mesostructure = false;
+  std::size_t aggregates = 0, aggregates_given_up = 0, pores = 0, pores_given_up = 0, removed_in_pores = 0;
+  double aggregate_fraction_requested = 0.0, aggregate_fraction_placed = 0.0;
+  double pore_fraction_requested = 0.0, pore_fraction_placed = 0.0;
+  double aggregate_sphere_fraction = 0.0;  // aggregate spheres' area/volume share of all spheres
+  std::vector<double> sieve_m, passing_requested, passing_placed;  // grading of the placed aggregates
+  std::size_t aggregates_without_spheres = 0;  // smaller than the spheres: they vanish
+  double raster_cell_m = 0.0;
   std::string text(const InterfaceTable& table) const;
 };
 

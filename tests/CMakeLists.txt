@@ -13,6 +13,8 @@ add_executable(kolsky_tests
   test_sphere_csv.cpp
   test_packing.cpp
   test_platen.cpp
+  test_mesostructure.cpp
+  test_concrete.cpp
 )
 target_link_libraries(kolsky_tests PRIVATE kolsky_app Catch2::Catch2)
 target_compile_definitions(kolsky_tests PRIVATE KOLSKY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -1,0 +1,34 @@
+#include "stress_strain.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace kolsky {
+
+StressStrainMetrics stress_strain_metrics(const std::vector<double>& strain, const std::vector<double>& stress,
+                                          double lower, double upper) {
+  if (strain.size() != stress.size()) throw std::invalid_argument("strain and stress series differ in length");
+  if (!(lower >= 0.0 && upper > lower && upper <= 1.0)) throw std::invalid_argument("need 0 <= lower < upper <= 1");
+  StressStrainMetrics m;
+  m.lower_fraction = lower;
+  m.upper_fraction = upper;
+  if (stress.empty()) return m;
+  const auto peak = static_cast<std::size_t>(std::max_element(stress.begin(), stress.end()) - stress.begin());
+  m.f_c_Pa = stress[peak];
+  m.strain_at_f_c = strain[peak];
+  if (m.f_c_Pa <= 0.0) return m;
+  // First upward crossing of a level before the peak, interpolated.
+  auto crossing = [&](double level) -> std::optional<double> {
+    for (std::size_t k = 1; k <= peak; ++k)
+      if (stress[k - 1] < level && stress[k] >= level) {
+        const double t = (level - stress[k - 1]) / (stress[k] - stress[k - 1]);
+        return strain[k - 1] + t * (strain[k] - strain[k - 1]);
+      }
+    return std::nullopt;
+  };
+  const auto e_lo = crossing(lower * m.f_c_Pa), e_hi = crossing(upper * m.f_c_Pa);
+  if (e_lo && e_hi && *e_hi > *e_lo) m.E_Pa = (upper - lower) * m.f_c_Pa / (*e_hi - *e_lo);
+  return m;
+}
+
+}  // namespace kolsky

@@ -1,0 +1,21 @@
+#pragma once
+// Metrics of a compressive stress-strain curve (strain and stress positive in compression):
+// f_c = the largest stress, the strain at f_c, and the elastic modulus E as the secant of the rising
+// branch between 10 % and 40 % of f_c (points found by linear interpolation between samples), the
+// usual definition for concrete that keeps the seating at the start and the pre-peak cracking out.
+#include <optional>
+#include <vector>
+
+namespace kolsky {
+
+struct StressStrainMetrics {
+  double f_c_Pa = 0.0;
+  double strain_at_f_c = 0.0;
+  std::optional<double> E_Pa;  // absent if the curve never reached 40 % of f_c from below 10 %
+  double lower_fraction = 0.1, upper_fraction = 0.4;
+};
+
+StressStrainMetrics stress_strain_metrics(const std::vector<double>& strain, const std::vector<double>& stress_Pa,
+                                          double lower_fraction = 0.1, double upper_fraction = 0.4);
+
+}  // namespace kolsky

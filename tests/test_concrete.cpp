@@ -1,0 +1,120 @@
+// The concrete preset and the shipped small specimen: the interface of every bond follows MODEL.md
+// section 4 (mortar-mortar mortar, inside one aggregate aggregate, mortar-aggregate and two
+// aggregates ITZ), Table 1's parameters follow from the aggregate factor, and a platen test is not
+// stopped by its impact transient.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
+
+#include "scene_run.hpp"
+#include "stress_strain.hpp"
+
+using namespace kolsky;
+
+namespace {
+
+std::string small_case_text() {
+  std::ifstream in(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string write(const std::string& text, const std::string& name) {
+  const std::string path = "/tmp/kolsky-test-" + name + ".toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("concrete preset: Table 1 parameters from the aggregate factor", "[concrete]") {
+  std::string text = small_case_text();
+  text.replace(text.find("aggregate_factor = 2"), 20, "aggregate_factor = 5");
+  const auto parsed = parse_scene(write(text, "factor5"));
+  const auto& t = parsed.engine.interfaces;
+  const auto& mortar = t[static_cast<std::uint8_t>(t.interface_index("mortar"))];
+  const auto& agg = t[static_cast<std::uint8_t>(t.interface_index("aggregate"))];
+  const auto& itz = t[static_cast<std::uint8_t>(t.interface_index("itz"))];
+  // Table 1 (MODEL.md section 4), column 5x: T 120, C 240 MPa, E_c 56 GPa; ITZ 0.7 x mortar.
+  CHECK(mortar.E_c_Pa == Approx(11.2e9));
+  CHECK(agg.E_c_Pa == Approx(56e9));
+  CHECK(agg.T_Pa == Approx(120e6));
+  CHECK(agg.C_Pa == Approx(240e6));
+  CHECK(itz.E_c_Pa == Approx(7.84e9));
+  CHECK(itz.T_Pa == Approx(16.8e6));
+  CHECK(itz.C_Pa == Approx(33.6e6));
+  for (const auto* p : {&mortar, &agg, &itz}) {
+    CHECK(p->nu_c == Approx(0.2));
+    CHECK(p->tan_mu == Approx(std::tan(18.0 * M_PI / 180.0)));
+  }
+}
+
+TEST_CASE("every bond of the small concrete specimen has the interface of its two spheres", "[concrete]") {
+  const auto parsed = parse_scene(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml");
+  SceneRun<2> run(parsed);
+  const auto& sim = run.sim;
+  const auto& t = sim.interfaces;
+  const int mortar = t.phase_index("mortar");
+  const int i_mortar = t.interface_index("mortar"), i_agg = t.interface_index("aggregate"), i_itz = t.interface_index("itz");
+  std::size_t counts[3] = {0, 0, 0};
+  std::size_t two_aggregates = 0;
+  for (std::size_t b = 0; b < sim.bonds.size(); ++b) {
+    const auto i = sim.bonds.i[b], j = sim.bonds.j[b];
+    const auto& P = sim.particles;
+    const bool mi = P.phase[i] == mortar, mj = P.phase[j] == mortar;
+    // Aggregate spheres carry their clump, mortar spheres none.
+    CHECK((P.clump[i] >= 0) == !mi);
+    CHECK((P.clump[j] >= 0) == !mj);
+    int expected = i_itz;
+    if (mi && mj) expected = i_mortar;
+    else if (!mi && !mj && P.clump[i] == P.clump[j]) expected = i_agg;
+    if (!mi && !mj && P.clump[i] != P.clump[j]) ++two_aggregates;
+    CHECK(sim.bonds.interface_type[b] == expected);
+    ++counts[expected == i_mortar ? 0 : expected == i_agg ? 1 : 2];
+  }
+  CHECK(counts[0] > 0);
+  CHECK(counts[1] > 0);
+  CHECK(counts[2] > 0);
+  // Aggregates 0.6 mm apart still have touching spheres (d up to 1.2 mm): their bonds are ITZ.
+  CHECK(two_aggregates > 0);
+  CHECK(run.specimen.has_mesostructure);
+  CHECK(run.specimen.aggregate_fraction_placed == Approx(0.40).margin(0.01));
+}
+
+TEST_CASE("a platen starting at full speed is not stopped by its impact transient", "[concrete][platen]") {
+  // At 10 1/s the top stress spikes and falls before the bottom feels the load; the post-peak stop
+  // is armed only after the load has crossed the specimen and come back.
+  const auto parsed = parse_scene(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml");
+  SceneRun<2> run(parsed);
+  run.runner.progress = false;
+  run.runner.run();
+  REQUIRE(run.platen->arrival_time_s());
+  const auto m = stress_strain_metrics(run.platen->curve_strain(), run.platen->curve_stress_Pa());
+  // A concrete-like curve: the peak after several transits and at a strain far beyond the transient
+  // (about 1e-5 when the transient stopped it), with a positive secant modulus.
+  CHECK(run.platen->inertia().transits_before_peak > 2.0);
+  CHECK(m.strain_at_f_c > 5e-4);
+  REQUIRE(m.E_Pa);
+  CHECK(*m.E_Pa > 0.0);
+  CHECK(m.f_c_Pa == Approx(run.platen->peak().stress_Pa).epsilon(0.05));
+}
+
+TEST_CASE("stress-strain metrics of a curve with known answers", "[analysis]") {
+  // Linear to f_c = 40 MPa at E = 30 GPa, then linear softening: E and the peak are exact.
+  std::vector<double> eps, sig;
+  const double E = 30e9, fc = 40e6, e_peak = fc / E;
+  for (int k = 0; k <= 400; ++k) {
+    const double e = 2.0 * e_peak * k / 400.0;
+    eps.push_back(e);
+    sig.push_back(e <= e_peak ? E * e : fc - 0.5 * E * (e - e_peak));
+  }
+  const auto m = stress_strain_metrics(eps, sig);
+  CHECK(m.f_c_Pa == Approx(fc));
+  CHECK(m.strain_at_f_c == Approx(e_peak));
+  REQUIRE(m.E_Pa);
+  CHECK(*m.E_Pa == Approx(E).epsilon(1e-9));
+  // A curve that never rises from below 10 % has no secant modulus.
+  const auto flat = stress_strain_metrics({0.0, 1e-3}, {fc, fc});
+  CHECK_FALSE(flat.E_Pa);
+}
