@@ -68,7 +68,7 @@ TEST_CASE("an output directory that cannot be created is bad input, not a crash"
 
 TEST_CASE("every scene shipped in cases/ parses, builds and explains", "[input]") {
   std::size_t seen = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(KOLSKY_SOURCE_DIR) / "cases")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::filesystem::path(KOLSKY_SOURCE_DIR) / "cases")) {
     if (entry.path().extension() != ".toml") continue;
     INFO(entry.path().string());
     RunOptions opt;
@@ -85,5 +85,5 @@ TEST_CASE("every scene shipped in cases/ parses, builds and explains", "[input]"
     CHECK_THAT(o.str(), Catch::Contains("pipeline (") && Catch::Contains("specimen:"));
     ++seen;
   }
-  CHECK(seen >= 2);
+  CHECK(seen >= 4);  // quickstart, block3d, compression/small-2d, compression/full-2d
 }
