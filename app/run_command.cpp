@@ -1,6 +1,5 @@
 #include "run_command.hpp"
 
-
 #include <omp.h>
 
 #include <cstdio>
@@ -32,7 +31,6 @@ void print_broken_fractions(const Simulation<D>& sim) {
   }
   std::cout << "\n";
 }
-
 
 template <int D>
 void write_final_state(RunFile& f, const Simulation<D>& sim) {
@@ -140,9 +138,11 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
   file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
   std::optional<StressStrainMetrics> metrics;
+  std::optional<InertiaIndicators> inertia;
   if (platen) {
     metrics = stress_strain_metrics(platen->curve_strain(), platen->curve_stress_Pa());
-    const auto in = platen->inertia();
+    inertia = platen->inertia();
+    const auto& in = *inertia;
     file.set_number_attribute("/meta", "peak_stress_Pa", platen->peak().stress_Pa);
     file.set_number_attribute("/meta", "strain_at_peak", platen->peak().strain);
     if (metrics->E_Pa) file.set_number_attribute("/meta", "E_secant_10_40_Pa", *metrics->E_Pa);
@@ -163,7 +163,7 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
               << " (alpha_d = " << sim.damping_alpha << ")\n";
     std::cout << "  E = " << (metrics->E_Pa ? std::to_string(*metrics->E_Pa / 1e9) + " GPa" : std::string("n/a"))
               << " (secant of the rising branch between 10 % and 40 % of f_c)\n";
-    const auto in = platen->inertia();
+    const auto& in = *inertia;
     std::cout << "  inertia: rho c v / f_c = " << in.wave_stress_ratio << ", " << in.transits_before_peak
               << " wave transits before the peak (c = " << in.wave_speed_m_s << " m/s measured from the load's arrival"
               << " at the bottom platen, rho = " << in.density_kg_m3 << " kg/m^3)";

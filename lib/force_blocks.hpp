@@ -8,8 +8,6 @@
 // keeps the gap to about one layer of cells (one row in 2D), so there are many blocks per thread.
 #include <algorithm>
 #include <cstddef>
-#include <cstdint>
-#include <vector>
 
 #include "block_reduce.hpp"
 
@@ -22,7 +20,7 @@ class ForceBlocks {
 
   void build(std::size_t particles, std::size_t max_pair_gap) {
     particles_ = particles;
-    const std::size_t shortest = std::max({max_pair_gap, kMinBlock, std::size_t{1}});
+    const std::size_t shortest = std::max(max_pair_gap, kMinBlock);
     // As many blocks as fit, rounded down to a multiple of 4 when there are at least 4, so that each
     // colour splits evenly over 2 or 4 threads (the cut itself must not depend on the thread count).
     std::size_t count = std::max<std::size_t>(1, particles / shortest);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 
@@ -124,7 +125,6 @@ Mesostructure<D> place_mesostructure(const MesostructureSpec& spec) {
     return c;
   };
   while (cells(h) > 5e7) h *= 1.2;
-  out.raster_cell_m = h;
   OccupancyRaster<D> raster(spec.box_m, h);
   const double half_gap = 0.5 * spec.min_gap_m;
 
@@ -200,37 +200,13 @@ PhaseAssignment assign_mesostructure(const Mesostructure<D>& meso, std::uint8_t 
     });
   for (const auto& pore : meso.pores) for_candidates(pore, [&](std::size_t i) { in_pore[i] = 1; });
 
-  // Compact the store, keeping the order.
-  std::size_t at = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (in_pore[i]) {
-      ++rep.removed_in_pores;
-      continue;
-    }
-    p.position[at] = p.position[i];
-    p.velocity[at] = p.velocity[i];
-    p.angular_velocity[at] = p.angular_velocity[i];
-    p.radius[at] = p.radius[i];
-    p.mass[at] = p.mass[i];
-    p.inv_mass[at] = p.inv_mass[i];
-    p.inv_inertia[at] = p.inv_inertia[i];
-    p.phase[at] = p.phase[i];
-    p.clump[at] = p.clump[i];
-    p.id[at] = static_cast<std::int32_t>(at);
-    ++at;
-  }
-  p.position.resize(at);
-  p.velocity.resize(at);
-  p.angular_velocity.resize(at);
-  p.force.resize(at);
-  p.torque.resize(at);
-  p.radius.resize(at);
-  p.mass.resize(at);
-  p.inv_mass.resize(at);
-  p.inv_inertia.resize(at);
-  p.phase.resize(at);
-  p.clump.resize(at);
-  p.id.resize(at);
+  // Drop the spheres in pores, keeping the order; ids are renumbered 0..n-1.
+  std::vector<std::int32_t> kept;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!in_pore[i]) kept.push_back(static_cast<std::int32_t>(i));
+  rep.removed_in_pores = n - kept.size();
+  p = p.select(kept);
+  std::iota(p.id.begin(), p.id.end(), 0);
   return rep;
 }
 

@@ -33,7 +33,6 @@ struct Mesostructure {
   double aggregate_measure_requested = 0.0, aggregate_measure_placed = 0.0;
   double pore_measure_requested = 0.0, pore_measure_placed = 0.0;
   std::size_t aggregates_given_up = 0, pores_given_up = 0;
-  double raster_cell_m = 0.0;
 };
 
 template <int D>

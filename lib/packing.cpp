@@ -152,22 +152,7 @@ std::vector<std::int32_t> sort_spatially(ParticleStore<D>& p) {
   std::vector<std::int64_t> key(n);
   for (std::size_t i = 0; i < n; ++i) key[i] = cells.cell_index(p.position[i]);
   std::stable_sort(perm.begin(), perm.end(), [&](int a, int b) { return key[a] < key[b]; });
-  ParticleStore<D> q;
-  q.resize(n);
-  for (std::size_t s = 0; s < n; ++s) {
-    const auto o = perm[s];
-    q.position[s] = p.position[o];
-    q.velocity[s] = p.velocity[o];
-    q.angular_velocity[s] = p.angular_velocity[o];
-    q.radius[s] = p.radius[o];
-    q.mass[s] = p.mass[o];
-    q.inv_mass[s] = p.inv_mass[o];
-    q.inv_inertia[s] = p.inv_inertia[o];
-    q.phase[s] = p.phase[o];
-    q.clump[s] = p.clump[o];
-    q.id[s] = p.id[o];
-  }
-  p = std::move(q);
+  p = p.select(perm);
   return perm;
 }
 

@@ -44,6 +44,28 @@ struct ParticleStore {
     id.assign(n, 0);
   }
 
+  // The store made of the given slots, in the given order (a permutation, or a subset).
+  ParticleStore select(const std::vector<std::int32_t>& slots) const {
+    ParticleStore q;
+    q.resize(slots.size());
+    for (std::size_t s = 0; s < slots.size(); ++s) {
+      const auto o = static_cast<std::size_t>(slots[s]);
+      q.position[s] = position[o];
+      q.velocity[s] = velocity[o];
+      q.angular_velocity[s] = angular_velocity[o];
+      q.force[s] = force[o];
+      q.torque[s] = torque[o];
+      q.radius[s] = radius[o];
+      q.mass[s] = mass[o];
+      q.inv_mass[s] = inv_mass[o];
+      q.inv_inertia[s] = inv_inertia[o];
+      q.phase[s] = phase[o];
+      q.clump[s] = clump[o];
+      q.id[s] = id[o];
+    }
+    return q;
+  }
+
   // MODEL.md section 1: m = rho 4/3 pi R^3 and I = 2/5 m R^2, in 2D too.
   void set_sphere_mass(std::size_t i, double density_kg_m3) {
     const double r = radius[i];

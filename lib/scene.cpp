@@ -119,7 +119,7 @@ MesostructureSpec read_mesostructure(SceneReader& r, const EngineScene& s) {
         spec.grading = GradingCurve::sieve(sizes, fraction);
       }
     } catch (const std::invalid_argument& e) {
-      r.fail(g + "kind", "a valid grading curve", e.what());
+      r.fail(g + (kind == "fuller" ? "exponent" : "sizes"), "a valid grading curve", e.what());
     }
     const std::vector<std::string> shapes = D == 2 ? std::vector<std::string>{"circle", "ellipse", "polygon"}
                                                    : std::vector<std::string>{"sphere", "ellipsoid", "polyhedron"};

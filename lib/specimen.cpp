@@ -59,7 +59,7 @@ namespace {
 // Places aggregates and pores, assigns the spheres to them and fills the mesostructure part of the
 // report, with the grading of what was placed next to the requested curve.
 template <int D>
-void describe_mesostructure(const MesostructureSpec& spec, const InterfaceTable& table, ParticleStore<D>& P,
+void apply_mesostructure(const MesostructureSpec& spec, const InterfaceTable& table, ParticleStore<D>& P,
                             SpecimenReport& rep) {
   const auto meso = place_mesostructure<D>(spec);
   const auto assigned =
@@ -76,7 +76,6 @@ void describe_mesostructure(const MesostructureSpec& spec, const InterfaceTable&
   rep.aggregate_fraction_placed = meso.aggregate_measure_placed / box;
   rep.pore_fraction_requested = meso.pore_measure_requested / box;
   rep.pore_fraction_placed = meso.pore_measure_placed / box;
-  rep.raster_cell_m = meso.raster_cell_m;
   for (auto c : assigned.spheres_per_aggregate) rep.aggregates_without_spheres += c == 0;
   double solid_all = 0.0, solid_agg = 0.0;
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -126,7 +125,7 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
   } else {
     read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
   }
-  if (scene.mesostructure) describe_mesostructure<D>(*scene.mesostructure, scene.interfaces, P, rep);
+  if (scene.mesostructure) apply_mesostructure<D>(*scene.mesostructure, scene.interfaces, P, rep);
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) P.set_sphere_mass(i, scene.interfaces.phases()[P.phase[i]].density_kg_m3);
   sort_spatially(P);

@@ -33,7 +33,6 @@ struct SpecimenReport {
   double aggregate_sphere_fraction = 0.0;  // aggregate spheres' area/volume share of all spheres
   std::vector<double> sieve_m, passing_requested, passing_placed;  // grading of the placed aggregates
   std::size_t aggregates_without_spheres = 0;  // smaller than the spheres: they vanish
-  double raster_cell_m = 0.0;
   std::string text(const InterfaceTable& table) const;
 };
 
