@@ -3,6 +3,8 @@ add_library(kolsky_engine
   interface_table.cpp
   pipeline.cpp
   simulation.cpp
+  clump_mass.cpp
+  rigid_clumps.cpp
   packing.cpp
   scene_reader.cpp
   run_file.cpp

@@ -40,8 +40,13 @@ class InterfaceTable {
   std::uint8_t resolve(std::uint8_t phase_a, std::uint8_t phase_b) const {
     return rule_[phase_a * kMaxPhases + phase_b];
   }
+  // Rigid clumps (aggregates = "rigid"): two spheres of one clump are one body and never interact.
+  void set_clumps_rigid(bool rigid) { clumps_rigid_ = rigid; }
+  bool clumps_rigid() const { return clumps_rigid_; }
+
   // With clump ids (-1: no clump).
   std::uint8_t resolve(std::uint8_t phase_a, std::uint8_t phase_b, std::int32_t clump_a, std::int32_t clump_b) const {
+    if (clumps_rigid_ && clump_a >= 0 && clump_a == clump_b) return kNone;
     if (clump_a >= 0 && clump_b >= 0 && clump_a != clump_b) {
       const auto k = between_clumps_[phase_a * kMaxPhases + phase_b];
       if (k != kNone) return k;
@@ -64,6 +69,7 @@ class InterfaceTable {
   std::vector<InterfaceParams> interfaces_;
   std::vector<std::uint8_t> rule_ = std::vector<std::uint8_t>(kMaxPhases * kMaxPhases, kNone);
   std::vector<std::uint8_t> between_clumps_ = std::vector<std::uint8_t>(kMaxPhases * kMaxPhases, kNone);
+  bool clumps_rigid_ = false;
 };
 
 }  // namespace kolsky

@@ -34,6 +34,16 @@ void Simulation<D>::initialise() {
     skin_m = 0.3 * mean_r;
   }
   broken.assign(InterfaceTable::kMaxInterfaces * 2, 0);
+  if (interfaces.clumps_rigid()) {
+    std::vector<double> density;
+    for (const auto& ph : interfaces.phases()) density.push_back(ph.density_kg_m3);
+    clumps.build(particles, density);
+    for (std::size_t b = 0; b < bonds.size(); ++b)
+      if (particles.clump[bonds.i[b]] >= 0 && particles.clump[bonds.i[b]] == particles.clump[bonds.j[b]])
+        throw std::invalid_argument("bond " + std::to_string(b) + " joins two spheres of rigid clump " +
+                                    std::to_string(particles.clump[bonds.i[b]]) +
+                                    "; a rigid clump has no bonds inside it");
+  }
 
   // Shear springs exist if any interface (or wall) has K_s > 0 and either bonds (which carry shear
   // up to C R^2) or friction; rotations are driven only by shear forces.
@@ -83,11 +93,26 @@ void Simulation<D>::initialise() {
     pipeline.add({"gravity", "gravity is set", Hook::after_forces, [this](std::int64_t) { gravity_force(); }});
   else
     pipeline.skip("gravity", "no gravity set");
-  if (damping_alpha > 0.0)
-    pipeline.add({"cundall_damping", "alpha_d = " + num(damping_alpha) + " (eq. 7)", Hook::damping,
-                  [this](std::int64_t) { damping(); }});
-  else
+  const bool rigid = has_rigid_clumps();
+  if (damping_alpha > 0.0) {
+    if (rigid)
+      pipeline.add({"cundall_damping", "alpha_d = " + num(damping_alpha) + " (eq. 7), on free spheres", Hook::damping,
+                    [this](std::int64_t) { damping<true>(); }});
+    else
+      pipeline.add({"cundall_damping", "alpha_d = " + num(damping_alpha) + " (eq. 7)", Hook::damping,
+                    [this](std::int64_t) { damping<false>(); }});
+  } else {
     pipeline.skip("cundall_damping", "alpha_d = 0");
+  }
+  if (rigid) {
+    pipeline.add({"rigid_clump_forces",
+                  std::to_string(clumps.size()) + " rigid clumps (" + std::to_string(clumps.member_count()) +
+                      " member spheres): member forces and moments onto the bodies" +
+                      (damping_alpha > 0.0 ? ", damped per body DOF" : ""),
+                  Hook::damping, [this](std::int64_t) { rigid_clump_forces(); }});
+  } else {
+    pipeline.skip("rigid_clumps", "no rigid clumps in the specimen");
+  }
   if (!b) pipeline.skip("bond breakage", "no bonds in the specimen");
   if (!needs_shear_) pipeline.skip("shear springs", "no interface with nu_c > 0 and (bonds or friction)");
   if (!needs_rotation_) pipeline.skip("rotation", "no shear forces, so no torques");
@@ -97,6 +122,9 @@ void Simulation<D>::initialise() {
   pipeline.add({"integrate", needs_rotation_ ? "leapfrog, translation and rotation"
                                              : "leapfrog, translation only (no shear forces, so no torques)",
                 Hook::integrate, [this](std::int64_t) { integrate(); }});
+  if (rigid)
+    pipeline.add({"rigid_clump_integrate", "leapfrog of the bodies (3D: quaternions), members placed with them",
+                  Hook::integrate, [this](std::int64_t) { rigid_clump_integrate(); }});
   if (gravity)
     pipeline.add({"gravity_work", "work of gravity for the ledger", Hook::after_integrate,
                   [this](std::int64_t) { gravity_work(); }});
@@ -164,6 +192,8 @@ void Simulation<D>::rebuild_pairs() {
   const std::size_t n = particles.size();
   const auto& x = particles.position;
   const auto& r = particles.radius;
+  const auto& clump = particles.clump;
+  const bool rigid = has_rigid_clumps();
   const double r_max = n ? *std::max_element(r.begin(), r.end()) : 0.0;
   cells_.build(x, 2.0 * r_max + skin_m);
 
@@ -187,6 +217,7 @@ void Simulation<D>::rebuild_pairs() {
       cand.clear();
       cells_.for_each_near(i, [&](std::int32_t j) {
         if (static_cast<std::size_t>(j) <= i) return;
+        if (rigid && clump[i] >= 0 && clump[i] == clump[j]) return;  // one rigid body
         const double reach = r[i] + r[j] + skin_m;
         if ((x[j] - x[i]).squaredNorm() < reach * reach) cand.push_back(j);
       });
@@ -296,9 +327,12 @@ double Simulation<D>::critical_dt() const {
       ks_sum_of[i] += ip.nu_c * kn;
       ks_sum_of[j] += ip.nu_c * kn;
     }
-  double dt_min = INFINITY;
+  // Members of rigid clumps move with their body: the body's step replaces theirs.
+  double dt_min = has_rigid_clumps() ? clumps.critical_dt(kn_sum_of, particles, e_max) : INFINITY;
+  const double* im = particles.inv_mass.data();
 #pragma omp parallel for reduction(min : dt_min) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
+    if (im[i] == 0.0) continue;
     double kn_sum = kn_sum_of[i], ks_sum = ks_sum_of[i];
     for (const auto& w : walls)
       if ((x[i] - w.point).dot(w.normal) < r[i]) {
@@ -497,6 +531,7 @@ void Simulation<D>::gravity_force() {
 }
 
 template <int D>
+template <bool SkipClumpMembers>
 void Simulation<D>::damping() {
   // Cundall non-viscous damping on every degree of freedom (eq. 7): F_k (1 - alpha sgn(F_k v_k)),
   // with v_k the velocity estimated at the current time. The ledger takes the damping force times
@@ -521,6 +556,8 @@ void Simulation<D>::damping() {
   ledger.damping_J += block_sum(n, [&](std::size_t b, std::size_t e) {
     double sum = 0.0;
     for (std::size_t i = b; i < e; ++i) {
+      if constexpr (SkipClumpMembers)
+        if (im[i] == 0.0) continue;  // damped with its rigid body
       const double h = 0.5 * dt * im[i];
       double particle = 0.0;  // per-particle partial sum: shorter dependency chain on `sum`
       for (int k = 0; k < D; ++k) particle += damp(F[D * i + k], v[D * i + k], h);
@@ -574,6 +611,17 @@ void Simulation<D>::integrate() {
 }
 
 template <int D>
+void Simulation<D>::rigid_clump_forces() {
+  clumps.collect_forces(particles);
+  if (damping_alpha > 0.0) ledger.damping_J += clumps.damp(damping_alpha, dt_s);
+}
+
+template <int D>
+void Simulation<D>::rigid_clump_integrate() {
+  max_displacement2_ = std::max(max_displacement2_, clumps.integrate(dt_s, particles, reference_position_));
+}
+
+template <int D>
 void Simulation<D>::gravity_work() {
   const std::size_t n = particles.size();
   const auto& P = particles;
@@ -613,6 +661,7 @@ void Simulation<D>::sample_energy() {
   ledger.kinetic_J = block_sum(n, [&](std::size_t b, std::size_t e) {
     double s = 0.0;
     for (std::size_t i = b; i < e; ++i) {
+      if (P.inv_mass[i] == 0.0) continue;  // a rigid clump member: its body carries the energy
       const Vec v_plus = P.velocity[i] + (dt * P.inv_mass[i]) * P.force[i];
       s += 0.5 * P.mass[i] * P.velocity[i].dot(v_plus);
       if (rot) {
@@ -622,6 +671,7 @@ void Simulation<D>::sample_energy() {
     }
     return s;
   });
+  if (has_rigid_clumps()) ledger.kinetic_J += clumps.kinetic_energy(dt);
   struct Acc {
     double normal = 0.0, shear = 0.0, max_overlap = 0.0;
   };

@@ -18,6 +18,7 @@
 #include "pair_list.hpp"
 #include "particles.hpp"
 #include "pipeline.hpp"
+#include "rigid_clumps.hpp"
 #include "wall.hpp"
 
 namespace kolsky {
@@ -63,11 +64,14 @@ class Simulation {
   std::vector<std::int64_t> broken;
   double max_overlap_ratio = 0.0;  // at the last sample
   Pipeline pipeline;
+  // Rigid clumps, built in initialise() when the interface table says clumps are rigid.
+  RigidClumps<D> clumps;
 
   // What the scene calls for, decided once.
   bool has_bonds() const { return bonds.size() > 0; }
   bool needs_shear() const { return needs_shear_; }
   bool needs_rotation() const { return needs_rotation_; }
+  bool has_rigid_clumps() const { return clumps.size() > 0; }
 
   void initialise();
   void advance();  // one step through the pipeline
@@ -82,7 +86,10 @@ class Simulation {
   void contact_forces();
   template <bool Friction>
   void wall_forces();
+  template <bool SkipClumpMembers>
   void damping();
+  void rigid_clump_forces();
+  void rigid_clump_integrate();
   void integrate();
   void move_walls();
   void gravity_force();

@@ -15,6 +15,7 @@ add_executable(kolsky_tests
   test_platen.cpp
   test_mesostructure.cpp
   test_concrete.cpp
+  test_rigid_clumps.cpp
 )
 target_link_libraries(kolsky_tests PRIVATE kolsky_app Catch2::Catch2)
 target_compile_definitions(kolsky_tests PRIVATE KOLSKY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
