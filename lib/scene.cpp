@@ -63,7 +63,7 @@ void read_concrete(SceneReader& r, EngineScene& s) {
   c.given = true;
   c.aggregate_factor = r.quantity("concrete.aggregate_factor", Unit::none, {0.0, 1000.0, true});
   c.itz_factor = r.quantity("concrete.itz_factor", Unit::none, {0.0, 10.0, true}, 0.7);
-  c.aggregates = r.text_value("concrete.aggregates", {"breakable"}, std::string("breakable"));
+  c.aggregates = r.text_value("concrete.aggregates", {"breakable", "rigid"}, std::string("breakable"));
   InterfaceParams table1;
   table1.E_c_Pa = 11.2e9;
   table1.nu_c = 0.2;
@@ -91,6 +91,7 @@ void read_concrete(SceneReader& r, EngineScene& s) {
   t.set_rule(ph_a, ph_a, i_a);
   t.set_rule(ph_m, ph_a, i_itz);
   t.set_rule_between_clumps(ph_a, ph_a, i_itz);
+  t.set_clumps_rigid(c.aggregates == "rigid");
 }
 
 // [mesostructure]: aggregates from a grading curve and macropores, in a generated packing.
@@ -203,6 +204,11 @@ EngineScene read_engine_scene(SceneReader& r) {
     if (s.interfaces.phase_index("aggregate") < 0)
       r.fail("mesostructure", "a phase named \"aggregate\" (use [concrete], or define it under [materials])", "none");
     s.mesostructure = read_mesostructure(r, s);
+  }
+  // Clumps of an explicit table (imported spheres with clump ids): bonded like any spheres, or rigid.
+  if (r.has("particles.clumps")) {
+    if (s.concrete.given) r.fail("particles.clumps", "concrete.aggregates under [concrete]", "particles.clumps");
+    s.interfaces.set_clumps_rigid(r.text_value("particles.clumps", {"bonded", "rigid"}) == "rigid");
   }
   if (D == 2 && r.has("particles.depth")) ps.depth_m = r.quantity("particles.depth", Unit::length, positive);
 

@@ -1,5 +1,6 @@
 #include "specimen.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -21,6 +22,9 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
   o << ")\n  coordination " << coordination << " (bonded up to d = " << bond_range << " (R_A + R_B)), porosity "
     << 100.0 * porosity << " %, mean diameter " << mean_diameter_m * 1e3 << " mm";
   if (depth_m > 0) o << ", depth " << depth_m * 1e3 << " mm";
+  if (rigid)
+    o << "\n  rigid clumps: " << rigid_clumps << " bodies of " << rigid_members << " spheres; "
+      << bonds_inside_rigid_clumps << " bonds inside them dropped (coordination counts the bonds left)";
   if (unbonded_overlaps > 0)
     o << "\n  note: " << unbonded_overlaps
       << " overlapping pairs are left without a bond by the coordination target; they start with a repulsive"
@@ -130,8 +134,33 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
   for (std::size_t i = 0; i < n; ++i) P.set_sphere_mass(i, scene.interfaces.phases()[P.phase[i]].density_kg_m3);
   sort_spatially(P);
 
-  BondReport b = src.coordination ? make_bonds_to_coordination<D>(P, sim.interfaces, *src.coordination, sim.bonds)
-                                  : make_bonds<D>(P, sim.interfaces, src.bond_range, sim.bonds);
+  // Rigid clumps get the bond network of breakable ones (the same mortar and ITZ bonds, so that the two
+  // aggregate modes differ only in the aggregates); then the bonds inside a clump are dropped.
+  InterfaceTable bonding = sim.interfaces;
+  bonding.set_clumps_rigid(false);
+  BondReport b = src.coordination ? make_bonds_to_coordination<D>(P, bonding, *src.coordination, sim.bonds)
+                                  : make_bonds<D>(P, bonding, src.bond_range, sim.bonds);
+  if (sim.interfaces.clumps_rigid()) {
+    rep.rigid = true;
+    BondTable kept;
+    for (std::size_t k = 0; k < sim.bonds.size(); ++k) {
+      const auto ci = P.clump[sim.bonds.i[k]];
+      if (ci >= 0 && ci == P.clump[sim.bonds.j[k]]) {
+        --b.per_interface[sim.bonds.interface_type[k]];
+        ++rep.bonds_inside_rigid_clumps;
+      } else {
+        kept.add(sim.bonds.i[k], sim.bonds.j[k], sim.bonds.interface_type[k], sim.bonds.initial_overlap_m[k]);
+      }
+    }
+    sim.bonds = std::move(kept);
+    b.bonds = sim.bonds.size();
+    b.coordination = n ? 2.0 * static_cast<double>(b.bonds) / static_cast<double>(n) : 0.0;
+    std::vector<std::int32_t> ids(P.clump.begin(), P.clump.end());
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    rep.rigid_clumps = static_cast<std::size_t>(std::count_if(ids.begin(), ids.end(), [](auto c) { return c >= 0; }));
+    rep.rigid_members = static_cast<std::size_t>(std::count_if(P.clump.begin(), P.clump.end(), [](auto c) { return c >= 0; }));
+  }
   rep.particles = n;
   rep.bonds = b.bonds;
   rep.coordination = b.coordination;

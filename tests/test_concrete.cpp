@@ -118,3 +118,48 @@ TEST_CASE("stress-strain metrics of a curve with known answers", "[analysis]") {
   const auto flat = stress_strain_metrics({0.0, 1e-3}, {fc, fc});
   CHECK_FALSE(flat.E_Pa);
 }
+
+TEST_CASE("rigid aggregates: the breakable network without the bonds inside aggregates", "[concrete][clumps]") {
+  std::string text = small_case_text();
+  const auto breakable = parse_scene(write(text, "breakable"));
+  text.replace(text.find("aggregate_factor = 2"), 20, "aggregate_factor = 2\naggregates = \"rigid\"");
+  const auto rigid = parse_scene(write(text, "rigid"));
+  SceneRun<2> a(breakable), b(rigid);
+  const auto& ta = a.sim.interfaces;
+  const auto i_agg = static_cast<std::uint8_t>(ta.interface_index("aggregate"));
+  // Same packing and mesostructure (same seed): every bond of the rigid specimen is a breakable bond
+  // that is not inside an aggregate, and all of those are there.
+  std::vector<std::pair<int, int>> expected, got;
+  for (std::size_t k = 0; k < a.sim.bonds.size(); ++k)
+    if (a.sim.bonds.interface_type[k] != i_agg) expected.emplace_back(a.sim.bonds.i[k], a.sim.bonds.j[k]);
+  for (std::size_t k = 0; k < b.sim.bonds.size(); ++k) got.emplace_back(b.sim.bonds.i[k], b.sim.bonds.j[k]);
+  CHECK(got == expected);
+  CHECK(b.specimen.bonds_inside_rigid_clumps == a.specimen.bonds_per_interface[i_agg]);
+  CHECK(b.specimen.bonds_per_interface[i_agg] == 0);
+  // Every aggregate sphere belongs to a body, one body per aggregate; no pair inside a body.
+  const auto& P = b.sim.particles;
+  CHECK(b.sim.clumps.size() == b.specimen.aggregates);
+  CHECK(b.sim.clumps.member_count() == b.specimen.per_phase[ta.phase_index("aggregate")]);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (auto p = b.sim.pairs.row_start[i]; p < b.sim.pairs.row_start[i + 1]; ++p)
+      CHECK_FALSE((P.clump[i] >= 0 && P.clump[i] == P.clump[b.sim.pairs.j[p]]));
+  CHECK(b.sim.pipeline.has("rigid_clump_integrate"));
+  CHECK_FALSE(a.sim.pipeline.has("rigid_clump_integrate"));
+  // Loaded for a while, the aggregates stay rigid: member distances inside a body do not change.
+  std::vector<double> d0;
+  const auto& C = b.sim.clumps;
+  auto member_distances = [&] {
+    std::vector<double> d;
+    for (std::size_t c = 0; c < C.size(); ++c)
+      for (auto k = C.member_start[c] + 1; k < C.member_start[c + 1]; ++k)
+        d.push_back((P.position[C.member_slot[k]] - P.position[C.member_slot[C.member_start[c]]]).norm());
+    return d;
+  };
+  d0 = member_distances();
+  for (int k = 0; k < 3000; ++k) b.sim.advance();
+  const auto d1 = member_distances();
+  double worst = 0.0;
+  for (std::size_t k = 0; k < d0.size(); ++k) worst = std::max(worst, std::abs(d1[k] - d0[k]) / d0[k]);
+  CHECK(worst < 1e-12);
+  CHECK(b.sim.broken[i_agg * 2] + b.sim.broken[i_agg * 2 + 1] == 0);
+}
