@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "mesostructure_command.hpp"
 #include "run_command.hpp"
 #include "version.hpp"
 
@@ -19,6 +20,12 @@ int main(int argc, char** argv) {
   cmd->add_flag("--explain", run.explain, "print the specimen, time step and step pipeline with the reason for each stage, and stop");
   cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
 
+  kolsky::MesostructureOptions meso;
+  auto* mcmd = app.add_subcommand("mesostructure", "write a scene's generated mesostructure as a labelled image (2D .png, 3D .nrrd)");
+  mcmd->add_option("scene", meso.scene_path, "scene file with a [mesostructure] grading")->required();
+  mcmd->add_option("-o,--output", meso.output_path, "image file: .png (2D) or .nrrd (2D or 3D)")->required();
+  mcmd->add_option("--pixel-size", meso.pixel_size, "pixel size, a length such as \"0.1 mm\" (default: half the smallest sphere radius)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -26,5 +33,6 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;  // bad command line is bad input
   }
   if (cmd->parsed()) return kolsky::run_command(run);
+  if (mcmd->parsed()) return kolsky::mesostructure_command(meso);
   return 0;
 }

@@ -35,7 +35,9 @@ SceneRun<D>::SceneRun(const ParsedScene& scene) {
   try {
     sim.initialise();
   } catch (const std::invalid_argument& err) {
-    scene.reader->fail("time_step.fixed", "a step below the stability limit", err.what());
+    if (scene.engine.time_step.fixed_s && std::string(err.what()).rfind("fixed time step", 0) == 0)
+      scene.reader->fail("time_step.fixed", "a step below the stability limit", err.what());
+    throw InputError(scene.engine.path + ": " + err.what());  // e.g. a rigid clump that cannot be one
   }
   // Sampling interval: the scene's, or about output.samples rows over a run of known length.
   std::optional<double> expected;

@@ -5,6 +5,8 @@ add_library(kolsky_engine
   simulation.cpp
   clump_mass.cpp
   rigid_clumps.cpp
+  label_image.cpp
+  image_mesostructure.cpp
   packing.cpp
   scene_reader.cpp
   run_file.cpp
@@ -19,6 +21,7 @@ add_library(kolsky_engine
 target_include_directories(kolsky_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(tomlplusplus REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PNG REQUIRED)
 target_include_directories(kolsky_engine PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(kolsky_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES} PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(kolsky_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES} PRIVATE PNG::PNG tomlplusplus::tomlplusplus)
 target_compile_definitions(kolsky_engine PUBLIC ${HDF5_C_DEFINITIONS})

@@ -154,6 +154,47 @@ MesostructureSpec read_mesostructure(SceneReader& r, const EngineScene& s) {
   return spec;
 }
 
+// [mesostructure.image]: a labelled image (2D) or voxel volume (3D), read and checked here so that a
+// bad image stops the run before anything is built.
+ImageMesostructureSpec read_image_mesostructure(SceneReader& r, int dimension) {
+  const std::string k = "mesostructure.image.";
+  for (const char* other : {"aggregate_fraction", "grading", "shape", "aspect_ratio", "faces", "min_gap", "pore_fraction",
+                            "pore_d_min", "pore_d_max", "attempts"})
+    if (r.has(std::string("mesostructure.") + other))
+      r.fail(std::string("mesostructure.") + other,
+             "no grading or placement keys beside [mesostructure.image] (the image is the mesostructure)", "both");
+  ImageMesostructureSpec spec;
+  const std::string file = r.path_value(k + "file");
+  const std::string dataset = r.text_value(k + "dataset", {}, std::string());
+  auto image = std::make_shared<LabelImage>(read_label_image(file, dataset));
+  if (image->dimension() != dimension)
+    r.fail(k + "file", dimension == 2 ? "a 2D image for dimension = 2" : "a 3D voxel volume for dimension = 3",
+           image->dimension() == 2 ? "a 2D image" : "a volume of " + std::to_string(image->nz) + " slices");
+  if (image->spacing_m && !r.has(k + "pixel_size")) {
+    spec.pixel_m = *image->spacing_m;
+  } else {
+    spec.pixel_m = r.quantity(k + "pixel_size", Unit::length, {0.0, 1.0, true});
+  }
+  auto& L = spec.labels;
+  L.mortar = static_cast<std::uint16_t>(r.integer(k + "labels.mortar", 0, 65535, 0));
+  L.pore = static_cast<std::uint16_t>(r.integer(k + "labels.pore", 0, 65535, 1));
+  const auto agg = r.vector(k + "labels.aggregate", Unit::none, 2, {0.0, 65535.0}, std::vector<double>{2, 65535});
+  if (agg[1] < agg[0] || agg[0] != std::floor(agg[0]) || agg[1] != std::floor(agg[1]))
+    r.fail(k + "labels.aggregate", "[first, last] integer labels with first <= last", "[" + num(agg[0]) + ", " + num(agg[1]) + "]");
+  L.aggregate_min = static_cast<std::uint16_t>(agg[0]);
+  L.aggregate_max = static_cast<std::uint16_t>(agg[1]);
+  if (L.mortar == L.pore) r.fail(k + "labels.pore", "a label different from the mortar's", std::to_string(L.pore));
+  const long long bad = first_unknown_label(*image, L);
+  if (bad >= 0)
+    throw InputError(file + ": " + image->where(static_cast<std::size_t>(bad)) + " has label " +
+                     std::to_string(image->labels[static_cast<std::size_t>(bad)]) + ", expected mortar " +
+                     std::to_string(L.mortar) + ", pore " + std::to_string(L.pore) + " or an aggregate " +
+                     std::to_string(L.aggregate_min) + " to " + std::to_string(L.aggregate_max) + " (set by " +
+                     k + "labels in " + r.path() + ")");
+  spec.image = image;
+  return spec;
+}
+
 }  // namespace
 
 EngineScene read_engine_scene(SceneReader& r) {
@@ -174,12 +215,41 @@ EngineScene read_engine_scene(SceneReader& r) {
     read_interface_table(r, s);
   }
 
+  if (r.has("mesostructure.image")) {
+    if (r.text_value("particles.source", {"generate", "csv"}) != "generate")
+      r.fail("mesostructure.image", "particles.source = \"generate\" (imported spheres carry their own phases)", "csv");
+    if (s.interfaces.phase_index("aggregate") < 0)
+      r.fail("mesostructure", "a phase named \"aggregate\" (use [concrete], or define it under [materials])", "none");
+    s.image_mesostructure = read_image_mesostructure(r, s.dimension);
+  }
+
   // Particles.
   auto& ps = s.particles;
   ps.kind = r.text_value("particles.source", {"generate", "csv"});
   if (ps.kind == "generate") {
     const std::string g = "particles.generate.";
-    ps.box_m = r.vector(g + "size", Unit::length, D, positive);
+    if (s.image_mesostructure) {
+      // The packing fills the image; a size, if given, must agree with it to half a pixel.
+      const auto& im = *s.image_mesostructure;
+      const int n[3] = {im.image->nx, im.image->ny, im.image->nz};
+      std::vector<double> extent;
+      std::string text;
+      for (std::size_t k = 0; k < D; ++k) {
+        extent.push_back(n[k] * im.pixel_m);
+        text += (k ? " x " : "") + num(extent[k] * 1e3);
+      }
+      text += " mm (" + std::to_string(n[0]) + " x " + std::to_string(n[1]) + (D == 3 ? " x " + std::to_string(n[2]) : "") +
+              " pixels of " + num(im.pixel_m * 1e3) + " mm)";
+      if (r.has(g + "size")) {
+        ps.box_m = r.vector(g + "size", Unit::length, D, positive);
+        for (std::size_t k = 0; k < D; ++k)
+          if (std::abs(ps.box_m[k] - extent[k]) > 0.5 * im.pixel_m)
+            r.fail(g + "size", "the image's extent " + text + ", or no size", "a size that differs (image size mismatch)");
+      }
+      ps.box_m = extent;
+    } else {
+      ps.box_m = r.vector(g + "size", Unit::length, D, positive);
+    }
     ps.r_min_m = r.quantity(g + "r_min", Unit::length, positive);
     ps.r_max_m = r.quantity(g + "r_max", Unit::length, positive);
     if (ps.r_min_m > ps.r_max_m)
@@ -198,7 +268,7 @@ EngineScene read_engine_scene(SceneReader& r) {
   } else {
     ps.bond_range = r.quantity("particles.bond_range", Unit::none, {0.0, 2.0}, 1.0);
   }
-  if (r.has("mesostructure")) {
+  if (r.has("mesostructure") && !s.image_mesostructure) {
     if (ps.kind != "generate")
       r.fail("mesostructure", "particles.source = \"generate\" (imported spheres carry their own phases)", "\"" + ps.kind + "\"");
     if (s.interfaces.phase_index("aggregate") < 0)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "interface_table.hpp"
+#include "image_mesostructure.hpp"
 #include "mesostructure.hpp"
 #include "scene_reader.hpp"
 #include "simulation.hpp"
@@ -50,6 +51,7 @@ struct EngineScene {
   ConcreteScene concrete;
   ParticleSource particles;
   std::optional<MesostructureSpec> mesostructure;  // aggregates and pores in a generated packing
+  std::optional<ImageMesostructureSpec> image_mesostructure;  // or from a labelled image / volume
   std::vector<WallSpec> walls;
   std::vector<double> gravity;
   double damping_alpha = 0.0;

@@ -29,7 +29,19 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
     o << "\n  note: " << unbonded_overlaps
       << " overlapping pairs are left without a bond by the coordination target; they start with a repulsive"
          " force (raise particles.coordination or use particles.bond_range to bond them)";
-  if (has_mesostructure) {
+  if (has_mesostructure && !image_source.empty()) {
+    o << "\n  mesostructure from " << image_source << ": " << aggregates << " aggregates, "
+      << 100.0 * aggregate_fraction_placed << " % of the pixels; aggregate spheres " << 100.0 * aggregate_sphere_fraction
+      << " % of the sphere volume; pores " << 100.0 * pore_fraction_placed << " % of the pixels, " << removed_in_pores
+      << " spheres removed from them";
+    if (!sieve_m.empty()) {
+      o << "\n  aggregate sizes (equivalent diameter; sieve mm: passing %):";
+      for (std::size_t k = 0; k < sieve_m.size(); ++k) o << " " << sieve_m[k] * 1e3 << ": " << std::lround(100.0 * passing_placed[k]);
+    }
+    if (aggregates_without_spheres > 0)
+      o << "\n  note: " << aggregates_without_spheres
+        << " labelled aggregates hold no sphere centre (smaller than the spheres) and are mortar in effect";
+  } else if (has_mesostructure) {
     o << "\n  mesostructure: " << aggregates << " aggregates, " << 100.0 * aggregate_fraction_placed << " % of the specimen (asked "
       << 100.0 * aggregate_fraction_requested << " %); aggregate spheres " << 100.0 * aggregate_sphere_fraction
       << " % of the sphere volume; " << pores << " macropores, " << 100.0 * pore_fraction_placed << " % (asked "
@@ -60,6 +72,19 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
 
 namespace {
 
+// Aggregate spheres' share of the sphere area (2D) or volume (3D).
+template <int D>
+double aggregate_sphere_share(const ParticleStore<D>& P) {
+  double solid_all = 0.0, solid_agg = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double r = P.radius[i];
+    const double m = D == 2 ? r * r : r * r * r;
+    solid_all += m;
+    if (P.clump[i] >= 0) solid_agg += m;
+  }
+  return solid_all > 0.0 ? solid_agg / solid_all : 0.0;
+}
+
 // Places aggregates and pores, assigns the spheres to them and fills the mesostructure part of the
 // report, with the grading of what was placed next to the requested curve.
 template <int D>
@@ -81,14 +106,7 @@ void apply_mesostructure(const MesostructureSpec& spec, const InterfaceTable& ta
   rep.pore_fraction_requested = meso.pore_measure_requested / box;
   rep.pore_fraction_placed = meso.pore_measure_placed / box;
   for (auto c : assigned.spheres_per_aggregate) rep.aggregates_without_spheres += c == 0;
-  double solid_all = 0.0, solid_agg = 0.0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const double r = P.radius[i];
-    const double m = D == 2 ? r * r : r * r * r;
-    solid_all += m;
-    if (P.clump[i] >= 0) solid_agg += m;
-  }
-  rep.aggregate_sphere_fraction = solid_all > 0.0 ? solid_agg / solid_all : 0.0;
+  rep.aggregate_sphere_fraction = aggregate_sphere_share(P);
   if (spec.grading && meso.aggregate_measure_placed > 0.0) {
     rep.sieve_m = spec.grading->sizes_m();
     for (double d : rep.sieve_m) {
@@ -97,6 +115,38 @@ void apply_mesostructure(const MesostructureSpec& spec, const InterfaceTable& ta
       for (const auto& a : meso.aggregates)
         if (a.diameter_m <= d) below += equivalent_measure(D, a.diameter_m);
       rep.passing_placed.push_back(below / meso.aggregate_measure_placed);
+    }
+  }
+}
+
+// The mesostructure of a labelled image: report what it holds, in the terms of the generated one.
+template <int D>
+void apply_image_mesostructure(const ImageMesostructureSpec& spec, const InterfaceTable& table, ParticleStore<D>& P,
+                               SpecimenReport& rep) {
+  const auto a = assign_from_image<D>(spec, static_cast<std::uint8_t>(table.phase_index("aggregate")), P);
+  const auto& img = *spec.image;
+  rep.has_mesostructure = true;
+  rep.image_source = img.path + " (" + std::to_string(img.nx) + " x " + std::to_string(img.ny) +
+                     (D == 3 ? " x " + std::to_string(img.nz) : "") + " pixels of " + num(spec.pixel_m * 1e3) + " mm)";
+  rep.aggregates = a.aggregates;
+  rep.aggregate_fraction_placed = a.aggregate_fraction;
+  rep.pore_fraction_placed = a.pore_fraction;
+  rep.removed_in_pores = a.removed_in_pores;
+  for (auto c : a.spheres_per_aggregate) rep.aggregates_without_spheres += c == 0;
+  rep.aggregate_sphere_fraction = aggregate_sphere_share(P);
+  if (!a.aggregate_diameter_m.empty()) {
+    // Sieves at powers of two mm (0.125 ... ), from below the smallest to the largest aggregate.
+    const double d_min = *std::min_element(a.aggregate_diameter_m.begin(), a.aggregate_diameter_m.end());
+    const double d_max = *std::max_element(a.aggregate_diameter_m.begin(), a.aggregate_diameter_m.end());
+    double total = 0.0;
+    for (double d : a.aggregate_diameter_m) total += equivalent_measure(D, d);
+    for (double sieve = 0.125e-3; sieve < 2.0 * d_max; sieve *= 2.0) {
+      if (sieve * 2.0 < d_min) continue;
+      double below = 0.0;
+      for (double d : a.aggregate_diameter_m)
+        if (d <= sieve) below += equivalent_measure(D, d);
+      rep.sieve_m.push_back(sieve);
+      rep.passing_placed.push_back(below / total);
     }
   }
 }
@@ -130,6 +180,7 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
     read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
   }
   if (scene.mesostructure) apply_mesostructure<D>(*scene.mesostructure, scene.interfaces, P, rep);
+  if (scene.image_mesostructure) apply_image_mesostructure<D>(*scene.image_mesostructure, scene.interfaces, P, rep);
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) P.set_sphere_mass(i, scene.interfaces.phases()[P.phase[i]].density_kg_m3);
   sort_spatially(P);

@@ -33,6 +33,7 @@ struct SpecimenReport {
   double aggregate_sphere_fraction = 0.0;  // aggregate spheres' area/volume share of all spheres
   std::vector<double> sieve_m, passing_requested, passing_placed;  // grading of the placed aggregates
   std::size_t aggregates_without_spheres = 0;
+  std::string image_source;  // the labelled image the mesostructure came from, if any
   // Rigid clumps: bodies, their spheres, and the bonds the breakable mode would have had inside them.
   bool rigid = false;
   std::size_t rigid_clumps = 0, rigid_members = 0, bonds_inside_rigid_clumps = 0;  // smaller than the spheres: they vanish

@@ -16,8 +16,10 @@ add_executable(kolsky_tests
   test_mesostructure.cpp
   test_concrete.cpp
   test_rigid_clumps.cpp
+  test_label_image.cpp
 )
-target_link_libraries(kolsky_tests PRIVATE kolsky_app Catch2::Catch2)
+find_package(PNG REQUIRED)
+target_link_libraries(kolsky_tests PRIVATE kolsky_app Catch2::Catch2 PNG::PNG)
 target_compile_definitions(kolsky_tests PRIVATE KOLSKY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                KOLSKY_BINARY="$<TARGET_FILE:kolsky>")
 add_dependencies(kolsky_tests kolsky)
