@@ -98,6 +98,7 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   auto& runner = run.runner;
   auto& platen = run.platen;
   const auto& rep = run.specimen;
+  const double scene_limit = parsed.platen ? parsed.platen->inertial_number_limit : 0.0;
   runner.progress = !opt.quiet;
   if (opt.explain) {
     std::cout << run.header() << sim.pipeline.explain();
@@ -150,6 +151,8 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     file.set_number_attribute("/meta", "wave_speed_m_s", in.wave_speed_m_s);
     file.set_number_attribute("/meta", "wave_stress_ratio", in.wave_stress_ratio);
     file.set_number_attribute("/meta", "transits_before_peak", in.transits_before_peak);
+    file.set_number_attribute("/meta", "inertial_number_at_peak", in.inertial_number);
+    file.set_number_attribute("/meta", "mass_scale", sim.mass_scale);
   }
   file.set_text_attribute("/meta", "status", res.status);
   file.close();
@@ -170,6 +173,13 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     if (in.wave_speed_m_s == 0.0) std::cout << " -- the load never reached the bottom platen";
     else if (in.transits_before_peak < 2.0 || in.wave_stress_ratio > 0.5)
       std::cout << " -- wave dominated (REFERENCES.md 6.2: N_tr < 2 or rho c v > f_c / 2): f_c is apparent";
+    std::cout << "\n  inertial number at the peak I = " << in.inertial_number << " (rate d sqrt(rho / f_c)";
+    if (sim.mass_scale != 1.0) {
+      std::cout << ", masses x " << sim.mass_scale << ")";
+      if (in.inertial_number > scene_limit) std::cout << " -- above the limit " << scene_limit << ": not quasi-static";
+    } else {
+      std::cout << ")";
+    }
     std::cout << "\n";
   }
   print_broken_fractions(sim);

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "inertial_number.hpp"
 #include "watchdog.hpp"
 
 namespace kolsky {
@@ -13,8 +14,19 @@ ParsedScene parse_scene(const std::string& path) {
   s.engine = read_engine_scene(reader);
   s.platen = read_platen_scene(reader, s.engine.dimension);
   reader.finish();
-  const auto& e = s.engine;
+  auto& e = s.engine;
   const auto& p = s.platen;
+  if (e.time_step_rule == "paper") {
+    // The compression study's dt = 1e-8 s / rate (Nitka & Tejchman, section 2).
+    if (!p) reader.fail("time_step.rule", "a [platen] loading (the paper's step is 1e-8 s / strain rate)", "\"paper\"");
+    e.time_step.fixed_s = 1e-8 / p->strain_rate_per_s;
+  }
+  if (e.mass_scale != 1.0) {
+    if (!p) reader.fail("mass_scaling.factor", "a [platen] loading (the inertial number needs its strain rate)", "no platen");
+    if (!p->mass_scaling_reference_stress_Pa)
+      reader.fail("mass_scaling.reference_stress",
+                  "the stress at which to judge the inertial number before the run (e.g. the expected f_c)", "none");
+  }
   if (!e.stop_time_s && !e.stop_steps && !(p && (p->stop_strain || p->stop_post_peak_fraction)))
     reader.fail("stop", "at least one stop condition (stop.time, stop.steps, stop.strain, stop.post_peak_fraction)",
                 "none");
@@ -27,16 +39,36 @@ ParsedScene parse_scene(const std::string& path) {
 template <int D>
 SceneRun<D>::SceneRun(const ParsedScene& scene) {
   const auto& e = scene.engine;
+  time_step_rule_ = e.time_step_rule;
+  if (scene.platen) platen_limit_ = scene.platen->inertial_number_limit;
   specimen = build_specimen<D>(e, sim);
   if (scene.platen) {
     platen.emplace(*scene.platen, specimen);
     platen->add_walls(sim);
+    const auto& ps = *scene.platen;
+    if (e.mass_scale != 1.0) {
+      // Refuse a mass-scaled run that would not be quasi-static, before it starts.
+      double d = 0.0, rho = 0.0;
+      grain_size_and_density(sim.particles, d, rho);
+      prior_inertial_number_ = inertial_number(ps.strain_rate_per_s, d, rho * e.mass_scale, *ps.mass_scaling_reference_stress_Pa);
+      if (prior_inertial_number_ > ps.inertial_number_limit && !ps.allow_above_inertial_limit) {
+        std::ostringstream m;
+        m << "an inertial number I = rate d sqrt(rho f / p) <= " << ps.inertial_number_limit << " (with d = " << d * 1e3
+          << " mm, rho = " << rho << " kg/m^3, p = reference_stress), or mass_scaling.allow_above_limit = true";
+        scene.reader->fail("mass_scaling.factor", m.str(), "I = " + num(prior_inertial_number_) + " at factor " + num(e.mass_scale));
+      }
+    }
   }
   try {
     sim.initialise();
   } catch (const std::invalid_argument& err) {
-    if (scene.engine.time_step.fixed_s && std::string(err.what()).rfind("fixed time step", 0) == 0)
-      scene.reader->fail("time_step.fixed", "a step below the stability limit", err.what());
+    const bool step = std::string(err.what()).rfind("fixed time step", 0) == 0;
+    if (step && e.time_step_rule == "paper")
+      scene.reader->fail("time_step.rule",
+                         "the paper's step 1e-8 s / rate below the stability limit (at this rate it is not: use the "
+                         "stable rule, or mass scaling to raise the limit)",
+                         err.what());
+    if (step) scene.reader->fail("time_step.fixed", "a step below the stability limit", err.what());
     throw InputError(scene.engine.path + ": " + err.what());  // e.g. a rigid clump that cannot be one
   }
   // Sampling interval: the scene's, or about output.samples rows over a run of known length.
@@ -72,8 +104,14 @@ std::string SceneRun<D>::header() const {
   std::ostringstream head;
   head << specimen.text(sim.interfaces) << "\n";
   head << "time step " << sim.dt_s << " s ("
-       << (sim.time_step.fixed_s ? "fixed" : "safety factor " + num(sim.time_step.safety_factor))
+       << (time_step_rule_ == "paper" ? "the paper's rule 1e-8 s / rate"
+           : sim.time_step.fixed_s  ? "fixed"
+                                    : "safety factor " + num(sim.time_step.safety_factor))
        << ", stability limit " << sim.critical_dt() << " s), damping alpha_d = " << sim.damping_alpha << "\n";
+  if (sim.mass_scale != 1.0)
+    head << "mass scaling: every mass x " << sim.mass_scale << "; inertial number before the run I = "
+         << prior_inertial_number_ << " (at the reference stress; the limit is "
+         << (platen ? num(platen_limit_) : std::string("-")) << ")\n";
   if (platen)
     head << "platen: strain rate " << platen->platen_speed_m_s() / platen->height_m() << " 1/s, H0 = "
          << platen->height_m() * 1e3 << " mm, speed " << platen->platen_speed_m_s()

@@ -37,6 +37,12 @@ class SceneRun {
   Runner<D> runner{sim, recorder};
   // Text shown before a run and by --explain: specimen, time step, loading.
   std::string header() const;
+  double prior_inertial_number() const { return prior_inertial_number_; }
+
+ private:
+  double prior_inertial_number_ = 0.0;
+  double platen_limit_ = 0.0;
+  std::string time_step_rule_;
 };
 
 extern template class SceneRun<2>;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inertial_number.hpp"
+
 namespace kolsky {
 
 std::optional<PlatenSpec> read_platen_scene(SceneReader& r, int dimension) {
@@ -20,6 +22,10 @@ std::optional<PlatenSpec> read_platen_scene(SceneReader& r, int dimension) {
   if (r.has("stop.strain")) s.stop_strain = r.quantity("stop.strain", Unit::none, {0.0, 1.0, true});
   if (r.has("stop.post_peak_fraction"))
     s.stop_post_peak_fraction = r.quantity("stop.post_peak_fraction", Unit::none, {0.0, 1.0, true});
+  if (r.has("mass_scaling.reference_stress"))
+    s.mass_scaling_reference_stress_Pa = r.quantity("mass_scaling.reference_stress", Unit::pressure, {0.0, 1e12, true});
+  s.inertial_number_limit = r.quantity("mass_scaling.inertial_number_limit", Unit::none, {0.0, 1.0, true}, 1e-4);
+  s.allow_above_inertial_limit = r.boolean("mass_scaling.allow_above_limit", false);
   return s;
 }
 
@@ -142,8 +148,28 @@ InertiaIndicators PlatenTest<D>::inertia() const {
       in.wave_stress_ratio = in.density_kg_m3 * in.wave_speed_m_s * platen_speed_m_s() / peak_.stress_Pa;
     in.transits_before_peak = peak_.time_s / *arrival_time_s_;
   }
+  if (peak_.stress_Pa > 0.0) {
+    double d = 0.0, rho = 0.0;
+    grain_size_and_density(sim_->particles, d, rho);
+    in.inertial_number = inertial_number(spec_.strain_rate_per_s, d, rho, peak_.stress_Pa);
+  }
   return in;
 }
+
+template <int D>
+void grain_size_and_density(const ParticleStore<D>& p, double& diameter_m, double& density_kg_m3) {
+  double r_sum = 0.0, mass = 0.0, volume = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    r_sum += p.radius[i];
+    mass += p.mass[i];
+    volume += 4.0 / 3.0 * M_PI * p.radius[i] * p.radius[i] * p.radius[i];
+  }
+  diameter_m = p.size() ? 2.0 * r_sum / static_cast<double>(p.size()) : 0.0;
+  density_kg_m3 = volume > 0.0 ? mass / volume : 0.0;
+}
+
+template void grain_size_and_density<2>(const ParticleStore<2>&, double&, double&);
+template void grain_size_and_density<3>(const ParticleStore<3>&, double&, double&);
 
 template class PlatenTest<2>;
 template class PlatenTest<3>;

@@ -27,6 +27,11 @@ struct PlatenSpec {
   int axis = 1;  // loading axis: y
   std::optional<double> stop_strain;
   std::optional<double> stop_post_peak_fraction;  // stop when stress < fraction * peak after the peak
+  // [mass_scaling] (the factor itself is the engine's): the stress at which the inertial number is
+  // judged before the run (required with a factor > 1), the limit, and whether to run above it.
+  std::optional<double> mass_scaling_reference_stress_Pa;
+  double inertial_number_limit = 1e-4;
+  bool allow_above_inertial_limit = false;
 };
 
 // Reads [platen] and the platen's stop keys; nullopt if the scene has no [platen].
@@ -44,7 +49,12 @@ struct InertiaIndicators {
   double wave_speed_m_s = 0.0;    // 0 if the load never reached the bottom platen
   double wave_stress_ratio = 0.0; // rho c v / f_c
   double transits_before_peak = 0.0;  // t_peak c / H0 = eps_peak c / (rate H0)
+  double inertial_number = 0.0;       // rate d sqrt(rho_particle / f_c), masses as scaled
 };
+
+// Mean sphere diameter and mean particle density (mass / sphere volume, as scaled) of a specimen.
+template <int D>
+void grain_size_and_density(const ParticleStore<D>& p, double& diameter_m, double& density_kg_m3);
 
 template <int D>
 class PlatenTest {

@@ -302,7 +302,13 @@ EngineScene read_engine_scene(SceneReader& r) {
   s.gravity = r.vector("gravity", Unit::acceleration, D, {-1e6, 1e6}, std::vector<double>(D, 0.0));
 
   s.damping_alpha = r.quantity("damping.alpha", Unit::none, {0.0, 0.99}, 0.0);
-  if (r.has("time_step.fixed")) {
+  // The compression study's rule dt = 1e-8 s / rate (time_step.rule = "paper") is completed by the
+  // loading section, which knows the rate; the default is the stable step with a safety factor.
+  s.time_step_rule = r.text_value("time_step.rule", {"stable", "paper"}, std::string("stable"));
+  if (s.time_step_rule == "paper") {
+    for (const char* k : {"time_step.fixed", "time_step.safety_factor"})
+      if (r.has(k)) r.fail(k, "either time_step.rule = \"paper\" or a fixed step or safety factor", "both");
+  } else if (r.has("time_step.fixed")) {
     s.time_step.fixed_s = r.quantity("time_step.fixed", Unit::time, positive);
     if (r.has("time_step.safety_factor"))
       r.fail("time_step.safety_factor", "either time_step.fixed or time_step.safety_factor", "both");
@@ -311,6 +317,7 @@ EngineScene read_engine_scene(SceneReader& r) {
   }
   s.time_step.enforce_limit = r.boolean("time_step.enforce_limit", true);
   s.skin_m = r.quantity("neighbours.skin", Unit::length, positive, 0.0);
+  s.mass_scale = r.quantity("mass_scaling.factor", Unit::none, {1.0, 1e12}, 1.0);
 
   if (r.has("stop.time")) s.stop_time_s = r.quantity("stop.time", Unit::time, positive);
   if (r.has("stop.steps")) s.stop_steps = r.integer("stop.steps", 1, INT64_MAX / 2);

@@ -56,6 +56,8 @@ struct EngineScene {
   std::vector<double> gravity;
   double damping_alpha = 0.0;
   TimeStepRule time_step;
+  std::string time_step_rule = "stable";  // or "paper": dt = 1e-8 s / strain rate (set by the loading)
+  double mass_scale = 1.0;
   double skin_m = 0.0;
   std::optional<double> stop_time_s;
   std::optional<std::int64_t> stop_steps;

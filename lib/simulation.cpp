@@ -34,9 +34,16 @@ void Simulation<D>::initialise() {
     skin_m = 0.3 * mean_r;
   }
   broken.assign(InterfaceTable::kMaxInterfaces * 2, 0);
+  if (mass_scale != 1.0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      particles.mass[i] *= mass_scale;
+      particles.inv_mass[i] /= mass_scale;
+      particles.inv_inertia[i] /= mass_scale;
+    }
+  }
   if (interfaces.clumps_rigid()) {
     std::vector<double> density;
-    for (const auto& ph : interfaces.phases()) density.push_back(ph.density_kg_m3);
+    for (const auto& ph : interfaces.phases()) density.push_back(ph.density_kg_m3 * mass_scale);
     clumps.build(particles, density);
     for (std::size_t b = 0; b < bonds.size(); ++b)
       if (particles.clump[bonds.i[b]] >= 0 && particles.clump[bonds.i[b]] == particles.clump[bonds.j[b]])
@@ -113,6 +120,7 @@ void Simulation<D>::initialise() {
   } else {
     pipeline.skip("rigid_clumps", "no rigid clumps in the specimen");
   }
+  if (mass_scale == 1.0) pipeline.skip("mass scaling", "factor 1 (costs nothing either way: masses are scaled once)");
   if (!b) pipeline.skip("bond breakage", "no bonds in the specimen");
   if (!needs_shear_) pipeline.skip("shear springs", "no interface with nu_c > 0 and (bonds or friction)");
   if (!needs_rotation_) pipeline.skip("rotation", "no shear forces, so no torques");

@@ -51,6 +51,9 @@ class Simulation {
   TimeStepRule time_step;
   std::int64_t sample_every = 100;  // steps between samples of the energy ledger and the recorder
   double overlap_limit = 0.5;     // watchdog: largest overlap (beyond a bond's U_0) / smaller radius
+  // Mass scaling for quasi-static runs: every mass and moment of inertia times this factor, so the
+  // stable step grows by its square root (the platen checks the inertial number it implies).
+  double mass_scale = 1.0;
 
   // --- state ---
   PairList<D> pairs;

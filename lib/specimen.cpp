@@ -259,6 +259,7 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
   for (int k = 0; k < D; ++k) sim.gravity_m_s2[k] = scene.gravity[k];
   sim.damping_alpha = scene.damping_alpha;
   sim.time_step = scene.time_step;
+  sim.mass_scale = scene.mass_scale;
   sim.skin_m = scene.skin_m;
   rep.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;

@@ -3,6 +3,8 @@
 // and strain is the platen displacement over H0. A ramp-in follows its stated linear law.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "scene_run.hpp"
 #include "support.hpp"
@@ -60,4 +62,49 @@ TEST_CASE("a platen ramp-in raises the speed linearly to rate * H0", "[platen]")
   // worth of tolerance).
   const double expect = v_full * (run.sim.time_s - 10e-6);
   CHECK(-top.displacement_m[1] == Approx(expect).margin(2 * v_full * run.sim.dt_s));
+}
+
+TEST_CASE("the paper's time step rule and mass scaling with its inertial number check", "[platen][input]") {
+  std::ifstream in(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string base = ss.str();
+  auto at_rate = [&](const std::string& rate, const std::string& extra) {
+    std::string t = base;
+    t.replace(t.find("strain_rate = \"10 1/s\""), 22, "strain_rate = \"" + rate + "\"");
+    return t + extra;
+  };
+  SECTION("dt = 1e-8 s / rate, and refused where that is above the stability limit") {
+    const auto parsed = parse_scene(test::write_scene(at_rate("1 1/s", "[time_step]\nrule = \"paper\"\n"), "paper"));
+    SceneRun<2> run(parsed);
+    CHECK(run.sim.dt_s == 1e-8);
+    CHECK_THAT(run.header(), Catch::Contains("the paper's rule"));
+    // At 0.1 1/s the paper's 1e-7 s is above this specimen's limit (8.8e-8 s): exit 2, key named.
+    const auto r = test::run_kolsky(test::write_scene(at_rate("0.1 1/s", "[time_step]\nrule = \"paper\"\n"), "paper01"),
+                                    test::temp_dir("paper01"));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("'time_step.rule'") && Catch::Contains("1e-07 s is above the stability limit"));
+  }
+  SECTION("mass scaling multiplies every mass, lengthens the step by its square root, and checks I") {
+    const auto plain = parse_scene(test::write_scene(at_rate("0.1 1/s", ""), "plain"));
+    const auto scaled =
+        parse_scene(test::write_scene(at_rate("0.1 1/s", "[mass_scaling]\nfactor = 400\nreference_stress = \"4 MPa\"\n"), "ms"));
+    SceneRun<2> a(plain), b(scaled);
+    CHECK(b.sim.particles.mass[7] == Approx(400.0 * a.sim.particles.mass[7]).epsilon(1e-15));
+    CHECK(b.sim.dt_s == Approx(20.0 * a.sim.dt_s).epsilon(1e-12));
+    // I = rate d sqrt(rho f / p): 0.1 x 0.9006 mm x sqrt(2480.8 x 400 / 4 MPa) = 4.48e-5 (from the
+    // specimen's mean diameter and particle density, printed by the report).
+    CHECK(b.prior_inertial_number() == Approx(0.1 * 0.900595e-3 * std::sqrt(2480.84 * 400 / 4e6)).epsilon(1e-4));
+    // A factor that would not be quasi-static is refused, naming the key and the number.
+    const auto r = test::run_kolsky(
+        test::write_scene(at_rate("0.1 1/s", "[mass_scaling]\nfactor = 1e5\nreference_stress = \"4 MPa\"\n"), "ms_big"),
+        test::temp_dir("msbig"));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("'mass_scaling.factor'") && Catch::Contains("inertial number") &&
+                          Catch::Contains("allow_above_limit"));
+    const auto r2 = test::run_kolsky(test::write_scene(at_rate("0.1 1/s", "[mass_scaling]\nfactor = 10\n"), "ms_noref"),
+                                     test::temp_dir("msnoref"));
+    CHECK(r2.status == 2);
+    CHECK_THAT(r2.err, Catch::Contains("'mass_scaling.reference_stress'"));
+  }
 }
