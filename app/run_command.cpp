@@ -133,7 +133,13 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   bool finite = true;
   for (std::size_t i = 0; i < sim.particles.size() && finite; ++i)
     finite = sim.particles.position[i].allFinite() && sim.particles.velocity[i].allFinite();
-  if (finite) write_final_state(file, sim);
+  if (finite) {
+    write_final_state(file, sim);
+    Snapshot end = take_snapshot(sim);
+    if (platen) end.attributes = {{"strain", platen->strain()}, {"stress_Pa", platen->stress_Pa()}};
+    write_snapshot(file, "end", end);
+    if (platen && platen->peak_snapshot()) write_snapshot(file, "peak", *platen->peak_snapshot());
+  }
   else file.set_text_attribute("/meta", "final_state", "not written: non-finite positions or velocities");
   file.set_text_attribute("/meta", "stop_reason", res.stop_reason);
   file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);

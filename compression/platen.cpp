@@ -100,10 +100,16 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
                           stress_bottom_Pa() > 0.05 * max_top_stress_Pa_)
                         arrival_time_s_ = sim_->time_s;
                     }});
-  sim.pipeline.add({"platen_curve", "stress-strain point at every sample, for f_c and E", Hook::sample,
+  sim.pipeline.add({"platen_curve", "stress-strain point at every sample, for f_c and E; the state at the highest one (peak snapshot)", Hook::sample,
                     [this](std::int64_t) {
+                      const double s = stress_Pa();
                       curve_strain_.push_back(strain());
-                      curve_stress_.push_back(stress_Pa());
+                      curve_stress_.push_back(s);
+                      if (s > peak_snapshot_stress_Pa_) {  // rising: keep the state of the highest sample
+                        peak_snapshot_stress_Pa_ = s;
+                        peak_snapshot_ = take_snapshot(*sim_);
+                        peak_snapshot_->attributes = {{"strain", strain()}, {"stress_Pa", s}};
+                      }
                     },
                     sim.sample_every});
   if (spec_.ramp_time_s > 0.0)

@@ -14,6 +14,7 @@
 #include "scene_reader.hpp"
 #include "series_recorder.hpp"
 #include "simulation.hpp"
+#include "snapshot.hpp"
 #include "specimen.hpp"
 
 namespace kolsky {
@@ -79,6 +80,8 @@ class PlatenTest {
   // (strain, stress) at every sample of the run, for the curve's metrics.
   const std::vector<double>& curve_strain() const { return curve_strain_; }
   const std::vector<double>& curve_stress_Pa() const { return curve_stress_; }
+  // The state at the sample with the highest stress (the peak to within one sample interval).
+  const std::optional<Snapshot>& peak_snapshot() const { return peak_snapshot_; }
   // Steps to reach the stop strain (for choosing the sampling interval), if known.
   std::optional<double> expected_steps(double dt_s) const;
 
@@ -92,6 +95,8 @@ class PlatenTest {
   std::optional<double> arrival_time_s_;
   double max_top_stress_Pa_ = 0.0;
   std::vector<double> curve_strain_, curve_stress_;
+  std::optional<Snapshot> peak_snapshot_;
+  double peak_snapshot_stress_Pa_ = 0.0;
 };
 
 extern template class PlatenTest<2>;

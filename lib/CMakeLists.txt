@@ -7,6 +7,7 @@ add_library(kolsky_engine
   rigid_clumps.cpp
   label_image.cpp
   image_mesostructure.cpp
+  snapshot.cpp
   packing.cpp
   scene_reader.cpp
   run_file.cpp

@@ -2,6 +2,7 @@
 // The series columns every run records: time, step, energy ledger, broken bonds by interface type
 // and failure mode, and the force and work of every wall.
 #include <string>
+#include <vector>
 
 #include "series_recorder.hpp"
 #include "simulation.hpp"
@@ -26,11 +27,21 @@ void add_engine_columns(Simulation<D>& sim, SeriesRecorder& rec) {
   rec.add({"energy_balance_error", "", "(input - stored - dissipated) / energy through the system"},
           [&L] { return L.relative_error(); });
   const auto& ifaces = sim.interfaces.interfaces();
+  std::vector<double> initial(ifaces.size(), 0.0);
+  for (auto t : sim.bonds.interface_type) initial[t] += 1.0;
   for (std::size_t k = 0; k < ifaces.size(); ++k) {
     for (int mode = 0; mode < 2; ++mode) {
       const std::string m = mode == 0 ? "tensile" : "shear";
       rec.add({"broken_" + ifaces[k].name + "_" + m, "", "bonds of interface " + ifaces[k].name + " broken in " + m},
               [&sim, k, mode] { return static_cast<double>(sim.broken[k * 2 + mode]); });
+    }
+    // Percent of the type's initial bonds (the paper's Figs. 10-14), for types that have bonds.
+    if (initial[k] == 0.0) continue;
+    for (int mode = 0; mode < 2; ++mode) {
+      const std::string m = mode == 0 ? "tensile" : "shear";
+      rec.add({"broken_percent_" + ifaces[k].name + "_" + m, "%",
+               "bonds of interface " + ifaces[k].name + " broken in " + m + ", percent of its initial bonds"},
+              [&sim, k, mode, n0 = initial[k]] { return 100.0 * static_cast<double>(sim.broken[k * 2 + mode]) / n0; });
     }
   }
   const char* axis[3] = {"x", "y", "z"};

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -120,5 +121,67 @@ TEST_CASE("a run killed mid-way leaves the series recorded so far readable", "[o
   CHECK(time.size() >= 200);  // at least one batch
   for (std::size_t k = 1; k < time.size(); ++k) CHECK(time[k] > time[k - 1]);
   CHECK(read_text_attribute(f, "/meta", "status") == "running");  // it never claims to be complete
+  H5Fclose(f);
+}
+
+namespace {
+
+std::vector<long long> read_ints(hid_t f, const char* name) {
+  hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  REQUIRE(d >= 0);
+  hid_t s = H5Dget_space(d);
+  std::vector<long long> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+  if (!v.empty()) H5Dread(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(s);
+  H5Dclose(d);
+  return v;
+}
+
+double read_number_attribute(hid_t f, const char* obj, const char* name) {
+  double v = NAN;
+  hid_t o = H5Oopen(f, obj, H5P_DEFAULT);
+  hid_t a = H5Aopen(o, name, H5P_DEFAULT);
+  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  H5Oclose(o);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("a platen run keeps snapshots at its peak and its end, and broken percentages in its series", "[output]") {
+  const auto out = test::temp_dir("snap");
+  const auto r = test::run_kolsky(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml", out);
+  REQUIRE(r.status == 0);
+  hid_t f = H5Fopen((out + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  const auto stress = read_doubles(f, "/series/stress");
+  const auto strain = read_doubles(f, "/series/strain");
+  const auto step = read_doubles(f, "/series/step");
+  // The peak snapshot is the sample with the highest stress.
+  const auto top = static_cast<std::size_t>(std::max_element(stress.begin(), stress.end()) - stress.begin());
+  CHECK(read_number_attribute(f, "/snapshots/peak", "stress_Pa") == stress[top]);
+  CHECK(read_number_attribute(f, "/snapshots/peak", "strain") == strain[top]);
+  CHECK(read_number_attribute(f, "/snapshots/peak", "step") == step[top]);
+  // Its cracks are those counted in the series at that row, and every one of them is still there
+  // at the end with the same failure mode (a broken bond never heals).
+  const auto at_peak = read_ints(f, "/snapshots/peak/bond_failure");
+  const auto at_end = read_ints(f, "/snapshots/end/bond_failure");
+  const auto iface = read_ints(f, "/bonds/interface");
+  REQUIRE(at_peak.size() == iface.size());
+  long long broken_peak = 0, broken_end = 0, itz_tensile_peak = 0, itz_bonds = 0;
+  for (std::size_t b = 0; b < at_peak.size(); ++b) {
+    if (at_peak[b] != 0) CHECK(at_end[b] == at_peak[b]);
+    broken_peak += at_peak[b] != 0;
+    broken_end += at_end[b] != 0;
+    itz_bonds += iface[b] == 2;
+    itz_tensile_peak += iface[b] == 2 && at_peak[b] == 1;
+  }
+  CHECK(broken_end > broken_peak);
+  CHECK(read_doubles(f, "/series/broken_itz_tensile")[top] == itz_tensile_peak);
+  CHECK(read_doubles(f, "/series/broken_percent_itz_tensile")[top] ==
+        Approx(100.0 * itz_tensile_peak / itz_bonds).epsilon(1e-12));
+  // The end snapshot is the final state.
+  CHECK(read_doubles(f, "/snapshots/end/position") == read_doubles(f, "/particles/position"));
   H5Fclose(f);
 }
