@@ -6,20 +6,22 @@
 namespace kolsky {
 
 StressStrainMetrics stress_strain_metrics(const std::vector<double>& strain, const std::vector<double>& stress,
-                                          double lower, double upper) {
+                                          double lower, double upper, std::size_t peak_from) {
   if (strain.size() != stress.size()) throw std::invalid_argument("strain and stress series differ in length");
   if (!(lower >= 0.0 && upper > lower && upper <= 1.0)) throw std::invalid_argument("need 0 <= lower < upper <= 1");
   StressStrainMetrics m;
   m.lower_fraction = lower;
   m.upper_fraction = upper;
+  if (peak_from >= stress.size()) peak_from = 0;
   if (stress.empty()) return m;
-  const auto peak = static_cast<std::size_t>(std::max_element(stress.begin(), stress.end()) - stress.begin());
+  const auto peak =
+      static_cast<std::size_t>(std::max_element(stress.begin() + static_cast<long>(peak_from), stress.end()) - stress.begin());
   m.f_c_Pa = stress[peak];
   m.strain_at_f_c = strain[peak];
   if (m.f_c_Pa <= 0.0) return m;
-  // First upward crossing of a level before the peak, interpolated.
+  // Last upward crossing of a level before the peak, interpolated.
   auto crossing = [&](double level) -> std::optional<double> {
-    for (std::size_t k = 1; k <= peak; ++k)
+    for (std::size_t k = peak; k >= 1; --k)
       if (stress[k - 1] < level && stress[k] >= level) {
         const double t = (level - stress[k - 1]) / (stress[k] - stress[k - 1]);
         return strain[k - 1] + t * (strain[k] - strain[k - 1]);

@@ -1,8 +1,10 @@
 #pragma once
 // Metrics of a compressive stress-strain curve (strain and stress positive in compression):
-// f_c = the largest stress, the strain at f_c, and the elastic modulus E as the secant of the rising
-// branch between 10 % and 40 % of f_c (points found by linear interpolation between samples), the
-// usual definition for concrete that keeps the seating at the start and the pre-peak cracking out.
+// f_c = the largest stress (searched from sample `peak_from`, e.g. after a platen's impact transient),
+// the strain at f_c, and the elastic modulus E as the secant of the rising branch that leads to the
+// peak, between 10 % and 40 % of f_c (the last upward crossings of those levels before the peak,
+// interpolated between samples): the usual definition for concrete that keeps the seating at the
+// start and the pre-peak cracking out, and an impact transient before the branch too.
 #include <optional>
 #include <vector>
 
@@ -16,6 +18,7 @@ struct StressStrainMetrics {
 };
 
 StressStrainMetrics stress_strain_metrics(const std::vector<double>& strain, const std::vector<double>& stress_Pa,
-                                          double lower_fraction = 0.1, double upper_fraction = 0.4);
+                                          double lower_fraction = 0.1, double upper_fraction = 0.4,
+                                          std::size_t peak_from = 0);
 
 }  // namespace kolsky

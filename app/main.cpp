@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   kolsky::RunOptions run;
   auto* cmd = app.add_subcommand("run", "run a scene file: writes OUT/run.h5 and OUT/series.csv");
   cmd->add_option("scene", run.scene_path, "scene file (TOML, see cases/README.md)")->required();
+  cmd->add_option("--set", run.overrides, "KEY=VALUE over the scene's value (repeatable), e.g. --set platen.strain_rate=\"100 1/s\"")
+      ->allow_extra_args(false);
   cmd->add_option("-o,--output", run.output_dir, "output directory (default: [output] directory, else out/<scene name>)");
   cmd->add_option("--threads", run.threads, "OpenMP threads (results are identical for any number)")
       ->check(CLI::Range(1, 1024));

@@ -147,11 +147,13 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   std::optional<StressStrainMetrics> metrics;
   std::optional<InertiaIndicators> inertia;
   if (platen) {
-    metrics = stress_strain_metrics(platen->curve_strain(), platen->curve_stress_Pa());
+    metrics = stress_strain_metrics(platen->curve_strain(), platen->curve_stress_Pa(), 0.1, 0.4,
+                                    platen->curve_arrival_index());
     inertia = platen->inertia();
     const auto& in = *inertia;
     file.set_number_attribute("/meta", "peak_stress_Pa", platen->peak().stress_Pa);
     file.set_number_attribute("/meta", "strain_at_peak", platen->peak().strain);
+    file.set_number_attribute("/meta", "transient_peak_stress_Pa", platen->transient_peak().stress_Pa);
     if (metrics->E_Pa) file.set_number_attribute("/meta", "E_secant_10_40_Pa", *metrics->E_Pa);
     file.set_number_attribute("/meta", "density_kg_m3", in.density_kg_m3);
     file.set_number_attribute("/meta", "wave_speed_m_s", in.wave_speed_m_s);
@@ -170,6 +172,10 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   if (platen) {
     std::cout << "  peak stress f_c = " << platen->peak().stress_Pa / 1e6 << " MPa at strain " << platen->peak().strain
               << " (alpha_d = " << sim.damping_alpha << ")\n";
+    const auto& tp = platen->transient_peak();
+    if (platen->arrival_time_s() && tp.stress_Pa > 0.5 * platen->peak().stress_Pa)
+      std::cout << "  impact transient before the load reached the bottom platen: mean stress " << tp.stress_Pa / 1e6
+                << " MPa at strain " << tp.strain << " (not counted as f_c)\n";
     std::cout << "  E = " << (metrics->E_Pa ? std::to_string(*metrics->E_Pa / 1e9) + " GPa" : std::string("n/a"))
               << " (secant of the rising branch between 10 % and 40 % of f_c)\n";
     const auto& in = *inertia;
@@ -203,7 +209,7 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
 int run_command(const RunOptions& opt) {
   try {
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
-    const ParsedScene parsed = parse_scene(opt.scene_path);
+    const ParsedScene parsed = parse_scene(opt.scene_path, opt.overrides);
     return parsed.engine.dimension == 2 ? run_dimension<2>(parsed, opt) : run_dimension<3>(parsed, opt);
   } catch (const InputError& e) {
     std::cerr << "kolsky: " << e.what() << "\n";

@@ -1,11 +1,13 @@
 #pragma once
 // `kolsky run`: scene file -> specimen -> pipeline -> HDF5 + CSV output.
 #include <string>
+#include <vector>
 
 namespace kolsky {
 
 struct RunOptions {
   std::string scene_path;
+  std::vector<std::string> overrides;  // --set KEY=VALUE
   std::string output_dir;  // empty: [output] directory, else out/<scene name>
   int threads = 0;         // 0: OpenMP default
   bool explain = false;

@@ -7,9 +7,9 @@
 
 namespace kolsky {
 
-ParsedScene parse_scene(const std::string& path) {
+ParsedScene parse_scene(const std::string& path, const std::vector<std::string>& overrides) {
   ParsedScene s;
-  s.reader = std::make_unique<SceneReader>(path);
+  s.reader = std::make_unique<SceneReader>(path, overrides);
   auto& reader = *s.reader;
   s.engine = read_engine_scene(reader);
   s.platen = read_platen_scene(reader, s.engine.dimension);

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine_series.hpp"
 #include "platen.hpp"
@@ -24,7 +25,7 @@ struct ParsedScene {
 };
 
 // Parses and validates a scene file; throws InputError (exit status 2) for anything wrong.
-ParsedScene parse_scene(const std::string& path);
+ParsedScene parse_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
 template <int D>
 class SceneRun {

@@ -94,18 +94,23 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
   sim.pipeline.add({"platen_monitor", "platen stress every step, for the peak f_c", Hook::after_forces,
                     [this](std::int64_t) {
                       const double s = stress_Pa();
-                      if (s > peak_.stress_Pa) peak_ = {s, strain(), sim_->time_s, sim_->step};
                       max_top_stress_Pa_ = std::max(max_top_stress_Pa_, stress_top_Pa());
                       if (!arrival_time_s_ && max_top_stress_Pa_ > 0.0 &&
-                          stress_bottom_Pa() > 0.05 * max_top_stress_Pa_)
+                          stress_bottom_Pa() > 0.05 * max_top_stress_Pa_) {
                         arrival_time_s_ = sim_->time_s;
+                        peak_ = {};  // f_c is the peak after the arrival; what came before is the transient
+                      }
+                      const PlatenPeak now{s, strain(), sim_->time_s, sim_->step};
+                      if (!arrival_time_s_ && s > transient_peak_.stress_Pa) transient_peak_ = now;
+                      if (s > peak_.stress_Pa) peak_ = now;
                     }});
-  sim.pipeline.add({"platen_curve", "stress-strain point at every sample, for f_c and E; the state at the highest one (peak snapshot)", Hook::sample,
+  sim.pipeline.add({"platen_curve", "stress-strain point at every sample, for f_c and E; the state at the highest one after the load's arrival (peak snapshot)", Hook::sample,
                     [this](std::int64_t) {
                       const double s = stress_Pa();
+                      if (!arrival_time_s_) curve_arrival_index_ = curve_strain_.size() + 1;
                       curve_strain_.push_back(strain());
                       curve_stress_.push_back(s);
-                      if (s > peak_snapshot_stress_Pa_) {  // rising: keep the state of the highest sample
+                      if (arrival_time_s_ && s > peak_snapshot_stress_Pa_) {  // keep the state of the highest sample
                         peak_snapshot_stress_Pa_ = s;
                         peak_snapshot_ = take_snapshot(*sim_);
                         peak_snapshot_->attributes = {{"strain", strain()}, {"stress_Pa", s}};

@@ -73,7 +73,13 @@ class PlatenTest {
   double stress_top_Pa() const;
   double stress_bottom_Pa() const;
   double stress_Pa() const { return 0.5 * (stress_top_Pa() + stress_bottom_Pa()); }
+  // f_c: the peak of the mean stress after the load reached the bottom platen (before that the mean
+  // is half the top stress of the impact, not a response of the specimen), or of the whole run if
+  // the load never arrived. The impact transient's own peak is kept apart.
   const PlatenPeak& peak() const { return peak_; }
+  const PlatenPeak& transient_peak() const { return transient_peak_; }
+  // The first curve sample taken after the load's arrival (curve_strain().size() if none was).
+  std::size_t curve_arrival_index() const { return arrival_time_s_ ? curve_arrival_index_ : 0; }
   // When the bottom platen first carried 5 % of the largest top stress so far: the load's arrival.
   std::optional<double> arrival_time_s() const { return arrival_time_s_; }
   InertiaIndicators inertia() const;
@@ -91,8 +97,9 @@ class PlatenTest {
   Simulation<D>* sim_ = nullptr;
   std::size_t bottom_ = 0, top_ = 0;
   double box_lo_ = 0.0, box_hi_ = 0.0;
-  PlatenPeak peak_;
+  PlatenPeak peak_, transient_peak_;
   std::optional<double> arrival_time_s_;
+  std::size_t curve_arrival_index_ = 0;
   double max_top_stress_Pa_ = 0.0;
   std::vector<double> curve_strain_, curve_stress_;
   std::optional<Snapshot> peak_snapshot_;

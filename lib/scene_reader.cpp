@@ -81,7 +81,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-SceneReader::SceneReader(const std::string& path) : path_(path) {
+SceneReader::SceneReader(const std::string& path, const std::vector<std::string>& overrides) : path_(path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the scene file");
   std::ostringstream ss;
@@ -98,6 +98,42 @@ SceneReader::SceneReader(const std::string& path) : path_(path) {
     m << path << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
     throw InputError(m.str());
   }
+  for (const auto& o : overrides) apply_override(o);
+}
+
+void SceneReader::apply_override(const std::string& o) {
+  // KEY=VALUE with VALUE in TOML (100, true, "a b", [1, 2]); a value that is not TOML is taken as
+  // a string, so the shell's quotes may be dropped: --set concrete.aggregates=rigid.
+  const auto eq = o.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + o + ": expected KEY=VALUE, e.g. --set platen.strain_rate=\"100 1/s\"");
+  const std::string key = o.substr(0, eq), value = o.substr(eq + 1);
+  toml::table parsed;
+  try {
+    const std::string source = "v = " + value;
+    parsed = toml::parse(std::string_view(source), std::string("--set"));
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};
+  }
+  toml::table* t = root_;
+  std::size_t start = 0;
+  for (;;) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) throw InputError("--set " + o + ": the key has an empty part");
+    if (dot == std::string::npos) {
+      t->insert_or_assign(part, *parsed["v"].node());
+      break;
+    }
+    auto* node = t->get(part);
+    if (!node) node = &t->insert(part, toml::table{}).first->second;
+    if (!node->is_table())
+      throw InputError("--set " + o + ": '" + key.substr(0, dot) + "' is a value in " + path_ + ", not a table");
+    t = node->as_table();
+    start = dot + 1;
+  }
+  overridden_.insert(key);
+  text_ += "\n# --set " + o;  // the scene text kept with the results says what was overridden
 }
 
 SceneReader::~SceneReader() { delete root_; }
@@ -120,7 +156,9 @@ int SceneReader::line_of(const std::string& key) const {
 
 void SceneReader::fail(const std::string& key, const std::string& expected, const std::string& found) const {
   std::ostringstream m;
-  m << path_ << ":" << line_of(key) << ": key '" << key << "': expected " << expected << ", found " << found;
+  if (overridden_.count(key)) m << path_ << ": --set " << key;  // no line: it came from the command line
+  else m << path_ << ":" << line_of(key);
+  m << ": key '" << key << "': expected " << expected << ", found " << found;
   throw InputError(m.str());
 }
 
@@ -302,7 +340,8 @@ void SceneReader::finish() {
     for (const auto& c : known_)
       if (auto d = edit_distance(c, k); d < bd) bd = d, best = c;
     std::ostringstream m;
-    m << path_ << ":" << line << ": unknown key '" << k << "'";
+    if (overridden_.count(k)) m << path_ << ": --set " << k << ": unknown key '" << k << "'";
+    else m << path_ << ":" << line << ": unknown key '" << k << "'";
     if (bd <= std::max<std::size_t>(3, k.size() / 3)) m << "; did you mean '" << best << "'?";
     else m << "; see cases/README.md for the scene keys";
     throw InputError(m.str());

@@ -32,7 +32,8 @@ struct Range {
 
 class SceneReader {
  public:
-  explicit SceneReader(const std::string& path);
+  // overrides: KEY=VALUE pairs (the command line's --set) applied over the file's values.
+  explicit SceneReader(const std::string& path, const std::vector<std::string>& overrides = {});
   ~SceneReader();
   SceneReader(const SceneReader&) = delete;
   SceneReader& operator=(const SceneReader&) = delete;
@@ -67,9 +68,12 @@ class SceneReader {
   const toml::node& require(const std::string& key, const std::string& expected);
   std::string describe(const toml::node& n) const;
 
+  void apply_override(const std::string& key_value);
+
   std::string path_, text_;
   toml::table* root_ = nullptr;
   std::set<std::string> known_;
+  std::set<std::string> overridden_;
 };
 
 // Parses "12 MPa", "0.25 mm", "1e-8 s", "18 deg"; returns nullopt if the unit does not fit `unit`.

@@ -99,7 +99,8 @@ struct CommandResult {
 };
 
 // Runs `kolsky run` in-process with stdout and stderr captured.
-inline CommandResult run_kolsky(const std::string& scene, const std::string& out_dir, int threads = 0) {
+inline CommandResult run_kolsky(const std::string& scene, const std::string& out_dir, int threads = 0,
+                                const std::vector<std::string>& overrides = {}) {
   std::ostringstream o, e;
   auto* old_out = std::cout.rdbuf(o.rdbuf());
   auto* old_err = std::cerr.rdbuf(e.rdbuf());
@@ -107,6 +108,7 @@ inline CommandResult run_kolsky(const std::string& scene, const std::string& out
   opt.scene_path = scene;
   opt.output_dir = out_dir;
   opt.threads = threads;
+  opt.overrides = overrides;
   opt.quiet = true;
   CommandResult r;
   r.status = run_command(opt);

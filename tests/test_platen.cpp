@@ -39,8 +39,13 @@ TEST_CASE("a slow platen test is in equilibrium and linear elastic before damage
   const double secant_end = last[c_stress] / last[c_strain];
   CHECK(secant_half == Approx(secant_end).epsilon(0.05));
   CHECK(secant_end > 0.0);
-  // The peak tracked every step is at least every sampled stress.
-  for (const auto& r : rows) CHECK(run.platen->peak().stress_Pa >= r[c_stress]);
+  // The peak tracked every step is at least every stress sampled after the load's arrival (f_c), and
+  // the transient's peak at least every one before it.
+  REQUIRE(run.platen->arrival_time_s());
+  for (const auto& r : rows) {
+    if (r[c_time] >= *run.platen->arrival_time_s()) CHECK(run.platen->peak().stress_Pa >= r[c_stress]);
+    else CHECK(run.platen->transient_peak().stress_Pa >= r[c_stress]);
+  }
 }
 
 TEST_CASE("a platen ramp-in raises the speed linearly to rate * H0", "[platen]") {

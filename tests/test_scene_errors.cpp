@@ -6,6 +6,7 @@
 #include <map>
 #include <regex>
 
+#include "scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -86,4 +87,28 @@ TEST_CASE("every scene shipped in cases/ parses, builds and explains", "[input]"
     ++seen;
   }
   CHECK(seen >= 4);  // quickstart, block3d, compression/small-2d, compression/full-2d
+}
+
+TEST_CASE("scene values can be overridden with --set, and a bad override is named as such", "[input]") {
+  const std::string scene = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml";
+  const auto parsed = parse_scene(scene, {"platen.strain_rate=\"100 1/s\"", "concrete.aggregates=rigid",
+                                          "mesostructure.grading.d_max=\"6 mm\"", "damping.alpha=0"});
+  REQUIRE(parsed.platen);
+  CHECK(parsed.platen->strain_rate_per_s == 100.0);
+  CHECK(parsed.engine.interfaces.clumps_rigid());
+  CHECK(parsed.engine.mesostructure->grading->sizes_m().back() == Approx(6e-3));
+  CHECK(parsed.engine.damping_alpha == 0.0);
+  CHECK_THAT(parsed.engine.text, Catch::Contains("# --set concrete.aggregates=rigid"));  // kept with the results
+  auto expect = [&](const std::vector<std::string>& set, const std::vector<std::string>& words) {
+    const auto out = test::temp_dir("set");
+    const auto r = test::run_kolsky(scene, out, 0, set);
+    INFO(r.err);
+    CHECK(r.status == 2);
+    for (const auto& w : words) CHECK_THAT(r.err, Catch::Contains(w));
+    CHECK_FALSE(std::filesystem::exists(out));
+  };
+  expect({"platen.strain_rat=5"}, {"--set platen.strain_rat", "did you mean 'platen.strain_rate'"});
+  expect({"platen.strain_rate=-5"}, {"--set platen.strain_rate", "> 0", "found -5"});
+  expect({"platen.strain_rate"}, {"--set platen.strain_rate", "KEY=VALUE"});
+  expect({"seed.x=1"}, {"'seed' is a value", "not a table"});
 }
