@@ -176,8 +176,12 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     if (platen->arrival_time_s() && tp.stress_Pa > 0.5 * platen->peak().stress_Pa)
       std::cout << "  impact transient before the load reached the bottom platen: mean stress " << tp.stress_Pa / 1e6
                 << " MPa at strain " << tp.strain << " (not counted as f_c)\n";
+    const bool quasi_static_branch = inertia->wave_speed_m_s > 0.0 && inertia->transits_before_peak >= 2.0;
     std::cout << "  E = " << (metrics->E_Pa ? std::to_string(*metrics->E_Pa / 1e9) + " GPa" : std::string("n/a"))
-              << " (secant of the rising branch between 10 % and 40 % of f_c)\n";
+              << " (secant of the rising branch between 10 % and 40 % of f_c)";
+    if (metrics->E_Pa && !quasi_static_branch)
+      std::cout << " -- apparent: fewer than 2 wave transits before the peak, the branch is a wave transient";
+    std::cout << "\n";
     const auto& in = *inertia;
     std::cout << "  inertia: rho c v / f_c = " << in.wave_stress_ratio << ", " << in.transits_before_peak
               << " wave transits before the peak (c = " << in.wave_speed_m_s << " m/s measured from the load's arrival"

@@ -17,6 +17,7 @@ add_executable(kolsky_tests
   test_concrete.cpp
   test_rigid_clumps.cpp
   test_label_image.cpp
+  test_compression_study.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_app Catch2::Catch2 PNG::PNG)

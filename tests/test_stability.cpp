@@ -84,3 +84,103 @@ TEST_CASE("a run that becomes unstable stops with the likely cause and no NaN in
   H5Gclose(meta);
   H5Fclose(f);
 }
+
+namespace {
+
+struct HardCase {
+  bool completed = false, finite = true;
+  double worst_balance = 0.0;  // largest |energy residual| / work done by the platens, over the samples
+  double max_speed = 0.0, platen_speed = 0.0, max_speed_outside = 0.0;
+  bool faster_than_work = false;
+  double f_c = 0.0;
+  std::int64_t broken = 0;
+  Eigen::Vector2d where;
+  double when = 0, top = 0;
+};
+
+// The small concrete at a high rate; samples the fastest sphere and the ledger as it goes.
+HardCase run_hard_case(const std::vector<std::string>& overrides) {
+  const auto parsed = parse_scene(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml", overrides);
+  SceneRun<2> run(parsed);
+  run.runner.progress = false;
+  HardCase h;
+  auto& sim = run.sim;
+  // Spheres whose centres are beyond the lateral faces by more than a diameter have left the specimen.
+  const double x_lo = run.specimen.box_min[0] - 1.2e-3, x_hi = run.specimen.box_max[0] + 1.2e-3;
+  sim.pipeline.add({"test_probe", "fastest sphere and ledger", Hook::sample,
+                    [&](std::int64_t) {
+                      for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+                        const auto& v = sim.particles.velocity[i];
+                        h.finite = h.finite && v.allFinite();
+                        const double x = sim.particles.position[i].x();
+                        if (x < x_lo || x > x_hi) h.max_speed_outside = std::max(h.max_speed_outside, v.norm());
+                        // No sphere holds more kinetic energy than the platens have put in.
+                        const double work = sim.ledger.input_J();
+                        if (0.5 * sim.particles.mass[i] * v.squaredNorm() > work) h.faster_than_work = true;
+                        if (v.norm() > h.max_speed) {
+                          h.max_speed = v.norm();
+                          h.where = sim.particles.position[i];
+                          h.when = sim.time_s;
+                          h.top = sim.walls[1].point.y();
+                        }
+                      }
+                      const auto& L = sim.ledger;
+                      h.finite = h.finite && std::isfinite(L.residual_J());
+                      if (L.work_walls_J > 0.0) h.worst_balance = std::max(h.worst_balance, std::abs(L.residual_J()) / L.work_walls_J);
+                    },
+                    sim.sample_every});
+  const auto res = run.runner.run();
+  INFO(res.status);
+  h.completed = !res.aborted();
+  h.platen_speed = run.platen->platen_speed_m_s();
+  h.f_c = run.platen->peak().stress_Pa;
+  for (auto b : sim.broken) h.broken += b;
+  return h;
+}
+
+// `h` at the scene's step, `half` at half of it.
+void check_hard_case(const HardCase& h, const HardCase& half) {
+  for (const auto* c : {&h, &half}) {
+    CHECK(c->completed);
+    CHECK(c->finite);
+    // Energy: the ledger closes within 2 % of the work done at every sample (issue 3).
+    CHECK(c->worst_balance < 0.02);
+  }
+  // Speed bound from the loading: no sphere's kinetic energy exceeds the work the platens have done
+  // so far (an unstable step creates energy and breaks it). The wave picture gives no tighter bound:
+  // a compressive wave moves the material at the platen speed v_p and a free face doubles that, but
+  // pores and fragments focus it further; measured 3.0 v_p for spheres thrown out of the lateral faces
+  // and 3.1 v_p (10x aggregate) and 4.1 v_p (rigid) inside, next to pores. Those velocities are
+  // physical: they are the same at half the step (5 %), as an unstable one would not be.
+  for (const auto* c : {&h, &half}) CHECK_FALSE(c->faster_than_work);
+  INFO("fastest sphere that left the specimen " << h.max_speed_outside << " m/s");
+  INFO("fastest sphere " << h.max_speed << " m/s (" << half.max_speed << " at half the step), platen " << h.platen_speed
+                         << " m/s, at " << h.where.transpose() << " m, t " << h.when << " s");
+  CHECK(h.max_speed > 0.5 * h.platen_speed);  // the probe saw the loading at all
+  CHECK(half.max_speed == Approx(h.max_speed).epsilon(0.05));
+  // The cracking does not depend on the step (measured 2 %); the peak of the mean platen stress at
+  // 1000 1/s is the top of an oscillating, wave-dominated signal and moves more (measured 11 %).
+  INFO("f_c " << h.f_c << " / " << half.f_c << " Pa, broken " << h.broken << " / " << half.broken);
+  CHECK(half.f_c == Approx(h.f_c).epsilon(0.15));
+  CHECK(static_cast<double>(half.broken) == Approx(static_cast<double>(h.broken)).epsilon(0.05));
+}
+
+}  // namespace
+
+TEST_CASE("1000 1/s with 10x aggregate stays stable: finite, ledger within 2 %, speed bounded", "[stability][concrete]") {
+  const std::vector<std::string> set = {"platen.strain_rate=\"1000 1/s\"", "concrete.aggregate_factor=10", "stop.strain=0.08"};
+  auto half = set;
+  half.push_back("time_step.safety_factor=0.25");
+  const auto h = run_hard_case(set);
+  check_hard_case(h, run_hard_case(half));
+  CHECK(h.broken > 0);
+}
+
+TEST_CASE("rigid aggregates at 1000 1/s stay stable: finite, ledger within 2 %, speed bounded", "[stability][concrete][clumps]") {
+  const std::vector<std::string> set = {"platen.strain_rate=\"1000 1/s\"", "concrete.aggregates=rigid", "stop.strain=0.08"};
+  auto half = set;
+  half.push_back("time_step.safety_factor=0.25");
+  const auto h = run_hard_case(set);
+  check_hard_case(h, run_hard_case(half));
+  CHECK(h.broken > 0);
+}

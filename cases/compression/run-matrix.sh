@@ -26,11 +26,14 @@ for v in $variants; do
       echo "done already: $dir"; continue
     fi
     if [ "$v" = rigid ]; then set_agg=(--set concrete.aggregates=rigid); else set_agg=(--set concrete.aggregate_factor="$v"); fi
-    # Low rates need more simulated time per strain; the stop strain of the base scene applies.
+    # At 1000 1/s the load needs a strain of rate H0 / c = 0.025 to cross a 50 mm specimen once
+    # (c about 2000 m/s): run to 0.08 so that f_c is taken after it arrived, as at the other rates.
+    extra=()
+    if awk "BEGIN{exit !($rate >= 500)}"; then extra=(--set stop.strain=0.08); fi
     mkdir -p "$dir"
     echo "running: aggregate $v, $rate 1/s -> $dir"
     status=0
-    "$kolsky" run "$base" -q -o "$dir" "${set_agg[@]}" --set platen.strain_rate="$rate 1/s" > "$dir/log.txt" 2>&1 || status=$?
+    "$kolsky" run "$base" -q -o "$dir" "${set_agg[@]}" --set platen.strain_rate="$rate 1/s" "${extra[@]}" > "$dir/log.txt" 2>&1 || status=$?
     fc=$(sed -n 's/.*f_c = \([0-9.e+-]*\) MPa at strain \([0-9.e+-]*\).*/\1,\2/p' "$dir/log.txt")
     E=$(sed -n 's/.*  E = \([0-9.e+-]*\) GPa.*/\1/p' "$dir/log.txt")
     tr=$(sed -n 's/.*rho c v \/ f_c = \([0-9.e+-]*\), \([0-9.e+-]*\) wave transits.*/\2,\1/p' "$dir/log.txt")
