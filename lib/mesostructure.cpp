@@ -15,16 +15,17 @@ namespace {
 // half the gap plus half a cell diagonal; a candidate is refused when any cell centre in it (grown the
 // same way) is taken or lies outside the box. Two inclusions that would come closer than the gap
 // always share such a cell, so the gap holds exactly; the price is up to one cell diagonal of extra
-// spacing.
+// spacing. Candidates are centred on cell centres, so an inclusion's grown shape is one mask of cell
+// offsets, made once and then tested at every position tried: an attempt costs a few lookups.
 template <int D>
 class OccupancyRaster {
  public:
   using Vec = typename Dim<D>::Vec;
+  using Cell = std::array<int, D>;
 
   OccupancyRaster(const std::vector<double>& box, double cell) {
     std::size_t total = 1;
     for (int k = 0; k < D; ++k) {
-      box_[k] = box[k];
       dims_[k] = std::max(1, static_cast<int>(std::ceil(box[k] / cell)));
       total *= static_cast<std::size_t>(dims_[k]);
     }
@@ -32,33 +33,61 @@ class OccupancyRaster {
     taken_.assign(total, 0);
   }
   double slack() const { return 0.5 * h_ * std::sqrt(static_cast<double>(D)); }
-
-  bool fits(const Inclusion<D>& inc, double grow) const {
-    grow += slack();
-    // Quick refusal: the centre cell.
-    if (inside_box(inc.centre) && taken_[index(cell_of(inc.centre))]) return false;
-    return !visit(inc, grow, [&](bool in_box, std::size_t idx) { return !in_box || taken_[idx]; });
+  double cell_size() const { return h_; }
+  const Cell& dims() const { return dims_; }
+  Vec centre_of(const Cell& c) const {
+    Vec x;
+    for (int k = 0; k < D; ++k) x[k] = (c[k] + 0.5) * h_;
+    return x;
   }
-  void mark(const Inclusion<D>& inc, double grow) {
+
+  // Offsets of the cells whose centres lie in `inc` (centred at the origin) grown by grow + slack,
+  // the centre cell first (most refusals happen there, once the raster fills).
+  std::vector<Cell> mask(const Inclusion<D>& inc, double grow) const {
     grow += slack();
-    visit(inc, grow, [&](bool in_box, std::size_t idx) {
-      if (in_box) taken_[idx] = 1;
-      return false;
-    });
+    const int reach = static_cast<int>(std::ceil((inc.bounding_radius_m + grow) / h_));
+    std::vector<Cell> out;
+    Cell c;
+    c.fill(-reach);
+    out.push_back(Cell{});
+    for (;;) {
+      Vec x;
+      bool centre = true;
+      for (int k = 0; k < D; ++k) {
+        x[k] = c[k] * h_;
+        centre = centre && c[k] == 0;
+      }
+      if (!centre && inc.contains(x, grow)) out.push_back(c);
+      int k = 0;
+      for (; k < D; ++k) {  // next offset, x fastest
+        if (++c[k] <= reach) break;
+        c[k] = -reach;
+      }
+      if (k == D) break;
+    }
+    return out;
+  }
+  bool fits(const std::vector<Cell>& mask, const Cell& at) const {
+    for (const auto& o : mask) {
+      Cell c;
+      for (int k = 0; k < D; ++k) {
+        c[k] = at[k] + o[k];
+        if (c[k] < 0 || c[k] >= dims_[k]) return false;  // beyond the box counts as taken
+      }
+      if (taken_[index(c)]) return false;
+    }
+    return true;
+  }
+  void mark(const std::vector<Cell>& mask, const Cell& at) {
+    for (const auto& o : mask) {
+      Cell c;
+      for (int k = 0; k < D; ++k) c[k] = at[k] + o[k];
+      taken_[index(c)] = 1;  // fits() checked that every cell is in the box
+    }
   }
 
  private:
-  std::array<int, D> cell_of(const Vec& x) const {
-    std::array<int, D> c;
-    for (int k = 0; k < D; ++k) c[k] = std::clamp(static_cast<int>(x[k] / h_), 0, dims_[k] - 1);
-    return c;
-  }
-  bool inside_box(const Vec& x) const {
-    for (int k = 0; k < D; ++k)
-      if (x[k] < 0.0 || x[k] > box_[k]) return false;
-    return true;
-  }
-  std::size_t index(const std::array<int, D>& c) const {
+  std::size_t index(const Cell& c) const {
     std::size_t idx = 0, stride = 1;
     for (int k = 0; k < D; ++k) {
       idx += stride * static_cast<std::size_t>(c[k]);
@@ -66,36 +95,8 @@ class OccupancyRaster {
     }
     return idx;
   }
-  // Calls f(in_box, index) for every cell whose centre lies in the grown shape, including cells
-  // beyond the box (in_box false); stops and returns true as soon as f returns true.
-  template <class F>
-  bool visit(const Inclusion<D>& inc, double grow, F&& f) const {
-    std::array<int, D> lo, hi;
-    const double reach = inc.bounding_radius_m + grow;
-    for (int k = 0; k < D; ++k) {
-      lo[k] = static_cast<int>(std::floor((inc.centre[k] - reach) / h_));
-      hi[k] = static_cast<int>(std::floor((inc.centre[k] + reach) / h_));
-    }
-    std::array<int, D> c = lo;
-    for (;;) {
-      Vec x;
-      bool in_box = true;
-      for (int k = 0; k < D; ++k) {
-        x[k] = (c[k] + 0.5) * h_;
-        in_box = in_box && c[k] >= 0 && c[k] < dims_[k];
-      }
-      if (inc.contains(x, grow) && f(in_box, in_box ? index(c) : 0)) return true;
-      int k = 0;
-      for (; k < D; ++k) {  // next cell, x fastest
-        if (++c[k] <= hi[k]) break;
-        c[k] = lo[k];
-      }
-      if (k == D) return false;
-    }
-  }
 
-  std::array<double, D> box_{};
-  std::array<int, D> dims_{};
+  Cell dims_{};
   double h_ = 1.0;
   std::vector<std::uint8_t> taken_;
 };
@@ -112,13 +113,13 @@ Mesostructure<D> place_mesostructure(const MesostructureSpec& spec) {
   double box_measure = 1.0;
   for (double s : spec.box_m) box_measure *= s;
 
-  // Raster fine against the smallest inclusion (1/6 of its diameter in 2D, 1/4 in 3D), coarsened if
+  // Raster fine against the smallest inclusion (1/12 of its diameter in 2D, 1/8 in 3D), coarsened if
   // it would exceed 5e7 cells.
   double d_small = INFINITY;
   if (spec.grading && spec.aggregate_fraction > 0.0) d_small = spec.grading->d_min_m();
   if (spec.pore_fraction > 0.0) d_small = std::min(d_small, spec.pore_d_min_m);
   if (!std::isfinite(d_small)) return out;
-  double h = d_small / (D == 2 ? 6.0 : 4.0);
+  double h = d_small / (D == 2 ? 12.0 : 8.0);
   auto cells = [&](double hh) {
     double c = 1.0;
     for (double s : spec.box_m) c *= std::ceil(s / hh);
@@ -128,13 +129,17 @@ Mesostructure<D> place_mesostructure(const MesostructureSpec& spec) {
   OccupancyRaster<D> raster(spec.box_m, h);
   const double half_gap = 0.5 * spec.min_gap_m;
 
+  // One shape and orientation per inclusion, tried at `attempts` random cell centres.
   auto place = [&](double d, const InclusionShapeSpec& shape, std::vector<Inclusion<D>>& into) {
+    Inclusion<D> inc = make_inclusion<D>(shape, d, Vec::Zero(), rng);
+    const auto mask = raster.mask(inc, half_gap);
     for (int a = 0; a < spec.attempts; ++a) {
-      Vec c;
-      for (int k = 0; k < D; ++k) c[k] = uni(rng) * spec.box_m[k];
-      Inclusion<D> inc = make_inclusion<D>(shape, d, c, rng);
-      if (raster.fits(inc, half_gap)) {
-        raster.mark(inc, half_gap);
+      typename OccupancyRaster<D>::Cell at;
+      for (int k = 0; k < D; ++k)
+        at[k] = std::min(raster.dims()[k] - 1, static_cast<int>(uni(rng) * raster.dims()[k]));
+      if (raster.fits(mask, at)) {
+        raster.mark(mask, at);
+        inc.centre = raster.centre_of(at);
         into.push_back(std::move(inc));
         return true;
       }

@@ -23,7 +23,7 @@ struct MesostructureSpec {
   double min_gap_m = 0.0;  // between aggregates, pores and the box faces (half of it to a face)
   double pore_fraction = 0.0;
   double pore_d_min_m = 0.0, pore_d_max_m = 0.0;
-  int attempts = 2000;  // random positions tried per inclusion before it is given up
+  int attempts = 20000;  // random positions tried per inclusion before it is given up
   std::uint64_t seed = 1;
 };
 

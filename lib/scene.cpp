@@ -150,7 +150,7 @@ MesostructureSpec read_mesostructure(SceneReader& r, const EngineScene& s) {
     if (spec.pore_d_max_m < spec.pore_d_min_m)
       r.fail(m + "pore_d_max", "pore_d_max >= pore_d_min", std::to_string(spec.pore_d_max_m) + " m");
   }
-  spec.attempts = static_cast<int>(r.integer(m + "attempts", 1, 1000000, 2000));
+  spec.attempts = static_cast<int>(r.integer(m + "attempts", 1, 100000000, 20000));
   return spec;
 }
 

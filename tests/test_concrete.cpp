@@ -76,8 +76,11 @@ TEST_CASE("every bond of the small concrete specimen has the interface of its tw
   CHECK(counts[0] > 0);
   CHECK(counts[1] > 0);
   CHECK(counts[2] > 0);
-  // Aggregates 0.6 mm apart still have touching spheres (d up to 1.2 mm): their bonds are ITZ.
-  CHECK(two_aggregates > 0);
+  // Spheres of two aggregates (0.6 mm apart, so rarely bonded) are ITZ, those of one aggregate not.
+  const auto agg = static_cast<std::uint8_t>(t.phase_index("aggregate"));
+  CHECK(t.resolve(agg, agg, 3, 4) == i_itz);
+  CHECK(t.resolve(agg, agg, 3, 3) == i_agg);
+  INFO(two_aggregates << " bonds join two aggregates");
   CHECK(run.specimen.has_mesostructure);
   CHECK(run.specimen.aggregate_fraction_placed == Approx(0.40).margin(0.01));
 }

@@ -195,34 +195,56 @@ TEST_CASE("the shipped labelled image reproduces the generated mesostructure it 
   const auto gen = parse_scene(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml");
   const auto imp = parse_scene(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/image-2d.toml");
   SceneRun<2> a(gen), b(imp);
-  REQUIRE(a.sim.particles.size() == b.sim.particles.size());  // the same pores removed the same spheres
   CHECK(b.specimen.aggregates == a.specimen.aggregates);
   CHECK(b.specimen.aggregate_fraction_placed == Approx(a.specimen.aggregate_fraction_placed).margin(0.005));
-  const auto& P = a.sim.particles;
-  const auto& Q = b.sim.particles;
+  // The same packing in both: match the spheres by position (the slots may differ where a sphere
+  // near a pore's edge was removed in one and not the other).
+  struct Sphere {
+    double x, y;
+    int phase, clump;
+  };
+  auto spheres = [](const ParticleStore<2>& P) {
+    std::vector<Sphere> v;
+    for (std::size_t i = 0; i < P.size(); ++i) v.push_back({P.position[i].x(), P.position[i].y(), P.phase[i], P.clump[i]});
+    std::sort(v.begin(), v.end(), [](const Sphere& p, const Sphere& q) { return p.x != q.x ? p.x < q.x : p.y < q.y; });
+    return v;
+  };
+  const auto A = spheres(a.sim.particles), B = spheres(b.sim.particles);
   const auto img = read_label_image(shipped_image());
   const double h = 0.2e-3;
-  std::size_t same = 0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    REQUIRE((P.position[i] - Q.position[i]).norm() < 1e-12);  // same packing, same slots
-    if (P.phase[i] == Q.phase[i] && P.clump[i] == Q.clump[i]) {
-      ++same;
-      continue;
-    }
-    // A sphere that differs: the label it has in the generated specimen is next to its pixel.
-    const int ci = static_cast<int>(P.position[i].x() / h), cj = static_cast<int>(P.position[i].y() / h);
-    const std::uint16_t want = P.clump[i] >= 0 ? static_cast<std::uint16_t>(2 + P.clump[i]) : 0;
-    bool near = false;
+  // A sphere that differs must have the label it has in the generated specimen next to its pixel.
+  auto near_label = [&](double x, double y, std::uint16_t want) {
+    const int ci = static_cast<int>(x / h), cj = static_cast<int>(y / h);
     for (int dj = -1; dj <= 1; ++dj)
-      for (int di = -1; di <= 1; ++di) {
-        const int x = std::clamp(ci + di, 0, img.nx - 1), y = std::clamp(cj + dj, 0, img.ny - 1);
-        near = near || img.at(x, y) == want;
+      for (int di = -1; di <= 1; ++di)
+        if (img.at(std::clamp(ci + di, 0, img.nx - 1), std::clamp(cj + dj, 0, img.ny - 1)) == want) return true;
+    return false;
+  };
+  std::size_t same = 0, differ = 0;
+  for (std::size_t i = 0, j = 0; i < A.size() || j < B.size();) {
+    const bool both = i < A.size() && j < B.size() && A[i].x == B[j].x && A[i].y == B[j].y;
+    if (both) {
+      if (A[i].phase == B[j].phase && A[i].clump == B[j].clump) {
+        ++same;
+      } else {
+        ++differ;
+        CHECK(near_label(A[i].x, A[i].y, A[i].clump >= 0 ? static_cast<std::uint16_t>(2 + A[i].clump) : 0));
       }
-    CHECK(near);
+      ++i;
+      ++j;
+    } else if (j >= B.size() || (i < A.size() && (A[i].x < B[j].x || (A[i].x == B[j].x && A[i].y < B[j].y)))) {
+      ++differ;  // kept in the generated specimen, removed by a pore pixel of the image
+      CHECK(near_label(A[i].x, A[i].y, 1));
+      ++i;
+    } else {
+      ++differ;  // removed by a generated pore, kept by the image: a non-pore pixel next to a pore
+      CHECK(near_label(B[j].x, B[j].y, 1));
+      ++j;
+    }
   }
-  const double differ = 1.0 - static_cast<double>(same) / static_cast<double>(P.size());
-  INFO("spheres with another phase or aggregate: " << 100.0 * differ << " % (measured 2.3 %)");
-  CHECK(differ < 0.035);
+  const double share = static_cast<double>(differ) / static_cast<double>(same + differ);
+  INFO("spheres with another phase, aggregate or presence: " << differ << " of " << same + differ);
+  CHECK(share < 0.035);
 }
 
 TEST_CASE("a 3D voxel volume becomes the aggregates of a 3D specimen", "[image][concrete]") {

@@ -97,9 +97,15 @@ TEST_CASE("the paper's time step rule and mass scaling with its inertial number 
     SceneRun<2> a(plain), b(scaled);
     CHECK(b.sim.particles.mass[7] == Approx(400.0 * a.sim.particles.mass[7]).epsilon(1e-15));
     CHECK(b.sim.dt_s == Approx(20.0 * a.sim.dt_s).epsilon(1e-12));
-    // I = rate d sqrt(rho f / p): 0.1 x 0.9006 mm x sqrt(2480.8 x 400 / 4 MPa) = 4.48e-5 (from the
-    // specimen's mean diameter and particle density, printed by the report).
-    CHECK(b.prior_inertial_number() == Approx(0.1 * 0.900595e-3 * std::sqrt(2480.84 * 400 / 4e6)).epsilon(1e-4));
+    // I = rate d sqrt(rho f / p), about 0.1 x 0.9 mm x sqrt(2480 x 400 / 4 MPa) = 4.5e-5, with d the
+    // report's mean diameter and rho the spheres' mass over their volume, summed here.
+    double mass = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < a.sim.particles.size(); ++i) {
+      mass += a.sim.particles.mass[i];
+      volume += 4.0 / 3.0 * M_PI * std::pow(a.sim.particles.radius[i], 3);
+    }
+    const double expected = 0.1 * b.specimen.mean_diameter_m * std::sqrt(mass / volume * 400 / 4e6);
+    CHECK(b.prior_inertial_number() == Approx(expected).epsilon(1e-12));
     // A factor that would not be quasi-static is refused, naming the key and the number.
     const auto r = test::run_kolsky(
         test::write_scene(at_rate("0.1 1/s", "[mass_scaling]\nfactor = 1e5\nreference_stress = \"4 MPa\"\n"), "ms_big"),
