@@ -29,6 +29,7 @@ endif()
 
 add_subdirectory(lib)
 add_subdirectory(compression)
+add_subdirectory(shpb)
 add_subdirectory(analysis)
 add_subdirectory(app)
 add_subdirectory(bench)

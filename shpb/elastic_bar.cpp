@@ -1,0 +1,70 @@
+#include "elastic_bar.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace kolsky {
+
+double BarMaterial::wave_speed() const { return std::sqrt(E_Pa / density_kg_m3); }
+
+ElasticBar::ElasticBar(std::string name, const BarMaterial& m, double area, double length, std::size_t cells)
+    : name_(std::move(name)), material_(m), area_m2_(area), length_m_(length) {
+  if (cells < 2 || !(area > 0.0) || !(length > 0.0)) throw std::invalid_argument("bar " + name_ + ": bad geometry");
+  c_m_s_ = m.wave_speed();
+  dx_m_ = length / static_cast<double>(cells);
+  dt_s_ = dx_m_ / c_m_s_;
+  impedance_ = m.density_kg_m3 * c_m_s_ * area;
+  f_.assign(cells + 1, 0.0);
+  g_.assign(cells + 1, 0.0);
+  shift_.resize(cells + 1);
+}
+
+void ElasticBar::set_velocity(double v) {
+  f_.assign(f_.size(), 0.5 * v);
+  g_.assign(g_.size(), 0.5 * v);
+}
+
+void ElasticBar::step(double left_force, double right_force) {
+  const std::size_t n = f_.size();
+  // Characteristics at Courant number 1: a shift by one node is the exact solution.
+  for (std::size_t k = n - 1; k >= 1; --k) f_[k] = f_[k - 1];
+  for (std::size_t k = 0; k + 1 < n; ++k) g_[k] = g_[k + 1];
+  // Ends: F = Z (f - g) at each, with the wave that just arrived given.
+  f_[0] = g_[0] + left_force / impedance_;
+  g_[n - 1] = f_[n - 1] - right_force / impedance_;
+}
+
+std::size_t ElasticBar::node_at(double x) const {
+  const double k = std::round(x / dx_m_);
+  if (k < 0.0 || k > static_cast<double>(f_.size() - 1))
+    throw std::invalid_argument("bar " + name_ + ": position " + std::to_string(x) + " m is outside the bar");
+  return static_cast<std::size_t>(k);
+}
+
+double ElasticBar::energy_J() const {
+  // Per unit length: 1/2 rho A v^2 + F^2 / (2 E A) = 1/2 rho A ((f+g)^2 + (f-g)^2) = rho A (f^2 + g^2).
+  const double per = material_.density_kg_m3 * area_m2_ * dx_m_;
+  double e = 0.0;
+  for (std::size_t k = 0; k < f_.size(); ++k) {
+    const double w = (k == 0 || k + 1 == f_.size()) ? 0.5 : 1.0;
+    e += w * (f_[k] * f_[k] + g_[k] * g_[k]);
+  }
+  return per * e;
+}
+
+double ElasticBar::momentum() const {
+  const double per = material_.density_kg_m3 * area_m2_ * dx_m_;
+  double p = 0.0;
+  for (std::size_t k = 0; k < f_.size(); ++k) {
+    const double w = (k == 0 || k + 1 == f_.size()) ? 0.5 : 1.0;
+    p += w * (f_[k] + g_[k]);
+  }
+  return per * p;
+}
+
+double end_contact_force(const ElasticBar& a, const ElasticBar& b) {
+  const double F = 2.0 * (a.arriving_at_right() - b.arriving_at_left()) / (1.0 / a.impedance() + 1.0 / b.impedance());
+  return F > 0.0 ? F : 0.0;
+}
+
+}  // namespace kolsky

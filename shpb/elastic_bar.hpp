@@ -1,0 +1,69 @@
+#pragma once
+// A 1D linear elastic bar (MODEL.md section 6): striker, incident or transmitted bar of a split
+// Hopkinson pressure bar. Solved by characteristics at Courant number 1: the bar is N cells of
+// length dx = c_0 dt, and every step the right-going wave f moves one node right and the left-going
+// wave g one node left, exactly (no numerical dispersion, no damping). Particle velocity v = f + g
+// (+x positive), axial force F = Z (f - g) with compression positive, Z = rho c_0 A the impedance.
+// The ends take a force (compression positive: what presses on the end face) or are free.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace kolsky {
+
+struct BarMaterial {
+  double E_Pa = 210e9;      // steel by default
+  double density_kg_m3 = 7850.0;
+  double poisson = 0.29;    // for the dispersion relation (Pochhammer-Chree)
+  double wave_speed() const;  // c_0 = sqrt(E / rho)
+};
+
+class ElasticBar {
+ public:
+  // `cells` cells over `length_m`; the bar's step is dx / c_0.
+  ElasticBar(std::string name, const BarMaterial& material, double area_m2, double length_m, std::size_t cells);
+
+  const std::string& name() const { return name_; }
+  double length_m() const { return length_m_; }
+  double area_m2() const { return area_m2_; }
+  double dx_m() const { return dx_m_; }
+  double dt_s() const { return dt_s_; }
+  double impedance() const { return impedance_; }  // Z = rho c_0 A [kg/s]
+  double wave_speed() const { return c_m_s_; }
+  const BarMaterial& material() const { return material_; }
+  std::size_t nodes() const { return f_.size(); }
+
+  // The whole bar moving rigidly, unstressed (a striker before impact).
+  void set_velocity(double v_m_s);
+
+  // The waves that arrive at the ends in the next step (before the end conditions act on them).
+  double arriving_at_left() const { return g_[1]; }                 // left-going, reaching node 0
+  double arriving_at_right() const { return f_[f_.size() - 2]; }    // right-going, reaching node N
+  // One step: waves move one node; the ends then take the given compressive forces. The force that
+  // an end carries and its velocity after the step follow from the wave that arrived.
+  void step(double left_force_N, double right_force_N);
+
+  double velocity(std::size_t node) const { return f_[node] + g_[node]; }
+  double force(std::size_t node) const { return impedance_ * (f_[node] - g_[node]); }  // compression +
+  double strain(std::size_t node) const { return (f_[node] - g_[node]) / c_m_s_; }     // compression +
+  double left_velocity() const { return velocity(0); }
+  double right_velocity() const { return velocity(nodes() - 1); }
+  std::size_t node_at(double x_m) const;  // nearest node to a position along the bar
+
+  // Kinetic + strain energy, trapezoidal over the nodes (exact for waves that span many nodes).
+  double energy_J() const;
+  double momentum() const;  // kg m/s
+
+ private:
+  std::string name_;
+  BarMaterial material_;
+  double area_m2_, length_m_, dx_m_, dt_s_, c_m_s_, impedance_;
+  std::vector<double> f_, g_, shift_;
+};
+
+// Force between two bar ends pressed together (a's right end on b's left end), from the waves
+// arriving at them this step: continuity of velocity and force, F = 2 (f_a - g_b) / (1/Z_a + 1/Z_b);
+// the contact is unilateral, so a pull (F < 0) separates them (F = 0).
+double end_contact_force(const ElasticBar& a, const ElasticBar& b);
+
+}  // namespace kolsky
