@@ -162,6 +162,21 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     file.set_number_attribute("/meta", "inertial_number_at_peak", in.inertial_number);
     file.set_number_attribute("/meta", "mass_scale", sim.mass_scale);
   }
+  if (run.shpb) {
+    const auto& b = *run.shpb;
+    const auto& g = b.gauges();
+    file.write_doubles("/shpb/gauges/time", g.time_s, 1, "s");
+    file.write_doubles("/shpb/gauges/incident_strain", g.incident_strain, 1, "");
+    file.write_doubles("/shpb/gauges/transmitted_strain", g.transmitted_strain, 1, "");
+    file.set_number_attribute("/shpb/gauges/time", "incident_gauge_from_face_m", b.incident_gauge_m());
+    file.set_number_attribute("/shpb/gauges/time", "transmitted_gauge_from_face_m", b.transmitted_gauge_m());
+    file.set_number_attribute("/meta", "shpb_bar_wave_speed_m_s", b.incident().wave_speed());
+    file.set_number_attribute("/meta", "shpb_bar_area_m2", b.bar_area_m2());
+    file.set_number_attribute("/meta", "shpb_bar_E_Pa", b.incident().material().E_Pa);
+    file.set_number_attribute("/meta", "shpb_specimen_area_m2", b.specimen_area_m2());
+    file.set_number_attribute("/meta", "shpb_specimen_length_m", b.specimen_length_m());
+    file.set_number_attribute("/meta", "shpb_time_offset_s", b.time_offset_s());
+  }
   file.set_text_attribute("/meta", "status", res.status);
   file.close();
 
@@ -197,6 +212,15 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
       std::cout << ")";
     }
     std::cout << "\n";
+  }
+  if (run.shpb) {
+    const auto& b = *run.shpb;
+    const double through = b.striker_energy_J();
+    const double err = (through - b.bar_energy_J() - sim.ledger.work_walls_J) / through;
+    std::cout << "  shpb: specimen strain " << b.specimen_strain() << ", " << b.gauges().time_s.size()
+              << " gauge samples; striker energy " << through << " J = bars " << b.bar_energy_J() << " J + work on the specimen "
+              << sim.ledger.work_walls_J << " J (coupling error " << err << "); bars took " << b.bar_seconds() << " s ("
+              << 100.0 * b.bar_seconds() / std::max(res.wall_seconds, 1e-9) << " % of the run)\n";
   }
   print_broken_fractions(sim);
   std::int64_t nb = 0;

@@ -12,7 +12,10 @@ ParsedScene parse_scene(const std::string& path, const std::vector<std::string>&
   s.reader = std::make_unique<SceneReader>(path, overrides);
   auto& reader = *s.reader;
   s.engine = read_engine_scene(reader);
+  if (reader.has("platen") && reader.has("shpb"))
+    reader.fail("shpb", "one loading: either [platen] or [shpb]", "both");
   s.platen = read_platen_scene(reader, s.engine.dimension);
+  s.shpb = read_shpb_scene(reader, s.engine.dimension);
   reader.finish();
   auto& e = s.engine;
   const auto& p = s.platen;
@@ -27,7 +30,8 @@ ParsedScene parse_scene(const std::string& path, const std::vector<std::string>&
       reader.fail("mass_scaling.reference_stress",
                   "the stress at which to judge the inertial number before the run (e.g. the expected f_c)", "none");
   }
-  if (!e.stop_time_s && !e.stop_steps && !(p && (p->stop_strain || p->stop_post_peak_fraction)))
+  if (!e.stop_time_s && !e.stop_steps && !(p && (p->stop_strain || p->stop_post_peak_fraction)) &&
+      !(s.shpb && s.shpb->stop_strain))
     reader.fail("stop", "at least one stop condition (stop.time, stop.steps, stop.strain, stop.post_peak_fraction)",
                 "none");
   if (p && p->stop_post_peak_fraction && !p->stop_strain && !e.stop_time_s && !e.stop_steps)
@@ -40,6 +44,7 @@ template <int D>
 SceneRun<D>::SceneRun(const ParsedScene& scene) {
   const auto& e = scene.engine;
   time_step_rule_ = e.time_step_rule;
+  if (scene.shpb) scene_striker_velocity_ = scene.shpb->striker_velocity_m_s;
   if (scene.platen) platen_limit_ = scene.platen->inertial_number_limit;
   specimen = build_specimen<D>(e, sim);
   if (scene.platen) {
@@ -58,6 +63,10 @@ SceneRun<D>::SceneRun(const ParsedScene& scene) {
         scene.reader->fail("mass_scaling.factor", m.str(), "I = " + num(prior_inertial_number_) + " at factor " + num(e.mass_scale));
       }
     }
+  }
+  if (scene.shpb) {
+    shpb.emplace(*scene.shpb, specimen);
+    shpb->add_walls(sim);
   }
   try {
     sim.initialise();
@@ -84,6 +93,7 @@ SceneRun<D>::SceneRun(const ParsedScene& scene) {
   install_watchdog(sim);
   add_engine_columns(sim, recorder);
   if (platen) platen->attach(sim, recorder, runner);
+  if (shpb) shpb->attach(sim, recorder, runner);
   runner.install_recorder();
   if (e.stop_time_s)
     runner.stops.push_back({[this, t = *e.stop_time_s]() -> std::optional<std::string> {
@@ -112,6 +122,15 @@ std::string SceneRun<D>::header() const {
     head << "mass scaling: every mass x " << sim.mass_scale << "; inertial number before the run I = "
          << prior_inertial_number_ << " (at the reference stress; the limit is "
          << (platen ? num(platen_limit_) : std::string("-")) << ")\n";
+  if (shpb) {
+    const auto& b = *shpb;
+    head << "shpb: striker " << b.striker().length_m() << " m at " << scene_striker_velocity_ << " m/s, incident "
+         << b.incident().length_m() << " m and transmitted " << b.transmitted().length_m() << " m bars (c_0 "
+         << b.incident().wave_speed() << " m/s, bar area " << b.bar_area_m2() << " m^2, specimen area "
+         << b.specimen_area_m2() << " m^2, L_s " << b.specimen_length_m() * 1e3 << " mm), " << b.bar_steps_per_dem_step()
+         << " bar step(s) per DEM step; the pulse reached the specimen after " << b.time_offset_s()
+         << " s of bar time (the bars ran alone until then)\n";
+  }
   if (platen)
     head << "platen: strain rate " << platen->platen_speed_m_s() / platen->height_m() << " 1/s, H0 = "
          << platen->height_m() * 1e3 << " mm, speed " << platen->platen_speed_m_s()

@@ -8,6 +8,7 @@
 
 #include "engine_series.hpp"
 #include "platen.hpp"
+#include "shpb_test.hpp"
 #include "runner.hpp"
 #include "scene.hpp"
 #include "scene_reader.hpp"
@@ -22,6 +23,7 @@ struct ParsedScene {
   std::unique_ptr<SceneReader> reader;
   EngineScene engine;
   std::optional<PlatenSpec> platen;
+  std::optional<ShpbSpec> shpb;
 };
 
 // Parses and validates a scene file; throws InputError (exit status 2) for anything wrong.
@@ -34,6 +36,7 @@ class SceneRun {
   Simulation<D> sim;
   SpecimenReport specimen;
   std::optional<PlatenTest<D>> platen;
+  std::optional<ShpbTest<D>> shpb;
   SeriesRecorder recorder;
   Runner<D> runner{sim, recorder};
   // Text shown before a run and by --explain: specimen, time step, loading.
@@ -43,6 +46,7 @@ class SceneRun {
  private:
   double prior_inertial_number_ = 0.0;
   double platen_limit_ = 0.0;
+  double scene_striker_velocity_ = 0.0;
   std::string time_step_rule_;
 };
 

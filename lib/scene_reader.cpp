@@ -58,7 +58,7 @@ std::optional<double> parse_quantity(const std::string& s, Unit unit) {
       {Unit::density, {{"kg/m^3", 1.0}, {"kg/m3", 1.0}, {"g/cm^3", 1e3}, {"g/cm3", 1e3}}},
       {Unit::velocity, {{"m/s", 1.0}, {"mm/s", 1e-3}, {"mm/ms", 1.0}}},
       {Unit::acceleration, {{"m/s^2", 1.0}, {"m/s2", 1.0}}},
-      {Unit::rate, {{"1/s", 1.0}, {"/s", 1.0}, {"Hz", 1.0}}},
+      {Unit::rate, {{"1/s", 1.0}, {"/s", 1.0}, {"Hz", 1.0}, {"kHz", 1e3}, {"MHz", 1e6}}},
       {Unit::angle_deg, {{"deg", 1.0}, {"rad", 180.0 / M_PI}}},
       {Unit::none, {}},
   };

@@ -19,6 +19,7 @@ add_executable(kolsky_tests
   test_label_image.cpp
   test_compression_study.cpp
   test_elastic_bar.cpp
+  test_shpb.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_app kolsky_shpb Catch2::Catch2 PNG::PNG)

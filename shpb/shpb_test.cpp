@@ -1,0 +1,199 @@
+#include "shpb_test.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace kolsky {
+
+std::optional<ShpbSpec> read_shpb_scene(SceneReader& r, int dimension) {
+  if (!r.has("shpb")) return std::nullopt;
+  const std::string k = "shpb.";
+  const Range positive{0.0, 1e300, true};
+  ShpbSpec s;
+  auto material = [&](const std::string& p, const BarMaterial& fallback) {
+    BarMaterial m;
+    m.E_Pa = r.quantity(p + "E", Unit::pressure, {0.0, 1e13, true}, fallback.E_Pa);
+    m.density_kg_m3 = r.quantity(p + "density", Unit::density, {1.0, 1e5}, fallback.density_kg_m3);
+    m.poisson = r.quantity(p + "poisson", Unit::none, {0.0, 0.5}, fallback.poisson);
+    return m;
+  };
+  s.bar = material(k + "bar.", BarMaterial{});
+  s.striker_material = material(k + "striker.", s.bar);
+  s.bar_diameter_m = r.quantity(k + "bar_diameter", Unit::length, positive);
+  s.incident_length_m = r.quantity(k + "incident_length", Unit::length, positive, 2.0);
+  s.transmitted_length_m = r.quantity(k + "transmitted_length", Unit::length, positive, 2.0);
+  s.striker_length_m = r.quantity(k + "striker.length", Unit::length, positive);
+  s.striker_velocity_m_s = r.quantity(k + "striker.velocity", Unit::velocity, positive);
+  if (r.has(k + "incident_gauge"))
+    s.incident_gauge_m = r.quantity(k + "incident_gauge", Unit::length, {0.0, s.incident_length_m});
+  if (r.has(k + "transmitted_gauge"))
+    s.transmitted_gauge_m = r.quantity(k + "transmitted_gauge", Unit::length, {0.0, s.transmitted_length_m});
+  s.sample_rate_hz = r.quantity(k + "sample_rate", Unit::rate, {1.0, 1e12}, 10e6);
+  s.max_cell_m = r.quantity(k + "max_cell", Unit::length, positive, 1e-3);
+  if (r.has(k + "E_c")) s.face_E_c_Pa = r.quantity(k + "E_c", Unit::pressure, {0.0, 1e13, true});
+  const std::string axis = r.text_value(k + "axis", dimension == 2 ? std::vector<std::string>{"x", "y"}
+                                                                   : std::vector<std::string>{"x", "y", "z"},
+                                        dimension == 2 ? "y" : "z");
+  s.axis = axis[0] - 'x';
+  if (r.has("stop.strain")) s.stop_strain = r.quantity("stop.strain", Unit::none, {0.0, 1.0, true});
+  return s;
+}
+
+template <int D>
+ShpbTest<D>::ShpbTest(const ShpbSpec& spec, const SpecimenReport& sp) : spec_(spec) {
+  box_lo_ = sp.box_min[spec.axis];
+  box_hi_ = sp.box_max[spec.axis];
+  length_m_ = box_hi_ - box_lo_;
+  specimen_area_m2_ = D == 2 ? sp.depth_m : 1.0;
+  for (int k = 0; k < D; ++k)
+    if (k != spec.axis) specimen_area_m2_ *= sp.box_max[k] - sp.box_min[k];
+  // 2D: the bar's cross-section is its diameter times the specimen depth (MODEL.md section 6), so that
+  // bar and specimen impedances are per the same depth.
+  bar_area_m2_ = D == 2 ? spec.bar_diameter_m * sp.depth_m : M_PI * 0.25 * spec.bar_diameter_m * spec.bar_diameter_m;
+}
+
+template <int D>
+void ShpbTest<D>::add_walls(Simulation<D>& sim) {
+  using Vec = typename Dim<D>::Vec;
+  const double E = spec_.face_E_c_Pa ? *spec_.face_E_c_Pa : sim.interfaces.max_modulus_Pa();
+  Wall<D> in, tr;
+  in.name = "incident_face";
+  tr.name = "transmitted_face";
+  in.point = tr.point = Vec::Zero();
+  in.point[spec_.axis] = box_lo_;
+  tr.point[spec_.axis] = box_hi_;
+  in.normal = Vec::Unit(spec_.axis);
+  tr.normal = -Vec::Unit(spec_.axis);
+  in.E_c_Pa = tr.E_c_Pa = E;
+  in_face_ = sim.walls.size();
+  sim.walls.push_back(in);
+  tr_face_ = sim.walls.size();
+  sim.walls.push_back(tr);
+}
+
+template <int D>
+double ShpbTest<D>::incident_face_force_N() const {
+  const auto& w = sim_->walls[in_face_];
+  return w.force_on_particles_N.dot(w.normal);
+}
+
+template <int D>
+double ShpbTest<D>::transmitted_face_force_N() const {
+  const auto& w = sim_->walls[tr_face_];
+  return w.force_on_particles_N.dot(w.normal);
+}
+
+template <int D>
+double ShpbTest<D>::specimen_strain() const {
+  const int a = spec_.axis;
+  return (sim_->walls[in_face_].displacement_m[a] - sim_->walls[tr_face_].displacement_m[a]) / length_m_;
+}
+
+template <int D>
+double ShpbTest<D>::bar_energy_J() const {
+  return striker_->energy_J() + incident_->energy_J() + transmitted_->energy_J();
+}
+
+template <int D>
+void ShpbTest<D>::record_gauges(double t) {
+  // Linear interpolation between bar steps onto the oscilloscope's clock.
+  const double e_in = incident_->strain(gauge_in_node_), e_tr = transmitted_->strain(gauge_tr_node_);
+  while (next_sample_s_ <= t) {
+    const double w = t > last_bar_time_ ? (next_sample_s_ - last_bar_time_) / (t - last_bar_time_) : 1.0;
+    gauges_.time_s.push_back(next_sample_s_);
+    gauges_.incident_strain.push_back(last_in_strain_ + w * (e_in - last_in_strain_));
+    gauges_.transmitted_strain.push_back(last_tr_strain_ + w * (e_tr - last_tr_strain_));
+    next_sample_s_ = static_cast<double>(gauges_.time_s.size()) / spec_.sample_rate_hz;
+  }
+  last_in_strain_ = e_in;
+  last_tr_strain_ = e_tr;
+  last_bar_time_ = t;
+}
+
+template <int D>
+void ShpbTest<D>::advance_bars(double F_in, double F_tr, double& disp_in, double& disp_tr) {
+  // Striker on incident (unilateral), incident on the specimen face, specimen face on transmitted.
+  const double F_st = end_contact_force(*striker_, *incident_);
+  striker_->step(0.0, F_st);
+  incident_->step(F_st, F_in);
+  transmitted_->step(F_tr, 0.0);
+  bar_time_s_ += incident_->dt_s();
+  disp_in += incident_->right_velocity() * incident_->dt_s();
+  disp_tr += transmitted_->left_velocity() * transmitted_->dt_s();
+  record_gauges(bar_time_s_);
+}
+
+template <int D>
+void ShpbTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner) {
+  using Vec = typename Dim<D>::Vec;
+  sim_ = &sim;
+  // Bar cells: a whole number of bar steps per DEM step, cells no longer than max_cell.
+  const double c0 = spec_.bar.wave_speed();
+  substeps_ = static_cast<std::size_t>(std::max(1.0, std::ceil(c0 * sim.dt_s / spec_.max_cell_m)));
+  const double dt_b = sim.dt_s / static_cast<double>(substeps_);
+  const double dx = c0 * dt_b, dx_st = spec_.striker_material.wave_speed() * dt_b;
+  auto cells = [](double L, double h) { return static_cast<std::size_t>(std::max(2.0, std::round(L / h))); };
+  const double st_area = bar_area_m2_;
+  striker_.emplace("striker", spec_.striker_material, st_area, cells(spec_.striker_length_m, dx_st) * dx_st,
+                   cells(spec_.striker_length_m, dx_st));
+  incident_.emplace("incident", spec_.bar, bar_area_m2_, cells(spec_.incident_length_m, dx) * dx,
+                    cells(spec_.incident_length_m, dx));
+  transmitted_.emplace("transmitted", spec_.bar, bar_area_m2_, cells(spec_.transmitted_length_m, dx) * dx,
+                       cells(spec_.transmitted_length_m, dx));
+  striker_->set_velocity(spec_.striker_velocity_m_s);
+  striker_energy_J_ = striker_->energy_J();
+  incident_gauge_from_face_m_ = spec_.incident_gauge_m.value_or(0.5 * incident_->length_m());
+  transmitted_gauge_from_face_m_ = spec_.transmitted_gauge_m.value_or(0.5 * transmitted_->length_m());
+  gauge_in_node_ = incident_->node_at(incident_->length_m() - incident_gauge_from_face_m_);
+  gauge_tr_node_ = transmitted_->node_at(transmitted_gauge_from_face_m_);
+  incident_gauge_from_face_m_ = incident_->length_m() - gauge_in_node_ * dx;  // as placed on the grid
+  transmitted_gauge_from_face_m_ = gauge_tr_node_ * dx;
+  record_gauges(0.0);
+  // The bars run alone until the incident pulse is three cells from the specimen face.
+  const auto t0 = std::chrono::steady_clock::now();
+  double d_in = 0.0, d_tr = 0.0;
+  for (std::size_t n = 0; n + 3 < incident_->nodes() - 1; ++n) advance_bars(0.0, 0.0, d_in, d_tr);
+  time_offset_s_ = bar_time_s_;
+  bar_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  sim.pipeline.add({"shpb_bars",
+                    "striker, incident and transmitted bars (" + std::to_string(substeps_) + " bar step(s) of " +
+                        num(dt_b) + " s per DEM step, cells of " + num(dx * 1e3) + " mm); faces move with the bar ends",
+                    Hook::after_forces, [this](std::int64_t) {
+                      const auto t = std::chrono::steady_clock::now();
+                      // Advance the bars to the end of this DEM step with its face forces.
+                      const double target = time_offset_s_ + sim_->time_s + sim_->dt_s;
+                      const double F_in = incident_face_force_N(), F_tr = transmitted_face_force_N();
+                      double d_in = 0.0, d_tr = 0.0;
+                      while (bar_time_s_ + 0.5 * incident_->dt_s() < target) advance_bars(F_in, F_tr, d_in, d_tr);
+                      // The faces move by the bar ends' displacement over the step (move_walls).
+                      const Vec axis = Vec::Unit(spec_.axis);
+                      sim_->walls[in_face_].velocity_m_s = (d_in / sim_->dt_s) * axis;
+                      sim_->walls[tr_face_].velocity_m_s = (d_tr / sim_->dt_s) * axis;
+                      bar_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+                    }});
+  rec.add({"shpb_time", "s", "bar time (the DEM's time plus the bars' run before the pulse arrived)"},
+          [this] { return time_offset_s_ + sim_->time_s; });
+  rec.add({"shpb_incident_face_force", "N", "force on the incident face, compression positive"},
+          [this] { return incident_face_force_N(); });
+  rec.add({"shpb_transmitted_face_force", "N", "force on the transmitted face, compression positive"},
+          [this] { return transmitted_face_force_N(); });
+  rec.add({"shpb_incident_face_velocity", "m/s", "incident bar end, along the axis"},
+          [this] { return incident_->right_velocity(); });
+  rec.add({"shpb_transmitted_face_velocity", "m/s", "transmitted bar end, along the axis"},
+          [this] { return transmitted_->left_velocity(); });
+  rec.add({"shpb_specimen_strain", "", "face approach / specimen length, compression positive"},
+          [this] { return specimen_strain(); });
+  rec.add({"shpb_bar_energy", "J", "kinetic + strain energy of striker and bars"}, [this] { return bar_energy_J(); });
+  if (spec_.stop_strain)
+    runner.stops.push_back({[this]() -> std::optional<std::string> {
+                              if (specimen_strain() >= *spec_.stop_strain) return "specimen strain reached " + num(*spec_.stop_strain);
+                              return std::nullopt;
+                            },
+                            [this] { return specimen_strain() / *spec_.stop_strain; }});
+}
+
+template class ShpbTest<2>;
+template class ShpbTest<3>;
+
+}  // namespace kolsky

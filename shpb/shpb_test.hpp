@@ -1,0 +1,99 @@
+#pragma once
+// The split Hopkinson pressure bar around a particle specimen (MODEL.md section 6, issue 4): a
+// striker hits the incident bar, whose far end presses on the specimen through a plane face; the
+// specimen presses on the transmitted bar through another. Bars are 1D elastic (elastic_bar.hpp);
+// each face is a wall of the simulation that moves with its bar end, and the sum of the specimen's
+// contact forces on a face is that bar's end load, every step. Strain gauges sample the bars at a
+// lab oscilloscope's rate.
+//
+// Time: the bars step at dx / c_0, chosen so that a whole number of bar steps makes one DEM step;
+// each DEM step advances them to the DEM clock with the face forces of that step, and the faces move
+// by the bar ends' displacement. Before the incident pulse reaches the specimen the bars run alone
+// (the specimen is at rest and unloaded, so skipping its steps changes nothing).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "elastic_bar.hpp"
+#include "runner.hpp"
+#include "scene_reader.hpp"
+#include "series_recorder.hpp"
+#include "simulation.hpp"
+#include "specimen.hpp"
+
+namespace kolsky {
+
+struct ShpbSpec {
+  BarMaterial bar, striker_material;
+  double bar_diameter_m = 0.05;
+  double incident_length_m = 2.0, transmitted_length_m = 2.0;
+  double striker_length_m = 0.3, striker_velocity_m_s = 10.0;
+  std::optional<double> incident_gauge_m, transmitted_gauge_m;  // from the specimen face; default mid-bar
+  double sample_rate_hz = 10e6;
+  double max_cell_m = 1e-3;  // bar cells are at most this long (and a whole fraction of c_0 dt)
+  std::optional<double> face_E_c_Pa;  // face contact modulus; default the stiffest interface
+  int axis = 1;
+  std::optional<double> stop_strain;
+};
+
+std::optional<ShpbSpec> read_shpb_scene(SceneReader& reader, int dimension);
+
+// Gauge signals, as an oscilloscope records them: strain (compression positive) at fixed intervals.
+struct GaugeRecord {
+  std::vector<double> time_s, incident_strain, transmitted_strain;
+};
+
+template <int D>
+class ShpbTest {
+ public:
+  ShpbTest(const ShpbSpec& spec, const SpecimenReport& specimen);
+  // Adds the two faces as walls; before Simulation::initialise().
+  void add_walls(Simulation<D>& sim);
+  // Builds the bars for the simulation's step, runs them until the pulse is about to arrive, and adds
+  // the coupling stage, series columns and stop condition; after initialise().
+  void attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner);
+
+  const ElasticBar& striker() const { return *striker_; }
+  const ElasticBar& incident() const { return *incident_; }
+  const ElasticBar& transmitted() const { return *transmitted_; }
+  double bar_area_m2() const { return bar_area_m2_; }
+  double specimen_length_m() const { return length_m_; }
+  double specimen_area_m2() const { return specimen_area_m2_; }
+  // Bar time when the DEM clock started (the bars ran alone before): add it to the DEM's time.
+  double time_offset_s() const { return time_offset_s_; }
+  std::size_t bar_steps_per_dem_step() const { return substeps_; }
+  // True face forces (compression positive) and face velocities along the axis, now.
+  double incident_face_force_N() const;
+  double transmitted_face_force_N() const;
+  double specimen_strain() const;  // (face approach) / L_s, compression positive
+  const GaugeRecord& gauges() const { return gauges_; }
+  double incident_gauge_m() const { return incident_gauge_from_face_m_; }
+  double transmitted_gauge_m() const { return transmitted_gauge_from_face_m_; }
+  // Energy in the bars (striker included) and the striker's before impact.
+  double bar_energy_J() const;
+  double striker_energy_J() const { return striker_energy_J_; }
+  double bar_seconds() const { return bar_seconds_; }  // wall time spent in the bars
+
+ private:
+  void advance_bars(double F_in, double F_tr, double& disp_in, double& disp_tr);
+  void record_gauges(double t);
+
+  ShpbSpec spec_;
+  double length_m_ = 0.0, specimen_area_m2_ = 0.0, bar_area_m2_ = 0.0;
+  double box_lo_ = 0.0, box_hi_ = 0.0;
+  Simulation<D>* sim_ = nullptr;
+  std::size_t in_face_ = 0, tr_face_ = 0;
+  std::optional<ElasticBar> striker_, incident_, transmitted_;
+  std::size_t substeps_ = 1;
+  double time_offset_s_ = 0.0, bar_time_s_ = 0.0, next_sample_s_ = 0.0;
+  std::size_t gauge_in_node_ = 0, gauge_tr_node_ = 0;
+  double incident_gauge_from_face_m_ = 0.0, transmitted_gauge_from_face_m_ = 0.0;
+  double last_in_strain_ = 0.0, last_tr_strain_ = 0.0, last_bar_time_ = 0.0;
+  GaugeRecord gauges_;
+  double striker_energy_J_ = 0.0, bar_seconds_ = 0.0;
+};
+
+extern template class ShpbTest<2>;
+extern template class ShpbTest<3>;
+
+}  // namespace kolsky
