@@ -226,7 +226,7 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   std::int64_t nb = 0;
   for (auto b : sim.broken) nb += b;
   std::cout << "  broken bonds " << nb << " of " << sim.bonds.size() << ", energy balance error "
-            << sim.ledger.relative_error() << " (relative)\n";
+            << sim.ledger.sampled_error << " (relative, at the last sample, step " << sim.ledger.sampled_step << ")\n";
   std::cout << "  output: " << h5 << " and " << csv << "\n";
   std::cout << sim.pipeline.timing_table(res.wall_seconds);
   return res.aborted() ? 3 : 0;

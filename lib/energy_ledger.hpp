@@ -22,6 +22,10 @@ struct EnergyLedger {
   double elastic_shear_J = 0.0;
   double initial_J = 0.0;  // kinetic + elastic at the first sample
   bool has_initial = false;
+  // The balance as of the last sample: between samples the stored energies are stale while the
+  // accumulated terms are not, so only a sample's error is consistent (the end of a run is rarely one).
+  double sampled_error = 0.0;
+  long long sampled_step = -1;
 
   double input_J() const { return initial_J + work_walls_J + work_body_J; }
   double stored_J() const { return kinetic_J + elastic_normal_J + elastic_shear_J; }

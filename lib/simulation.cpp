@@ -728,6 +728,8 @@ void Simulation<D>::sample_energy() {
     ledger.initial_J = ledger.kinetic_J + a.normal + a.shear;
     ledger.has_initial = true;
   }
+  ledger.sampled_error = ledger.relative_error();
+  ledger.sampled_step = step;
 }
 
 template <int D>

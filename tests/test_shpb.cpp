@@ -2,9 +2,11 @@
 // faces) with nothing created or lost; face forces reconstructed from the gauge signals, shifted by
 // the known travel times, agree with the true face forces (bars without dispersion).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "scene_run.hpp"
+#include "wave_reduction.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -17,12 +19,14 @@ namespace {
 // carries contact-scale jitter above 5 MHz, which a 10 MHz oscilloscope cannot follow (measured RMS
 // difference 13 % of the peak at 10 MHz against 0.8 % at full rate; the transmitted face, smoothed by
 // the specimen, 0.26 % at either rate).
-std::string shpb_scene(double striker_m_s, double stop_us) {
+std::string shpb_scene(double striker_m_s, double stop_us, const std::string& striker_length = "0.1 m",
+                       const std::string& gauge = "0.3 m") {
   std::string t = test::platen_scene(2, 10.0, "", 24, 48, 10.0, 0.01);
   // Replace the platen by the bars.
   t.replace(t.find("[platen]"), t.find("[stop]") - t.find("[platen]"),
             "[shpb]\nbar_diameter = \"10 mm\"\nincident_length = \"2 m\"\ntransmitted_length = \"2 m\"\n"
-            "incident_gauge = \"0.3 m\"\ntransmitted_gauge = \"0.3 m\"\nsample_rate = 1e9\n[shpb.striker]\nlength = \"0.1 m\"\nvelocity = " +
+            "incident_gauge = \"" + gauge + "\"\ntransmitted_gauge = \"" + gauge +
+                "\"\nsample_rate = 1e9\n[shpb.striker]\nlength = \"" + striker_length + "\"\nvelocity = " +
                 std::to_string(striker_m_s) + "\n[damping]\nalpha = 0.05\n");
   t.replace(t.find("[stop]\nstrain"), std::string::npos, "[stop]\ntime = \"" + std::to_string(stop_us) + " us\"\n");
   return t;
@@ -87,4 +91,103 @@ TEST_CASE("SHPB coupling: striker energy = bar waves + work on the specimen; gau
   CHECK(peak_tr > 0.1 * peak_in);  // the pulse went through the specimen
   CHECK(rms_in < 0.01);
   CHECK(rms_tr < 0.01);
+}
+
+namespace {
+
+// Least-squares slope of y against x over the points where lo <= y <= hi, on the rising branch
+// (before the peak of y).
+double slope_between(const std::vector<double>& x, const std::vector<double>& y, double lo, double hi) {
+  const auto peak = static_cast<std::size_t>(std::max_element(y.begin(), y.end()) - y.begin());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k <= peak; ++k)
+    if (y[k] >= lo && y[k] <= hi) {
+      sx += x[k];
+      sy += y[k];
+      sxx += x[k] * x[k];
+      sxy += x[k] * y[k];
+      ++n;
+    }
+  REQUIRE(n > 10);
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace
+
+TEST_CASE("SHPB on an elastic, unbreakable specimen: modulus, equilibrium, 1- and 2-wave stresses", "[shpb]") {
+  // Quasi-static modulus of the same plate (bonds that cannot break) from a slow platen test.
+  std::string platen = test::platen_scene(2, 10.0, "", 1e5, 1e5, 1.0, 4e-4);
+  const auto qs = parse_scene(test::write_scene(platen, "elastic_qs"));
+  SceneRun<2> a(qs);
+  a.runner.progress = false;
+  REQUIRE_FALSE(a.runner.run().aborted());
+  const auto& pl = *a.platen;
+  const double E_qs = slope_between(pl.curve_strain(), pl.curve_stress_Pa(), 0.2 * pl.peak().stress_Pa,
+                                    0.9 * pl.peak().stress_Pa);
+
+  // A long pulse (0.5 m striker: 193 us, many transits of the 10 mm plate), gauges 1 m from the faces
+  // so that the incident and reflected pulses stay apart there.
+  std::string text = shpb_scene(1.0, 420.0, "0.5 m", "1 m");
+  text.replace(text.find("C = \"48.000000 MPa\""), 19, "C = \"100000 MPa\"");
+  text.replace(text.find("T = \"24.000000 MPa\""), 19, "T = \"100000 MPa\"");
+  const auto parsed = parse_scene(test::write_scene(text, "elastic_shpb"));
+  SceneRun<2> run(parsed);
+  run.runner.progress = false;
+  REQUIRE_FALSE(run.runner.run().aborted());
+  const auto& b = *run.shpb;
+  std::int64_t broken = 0;
+  for (auto k : run.sim.broken) broken += k;
+  REQUIRE(broken == 0);
+  BarSignals sig{b.gauges().time_s, b.gauges().incident_strain, b.gauges().transmitted_strain, b.incident_gauge_m(),
+                 b.transmitted_gauge_m()};
+  ReductionSetup setup;
+  setup.bar_E_Pa = b.incident().material().E_Pa;
+  setup.bar_wave_speed_m_s = b.incident().wave_speed();
+  setup.bar_area_m2 = b.bar_area_m2();
+  setup.specimen_area_m2 = b.specimen_area_m2();
+  setup.specimen_length_m = b.specimen_length_m();
+  const auto red = reduce_shpb(sig, setup);
+  // 3-wave strain against the transmitted (1-wave) stress: the specimen's modulus within 5 %.
+  const double E_shpb = slope_between(red.strain_3wave, red.stress_1wave_Pa, 0.2 * red.peak_stress_Pa,
+                                      0.8 * red.peak_stress_Pa);
+  INFO("E quasi-static " << E_qs << " Pa, from the SHPB " << E_shpb << " Pa; plateau rate " << red.plateau_rate);
+  CHECK(E_shpb == Approx(E_qs).epsilon(0.05));
+  // Equilibrium after the first transits, on the loading branch, with the transit time L_s / c from
+  // the quasi-static modulus and the specimen's density. The pulse is a step (no pulse shaper): it
+  // sets the specimen ringing, and the ringing decays slowly at alpha_d = 0.05, so R < 0.05 holds on
+  // average from 8 transits (measured 0.010) and everywhere from 16 (measured 0.021; 0.058 between).
+  double mass = 0.0;
+  for (double m : run.sim.particles.mass) mass += m;
+  const double rho = mass / (setup.specimen_area_m2 * setup.specimen_length_m);
+  const double transit = setup.specimen_length_m / std::sqrt(E_qs / rho);
+  double mean_R = 0.0, worst_late = 0.0;
+  std::size_t nR = 0;
+  for (std::size_t k = 0; k < red.time_s.size() && red.time_s[k] <= red.peak_time_s; ++k) {
+    if (red.time_s[k] > 8.0 * transit) mean_R += red.R[k], ++nR;
+    if (red.time_s[k] > 16.0 * transit) worst_late = std::max(worst_late, red.R[k]);
+  }
+  REQUIRE(nR > 10);
+  mean_R /= static_cast<double>(nR);
+  INFO("R: mean " << mean_R << " after 8 transits (" << 8.0 * transit << " s), worst " << worst_late << " after 16");
+  CHECK(mean_R < 0.05);
+  CHECK(worst_late < 0.05);
+  // 1- and 2-wave stresses against the true face forces over the same window (within 2 % of the peak).
+  const auto& rows = run.recorder.rows();
+  const int c_t = run.recorder.column("shpb_time"), c_in = run.recorder.column("shpb_incident_face_force"),
+            c_tr = run.recorder.column("shpb_transmitted_face_force");
+  const double t0 = red.incident_arrival_at_gauge_s + b.incident_gauge_m() / setup.bar_wave_speed_m_s;
+  double worst1 = 0.0, worst2 = 0.0;
+  for (const auto& r : rows) {
+    const double t = r[c_t] - t0;
+    if (t < 8.0 * transit || t > red.peak_time_s) continue;  // in equilibrium, loading
+    const double s1 = interpolate(red.time_s, red.stress_1wave_Pa, t), s2 = interpolate(red.time_s, red.stress_2wave_Pa, t);
+    if (s1 < 0.2 * red.peak_stress_Pa) continue;
+    const double true1 = r[c_tr] / setup.specimen_area_m2, true2 = 0.5 * (r[c_in] + r[c_tr]) / setup.specimen_area_m2;
+    worst1 = std::max(worst1, std::abs(s1 - true1) / red.peak_stress_Pa);
+    worst2 = std::max(worst2, std::abs(s2 - true2) / red.peak_stress_Pa);
+  }
+  INFO("worst 1-wave difference " << worst1 << ", 2-wave " << worst2 << " (of the peak stress)");
+  CHECK(worst1 < 0.02);
+  CHECK(worst2 < 0.02);
 }

@@ -1,0 +1,38 @@
+#pragma once
+// SHPB data reduction (MODEL.md section 8; Kolsky 1949, Gray 2000), on emulated or measured gauge
+// signals alike: pulse windows from a threshold and the known travel times, time shift of the three
+// pulses to the specimen faces, 1-, 2- and 3-wave stress, strain rate and strain, the equilibrium
+// ratio R(t), the strain-rate plateau and the stress peak. Strains compression positive.
+#include <vector>
+
+namespace kolsky {
+
+struct BarSignals {
+  std::vector<double> time_s, incident_strain, transmitted_strain;  // at the gauges, one clock
+  double incident_gauge_m = 0.0, transmitted_gauge_m = 0.0;         // distances from the faces
+};
+
+struct ReductionSetup {
+  double bar_E_Pa = 0.0, bar_wave_speed_m_s = 0.0, bar_area_m2 = 0.0;
+  double specimen_area_m2 = 0.0, specimen_length_m = 0.0;
+  double threshold = 0.02;      // a pulse starts where |strain| first exceeds this fraction of its peak
+  double plateau_fraction = 0.8;  // the plateau: where the 3-wave rate is above this fraction of its peak
+};
+
+struct ReducedCurves {
+  // On the face clock: t = 0 when the incident pulse reaches the incident face.
+  std::vector<double> time_s, eps_i, eps_r, eps_t;  // the three pulses at the faces
+  std::vector<double> stress_1wave_Pa, stress_2wave_Pa;
+  std::vector<double> rate_1wave, rate_3wave;       // 1/s
+  std::vector<double> strain_1wave, strain_3wave;   // time integrals of the rates
+  std::vector<double> R;                            // 2 |F1 - F2| / (F1 + F2), 0 where F1 + F2 <= 0
+  double incident_arrival_at_gauge_s = 0.0, transmitted_arrival_at_gauge_s = 0.0;
+  double plateau_rate = 0.0;                        // mean 3-wave rate over the plateau
+  double peak_stress_Pa = 0.0, peak_time_s = 0.0;   // of the 1-wave (transmitted) stress
+  double R_at_peak = 0.0;
+};
+
+// Throws std::invalid_argument if the signals are empty or no pulse is found.
+ReducedCurves reduce_shpb(const BarSignals& signals, const ReductionSetup& setup);
+
+}  // namespace kolsky
