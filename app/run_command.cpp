@@ -10,6 +10,7 @@
 #include "run_file.hpp"
 #include "scene_run.hpp"
 #include "stress_strain.hpp"
+#include "wave_reduction.hpp"
 #include "version.hpp"
 
 namespace kolsky {
@@ -162,6 +163,25 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     file.set_number_attribute("/meta", "inertial_number_at_peak", in.inertial_number);
     file.set_number_attribute("/meta", "mass_scale", sim.mass_scale);
   }
+  // SHPB: the lab's data reduction on the emulated gauge signals.
+  std::optional<ReducedCurves> shpb_reduced;
+  std::string shpb_reduction_problem;
+  if (run.shpb) {
+    const auto& b = *run.shpb;
+    BarSignals sig{b.gauges().time_s, b.gauges().incident_strain, b.gauges().transmitted_strain, b.incident_gauge_m(),
+                   b.transmitted_gauge_m()};
+    ReductionSetup setup;
+    setup.bar_E_Pa = b.incident().material().E_Pa;
+    setup.bar_wave_speed_m_s = b.incident().wave_speed();
+    setup.bar_area_m2 = b.bar_area_m2();
+    setup.specimen_area_m2 = b.specimen_area_m2();
+    setup.specimen_length_m = b.specimen_length_m();
+    try {
+      shpb_reduced = reduce_shpb(sig, setup);
+    } catch (const std::invalid_argument& e) {
+      shpb_reduction_problem = e.what();
+    }
+  }
   if (run.shpb) {
     const auto& b = *run.shpb;
     const auto& g = b.gauges();
@@ -176,6 +196,23 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     file.set_number_attribute("/meta", "shpb_specimen_area_m2", b.specimen_area_m2());
     file.set_number_attribute("/meta", "shpb_specimen_length_m", b.specimen_length_m());
     file.set_number_attribute("/meta", "shpb_time_offset_s", b.time_offset_s());
+    if (shpb_reduced) {
+      const auto& r = *shpb_reduced;
+      file.write_doubles("/shpb/reduced/time", r.time_s, 1, "s");
+      file.write_doubles("/shpb/reduced/eps_i", r.eps_i, 1, "");
+      file.write_doubles("/shpb/reduced/eps_r", r.eps_r, 1, "");
+      file.write_doubles("/shpb/reduced/eps_t", r.eps_t, 1, "");
+      file.write_doubles("/shpb/reduced/stress_1wave", r.stress_1wave_Pa, 1, "Pa");
+      file.write_doubles("/shpb/reduced/stress_2wave", r.stress_2wave_Pa, 1, "Pa");
+      file.write_doubles("/shpb/reduced/rate_1wave", r.rate_1wave, 1, "1/s");
+      file.write_doubles("/shpb/reduced/rate_3wave", r.rate_3wave, 1, "1/s");
+      file.write_doubles("/shpb/reduced/strain_1wave", r.strain_1wave, 1, "");
+      file.write_doubles("/shpb/reduced/strain_3wave", r.strain_3wave, 1, "");
+      file.write_doubles("/shpb/reduced/R", r.R, 1, "");
+      file.set_number_attribute("/meta", "shpb_plateau_rate_per_s", r.plateau_rate);
+      file.set_number_attribute("/meta", "shpb_peak_stress_Pa", r.peak_stress_Pa);
+      file.set_number_attribute("/meta", "shpb_R_at_peak", r.R_at_peak);
+    }
   }
   file.set_text_attribute("/meta", "status", res.status);
   file.close();
@@ -221,6 +258,16 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
               << " gauge samples; striker energy " << through << " J = bars " << b.bar_energy_J() << " J + work on the specimen "
               << sim.ledger.work_walls_J << " J (coupling error " << err << "); bars took " << b.bar_seconds() << " s ("
               << 100.0 * b.bar_seconds() / std::max(res.wall_seconds, 1e-9) << " % of the run)\n";
+    if (shpb_reduced) {
+      const auto& r = *shpb_reduced;
+      std::cout << "  shpb reduction (gauges shifted to the faces): plateau strain rate " << r.plateau_rate
+                << " 1/s (3-wave), dynamic strength " << r.peak_stress_Pa / 1e6 << " MPa (1-wave) at " << r.peak_time_s * 1e6
+                << " us, R = " << r.R_at_peak << " at the peak"
+                << (r.R_at_peak > 0.05 ? " -- not in equilibrium (R > 0.05)" : "") << "\n";
+      std::cout << "  gauge signals: " << h5 << " /shpb/gauges; reduced curves: /shpb/reduced\n";
+    } else {
+      std::cout << "  shpb reduction not possible: " << shpb_reduction_problem << "\n";
+    }
   }
   print_broken_fractions(sim);
   std::int64_t nb = 0;
