@@ -253,10 +253,11 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   if (run.shpb) {
     const auto& b = *run.shpb;
     const double through = b.striker_energy_J();
-    const double err = (through - b.bar_energy_J() - sim.ledger.work_walls_J) / through;
+    const double err = (through - b.bar_energy_J() - b.pulse_shaper_work_J() - sim.ledger.work_walls_J) / through;
     std::cout << "  shpb: specimen strain " << b.specimen_strain() << ", " << b.gauges().time_s.size()
               << " gauge samples; striker energy " << through << " J = bars " << b.bar_energy_J() << " J + work on the specimen "
-              << sim.ledger.work_walls_J << " J (coupling error " << err << "); bars took " << b.bar_seconds() << " s ("
+              << sim.ledger.work_walls_J << " J" << (b.pulse_shaper() ? " + pulse shaper " + num(b.pulse_shaper_work_J()) + " J" : std::string())
+              << " (coupling error " << err << "); bars took " << b.bar_seconds() << " s ("
               << 100.0 * b.bar_seconds() / std::max(res.wall_seconds, 1e-9) << " % of the run)\n";
     if (shpb_reduced) {
       const auto& r = *shpb_reduced;
@@ -289,6 +290,11 @@ int run_command(const RunOptions& opt) {
   } catch (const InputError& e) {
     std::cerr << "kolsky: " << e.what() << "\n";
     return 2;
+  } catch (const SimulationAborted& e) {
+    // Stopped while setting up (e.g. the SHPB bars' run before the pulse reaches the specimen):
+    // nothing was recorded yet, so nothing is written.
+    std::cout << "run STOPPED before the specimen was loaded: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     // Output failures (disk full, file removed): what was flushed stays readable.
     std::cerr << "kolsky: run failed: " << e.what() << "\n";

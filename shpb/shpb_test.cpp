@@ -36,6 +36,18 @@ std::optional<ShpbSpec> read_shpb_scene(SceneReader& r, int dimension) {
                                         dimension == 2 ? "y" : "z");
   s.axis = axis[0] - 'x';
   if (r.has("stop.strain")) s.stop_strain = r.quantity("stop.strain", Unit::none, {0.0, 1.0, true});
+  if (r.has(k + "pulse_shaper")) {
+    const std::string p = k + "pulse_shaper.";
+    PulseShaperSpec ps;
+    ps.diameter_m = r.quantity(p + "diameter", Unit::length, positive);
+    ps.thickness_m = r.quantity(p + "thickness", Unit::length, positive);
+    ps.E_Pa = r.quantity(p + "E", Unit::pressure, {0.0, 1e13, true}, ps.E_Pa);
+    ps.yield_Pa = r.quantity(p + "yield_stress", Unit::pressure, {0.0, 1e11}, ps.yield_Pa);
+    ps.hardening_Pa = r.quantity(p + "hardening", Unit::pressure, {0.0, 1e12}, ps.hardening_Pa);
+    if (ps.diameter_m > s.bar_diameter_m)
+      r.fail(p + "diameter", "at most the bar diameter (" + num(s.bar_diameter_m * 1e3) + " mm)", num(ps.diameter_m * 1e3) + " mm");
+    s.pulse_shaper = ps;
+  }
   return s;
 }
 
@@ -112,8 +124,10 @@ void ShpbTest<D>::record_gauges(double t) {
 
 template <int D>
 void ShpbTest<D>::advance_bars(double F_in, double F_tr, double& disp_in, double& disp_tr) {
-  // Striker on incident (unilateral), incident on the specimen face, specimen face on transmitted.
-  const double F_st = end_contact_force(*striker_, *incident_);
+  // Striker on incident (unilateral, or through the pulse shaper), incident on the specimen face,
+  // specimen face on transmitted.
+  const double F_st = shaper_ ? shaper_->step_force(*striker_, *incident_, incident_->dt_s())
+                              : end_contact_force(*striker_, *incident_);
   striker_->step(0.0, F_st);
   incident_->step(F_st, F_in);
   transmitted_->step(F_tr, 0.0);
@@ -141,6 +155,12 @@ void ShpbTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& run
   transmitted_.emplace("transmitted", spec_.bar, bar_area_m2_, cells(spec_.transmitted_length_m, dx) * dx,
                        cells(spec_.transmitted_length_m, dx));
   striker_->set_velocity(spec_.striker_velocity_m_s);
+  if (spec_.pulse_shaper) {
+    // 2D: the disc's area scales with the bars' (its diameter times the specimen depth).
+    const double d = spec_.pulse_shaper->diameter_m;
+    const double area = D == 2 ? d * bar_area_m2_ / spec_.bar_diameter_m : M_PI * 0.25 * d * d;
+    shaper_.emplace(*spec_.pulse_shaper, area);
+  }
   striker_energy_J_ = striker_->energy_J();
   incident_gauge_from_face_m_ = spec_.incident_gauge_m.value_or(0.5 * incident_->length_m());
   transmitted_gauge_from_face_m_ = spec_.transmitted_gauge_m.value_or(0.5 * transmitted_->length_m());

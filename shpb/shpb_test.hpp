@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "elastic_bar.hpp"
+#include "pulse_shaper.hpp"
 #include "runner.hpp"
 #include "scene_reader.hpp"
 #include "series_recorder.hpp"
@@ -34,6 +35,7 @@ struct ShpbSpec {
   std::optional<double> face_E_c_Pa;  // face contact modulus; default the stiffest interface
   int axis = 1;
   std::optional<double> stop_strain;
+  std::optional<PulseShaperSpec> pulse_shaper;
 };
 
 std::optional<ShpbSpec> read_shpb_scene(SceneReader& reader, int dimension);
@@ -72,6 +74,9 @@ class ShpbTest {
   // Energy in the bars (striker included) and the striker's before impact.
   double bar_energy_J() const;
   double striker_energy_J() const { return striker_energy_J_; }
+  // Work done on the pulse shaper (elastic energy in it + plastic dissipation); 0 without one.
+  double pulse_shaper_work_J() const { return shaper_ ? shaper_->work_J() : 0.0; }
+  const std::optional<PulseShaper>& pulse_shaper() const { return shaper_; }
   double bar_seconds() const { return bar_seconds_; }  // wall time spent in the bars
 
  private:
@@ -84,6 +89,7 @@ class ShpbTest {
   Simulation<D>* sim_ = nullptr;
   std::size_t in_face_ = 0, tr_face_ = 0;
   std::optional<ElasticBar> striker_, incident_, transmitted_;
+  std::optional<PulseShaper> shaper_;
   std::size_t substeps_ = 1;
   double time_offset_s_ = 0.0, bar_time_s_ = 0.0, next_sample_s_ = 0.0;
   std::size_t gauge_in_node_ = 0, gauge_tr_node_ = 0;

@@ -37,6 +37,13 @@ void integrate(const std::vector<double>& t, const std::vector<double>& rate, st
   for (std::size_t k = 1; k < rate.size(); ++k) out[k] = out[k - 1] + 0.5 * (rate[k] + rate[k - 1]) * (t[k] - t[k - 1]);
 }
 
+// The foot of a pulse: its rise between `fraction` and 5 x `fraction` of the peak, extrapolated back
+// to zero, so that a slowly rising (shaped) pulse starts where it really starts.
+double pulse_foot(const std::vector<double>& t, const std::vector<double>& y, double fraction) {
+  const double lo = first_crossing(t, y, fraction), hi = first_crossing(t, y, std::min(0.5, 5.0 * fraction));
+  return hi > lo ? lo - (hi - lo) * fraction / (std::min(0.5, 5.0 * fraction) - fraction) : lo;
+}
+
 }  // namespace
 
 ReducedCurves reduce_shpb(const BarSignals& s, const ReductionSetup& c) {
@@ -47,9 +54,9 @@ ReducedCurves reduce_shpb(const BarSignals& s, const ReductionSetup& c) {
   const double lag_in = s.incident_gauge_m / c0, lag_tr = s.transmitted_gauge_m / c0;
   // Windows at the incident gauge: the incident pulse from its arrival until the reflected one can
   // arrive (2 d / c0 later), the reflected one after that.
-  r.incident_arrival_at_gauge_s = first_crossing(s.time_s, s.incident_strain, c.threshold);
+  r.incident_arrival_at_gauge_s = pulse_foot(s.time_s, s.incident_strain, c.threshold);
   const double reflected_at_gauge = r.incident_arrival_at_gauge_s + 2.0 * lag_in;
-  r.transmitted_arrival_at_gauge_s = first_crossing(s.time_s, s.transmitted_strain, c.threshold);
+  r.transmitted_arrival_at_gauge_s = pulse_foot(s.time_s, s.transmitted_strain, c.threshold);
   // Face clock: t = 0 at the incident pulse's arrival at the face; as far as all three are recorded.
   const double t0 = r.incident_arrival_at_gauge_s + lag_in;
   const double dt = s.time_s[1] - s.time_s[0];

@@ -15,7 +15,9 @@ struct BarSignals {
 struct ReductionSetup {
   double bar_E_Pa = 0.0, bar_wave_speed_m_s = 0.0, bar_area_m2 = 0.0;
   double specimen_area_m2 = 0.0, specimen_length_m = 0.0;
-  double threshold = 0.02;      // a pulse starts where |strain| first exceeds this fraction of its peak
+  // A pulse starts at its foot: the rise between this fraction of its peak and 5 times it,
+  // extrapolated back to zero (a shaped pulse rises slowly).
+  double threshold = 0.02;
   double plateau_fraction = 0.8;  // the plateau: where the 3-wave rate is above this fraction of its peak
 };
 

@@ -3,6 +3,7 @@
 // at Courant number 1 are exact); the free end reflects it with the opposite sign; the impact
 // conserves energy and momentum.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "elastic_bar.hpp"
@@ -101,4 +102,93 @@ TEST_CASE("a striker of higher impedance rebounds less and sends a longer steppe
   CHECK(first == Approx(Zs * v0 / (Zs + Zb) / steel.wave_speed()).epsilon(1e-9));
   CHECK(striker.energy_J() + incident.energy_J() == Approx(e0).epsilon(1e-9));
   CHECK(striker.momentum() + incident.momentum() == Approx(p0).epsilon(1e-9));
+}
+
+#include "pulse_shaper.hpp"
+
+TEST_CASE("an elastic pulse shaper ramps the pulse as a spring between two bars: F = F_inf (1 - exp(-t/tau))",
+          "[shpb][bars]") {
+  // A soft elastic disc (yield out of reach) between a 0.6 m striker and the incident bar, 10 mm bars:
+  // dF/dt = k (v0 - F (1/Z_s + 1/Z_b)), so F_inf = v0 / (1/Z_s + 1/Z_b) and tau = 1 / (k (1/Z_s + 1/Z_b)).
+  const double v0 = 5.0, a10 = M_PI * 0.005 * 0.005;
+  ElasticBar striker("striker", steel, a10, 0.6, 3000);
+  ElasticBar incident("incident", steel, a10, 2.0, 10000);
+  striker.set_velocity(v0);
+  PulseShaperSpec ps;
+  ps.diameter_m = 0.01;
+  ps.thickness_m = 2e-3;
+  ps.E_Pa = 1e9;
+  ps.yield_Pa = 1e12;
+  PulseShaper shaper(ps, a10);
+  const double k = ps.E_Pa * a10 / ps.thickness_m, s = 1.0 / striker.impedance() + 1.0 / incident.impedance();
+  const double F_inf = v0 / s, tau = 1.0 / (k * s);
+  const double dt = incident.dt_s();
+  REQUIRE(tau > 100 * dt);
+  double worst = 0.0;
+  const double e0 = striker.energy_J();
+  // Until the striker's own reflection returns (2 L_st / c0 = 232 us): the semi-infinite solution holds.
+  for (int n = 1; n * dt < 200e-6; ++n) {
+    const double F = shaper.step_force(striker, incident, dt);
+    striker.step(0.0, F);
+    incident.step(F, 0.0);
+    const double t = n * dt;  // F acts over the step ending at t: compare with the exact F at mid-step
+    worst = std::max(worst, std::abs(F - F_inf * (1.0 - std::exp(-(t - 0.5 * dt) / tau))) / F_inf);
+  }
+  INFO("worst |F - exact| / F_inf " << worst << " (tau " << tau << " s, " << tau / dt << " steps)");
+  CHECK(worst < 1e-3);  // implicit update: error O((dt / tau)^2) per step, 1e-4 here
+  // Energy: the disc's work takes its force as constant over each step, the bars see the same force;
+  // what the disc stores (1/2 sigma^2 / E) lags that by O(dt / tau) = 1e-3 of it (measured 4.8e-4),
+  // and the whole balance closes to 1.2e-6.
+  CHECK(striker.energy_J() + incident.energy_J() + shaper.work_J() == Approx(e0).epsilon(1e-5));
+  CHECK(shaper.work_J() == Approx(shaper.elastic_energy_J()).epsilon(2e-3));  // elastic: stored
+}
+
+TEST_CASE("an elastic-plastic pulse shaper dissipates what it does not give back, and ramps the pulse",
+          "[shpb][bars]") {
+  // Annealed copper, 12 mm x 2 mm, on 20 mm bars at 5 m/s: it yields and hardens.
+  const double v0 = 5.0;
+  ElasticBar striker("striker", steel, area, 0.3, 1500);
+  ElasticBar incident("incident", steel, area, 2.0, 10000);
+  ElasticBar bare("incident without shaper", steel, area, 2.0, 10000);
+  ElasticBar striker2("striker", steel, area, 0.3, 1500);
+  striker.set_velocity(v0);
+  striker2.set_velocity(v0);
+  PulseShaperSpec ps;
+  ps.diameter_m = 12e-3;
+  ps.thickness_m = 2e-3;
+  PulseShaper shaper(ps, M_PI * 0.25 * ps.diameter_m * ps.diameter_m);
+  const double e0 = striker.energy_J(), dt = incident.dt_s();
+  const std::size_t g = incident.node_at(1.0);
+  // Rise time of the pulse at the gauge (10 % to 90 % of its peak), with and without the shaper.
+  std::vector<double> with, without;
+  for (int n = 0; n * dt < 400e-6; ++n) {
+    const double F = shaper.step_force(striker, incident, dt);
+    striker.step(0.0, F);
+    incident.step(F, 0.0);
+    const double F2 = end_contact_force(striker2, bare);
+    striker2.step(0.0, F2);
+    bare.step(F2, 0.0);
+    with.push_back(incident.strain(g));
+    without.push_back(bare.strain(g));
+  }
+  auto rise = [&](const std::vector<double>& e) {
+    const double peak = *std::max_element(e.begin(), e.end());
+    int a = -1, b = -1;
+    for (std::size_t k = 0; k < e.size(); ++k) {
+      if (a < 0 && e[k] >= 0.1 * peak) a = static_cast<int>(k);
+      if (b < 0 && e[k] >= 0.9 * peak) b = static_cast<int>(k);
+    }
+    return (b - a) * dt;
+  };
+  INFO("rise time with shaper " << rise(with) << " s, without " << rise(without) << " s; plastic strain "
+                                << shaper.plastic_strain());
+  CHECK(rise(with) > 20e-6);     // ramped over tens of microseconds
+  CHECK(rise(without) < 1e-6);   // a step
+  CHECK(shaper.plastic_strain() > 0.01);
+  CHECK(shaper.plastic_strain() < 0.5);  // within the small-strain model
+  // Energy: striker = bars + shaper work (to O(dt), measured 4.8e-6); the shaper kept almost nothing
+  // elastic (it dissipated it).
+  CHECK(striker.energy_J() + incident.energy_J() + shaper.work_J() == Approx(e0).epsilon(1e-4));
+  CHECK(shaper.work_J() > 0.01 * e0);
+  CHECK(shaper.elastic_energy_J() < 0.1 * shaper.work_J());
 }
