@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "mesostructure_command.hpp"
+#include "reduce_command.hpp"
 #include "run_command.hpp"
 #include "version.hpp"
 
@@ -28,6 +29,11 @@ int main(int argc, char** argv) {
   mcmd->add_option("-o,--output", meso.output_path, "image file: .png (2D) or .nrrd (2D or 3D)")->required();
   mcmd->add_option("--pixel-size", meso.pixel_size, "pixel size, a length such as \"0.1 mm\" (default: half the smallest sphere radius)");
 
+  kolsky::ReduceOptions reduce;
+  auto* rcmd = app.add_subcommand("reduce", "SHPB data reduction of recorded signals: a kolsky run.h5, or a .toml describing a lab's CSV");
+  rcmd->add_option("input", reduce.input, "run.h5 of an SHPB run, or a .toml (cases/README.md, kolsky reduce)")->required();
+  rcmd->add_option("-o,--output", reduce.output, "CSV of the reduced curves (default: INPUT-reduced.csv)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -36,5 +42,6 @@ int main(int argc, char** argv) {
   }
   if (cmd->parsed()) return kolsky::run_command(run);
   if (mcmd->parsed()) return kolsky::mesostructure_command(meso);
+  if (rcmd->parsed()) return kolsky::reduce_command(reduce);
   return 0;
 }

@@ -1,10 +1,16 @@
 // The SHPB coupling (issue 4): the striker's energy ends up in the bars and the specimen (work of the
 // faces) with nothing created or lost; face forces reconstructed from the gauge signals, shifted by
-// the known travel times, agree with the true face forces (bars without dispersion).
+// the known travel times, agree with the true face forces (bars without dispersion); the reduction
+// on an elastic specimen; `kolsky reduce` on a lab's CSV.
 #include <catch2/catch.hpp>
 #include <algorithm>
-#include <cmath>
+#include <hdf5.h>
 
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "reduce_command.hpp"
 #include "scene_run.hpp"
 #include "wave_reduction.hpp"
 #include "support.hpp"
@@ -190,4 +196,76 @@ TEST_CASE("SHPB on an elastic, unbreakable specimen: modulus, equilibrium, 1- an
   INFO("worst 1-wave difference " << worst1 << ", 2-wave " << worst2 << " (of the peak stress)");
   CHECK(worst1 < 0.02);
   CHECK(worst2 < 0.02);
+}
+
+
+TEST_CASE("kolsky reduce: a lab's CSV of bridge voltages gives the run's own reduction", "[shpb][input]") {
+  // Emulated gauges written as a lab would record them: time in us, bridge output in volts (half
+  // bridge, gauge factor 2.1, 10 V excitation, gain 100), compression negative.
+  const auto scene = test::write_scene(shpb_scene(5.0, 200.0), "reduce_csv");
+  const auto out = test::temp_dir("reduce_csv");
+  REQUIRE(test::run_kolsky(scene, out).status == 0);
+  const auto parsed = parse_scene(scene);
+  SceneRun<2> run(parsed);  // the same bars and specimen, to read their geometry
+  const auto& b = *run.shpb;
+  ReduceOptions own{out + "/run.h5", out + "/own.csv"};
+  std::ostringstream o;
+  auto* old = std::cout.rdbuf(o.rdbuf());
+  const int status_h5 = reduce_command(own);
+  std::cout.rdbuf(old);
+  REQUIRE(status_h5 == 0);
+  // The run file's gauges, as volts.
+  hid_t f = H5Fopen((out + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  auto read = [&](const char* n) {
+    hid_t d = H5Dopen2(f, n, H5P_DEFAULT);
+    hid_t s = H5Dget_space(d);
+    std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Sclose(s);
+    H5Dclose(d);
+    return v;
+  };
+  const auto t = read("/shpb/gauges/time"), ei = read("/shpb/gauges/incident_strain"), et = read("/shpb/gauges/transmitted_strain");
+  H5Fclose(f);
+  const double volts_per_strain = 100.0 * 10.0 * 2.1 * 0.5;
+  const std::string csv = out + "/lab.csv", toml = out + "/lab.toml";
+  {
+    std::ofstream c(csv);
+    c.precision(17);
+    c << "# scope export\nt_us,ch1,ch2\n";
+    for (std::size_t k = 0; k < t.size(); ++k) c << t[k] * 1e6 << "," << -ei[k] * volts_per_strain << "," << -et[k] * volts_per_strain << "\n";
+    std::ofstream m(toml);
+    m.precision(17);
+    m << "[signals]\nfile = \"lab.csv\"\ntime_column = \"t_us\"\nincident_column = \"ch1\"\ntransmitted_column = \"ch2\"\n"
+         "time_unit = \"1 us\"\nkind = \"voltage\"\ncompression = \"negative\"\n[signals.bridge]\nexcitation_volts = 10\n"
+         "gauge_factor = 2.1\nbridge_factor = 0.5\ngain = 100\n[bars]\nE = "
+      << b.incident().material().E_Pa << "\ndensity = " << b.incident().material().density_kg_m3 << "\narea = " << b.bar_area_m2()
+      << "\nincident_gauge = " << b.incident_gauge_m() << "\ntransmitted_gauge = " << b.transmitted_gauge_m()
+      << "\n[specimen]\nlength = " << b.specimen_length_m() << "\narea = " << b.specimen_area_m2() << "\n";
+  }
+  std::ostringstream o2;
+  old = std::cout.rdbuf(o2.rdbuf());
+  const int status_csv = reduce_command({toml, out + "/lab-reduced.csv"});
+  std::cout.rdbuf(old);
+  INFO(o.str() << o2.str());
+  REQUIRE(status_csv == 0);
+  // Same numbers: the printed plateau and strength agree to the digits printed.
+  auto field = [](const std::string& s, const std::string& key) {
+    const auto p = s.find(key);
+    REQUIRE(p != std::string::npos);
+    return std::stod(s.substr(p + key.size()));
+  };
+  CHECK(field(o2.str(), "plateau strain rate ") == Approx(field(o.str(), "plateau strain rate ")).epsilon(1e-5));
+  CHECK(field(o2.str(), "dynamic strength ") == Approx(field(o.str(), "dynamic strength ")).epsilon(1e-5));
+  // Bad lab files are named with their line.
+  {
+    std::ofstream c(csv, std::ios::app);
+    c << "1e9,oops,0\n";
+  }
+  std::ostringstream e3;
+  auto* olderr = std::cerr.rdbuf(e3.rdbuf());
+  const int bad = reduce_command({toml, ""});
+  std::cerr.rdbuf(olderr);
+  CHECK(bad == 2);
+  CHECK_THAT(e3.str(), Catch::Contains("lab.csv:") && Catch::Contains("expected a number") && Catch::Contains("oops"));
 }

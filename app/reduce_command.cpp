@@ -1,0 +1,197 @@
+#include "reduce_command.hpp"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "scene_reader.hpp"
+#include "wave_reduction.hpp"
+
+namespace kolsky {
+
+namespace {
+
+std::vector<double> read_dataset(hid_t f, const std::string& path, const std::string& file) {
+  hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+  if (d < 0) throw InputError(file + ": no dataset " + path + " (not an SHPB run of kolsky?)");
+  hid_t s = H5Dget_space(d);
+  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+  if (!v.empty()) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(s);
+  H5Dclose(d);
+  return v;
+}
+
+double read_attribute(hid_t f, const std::string& obj, const std::string& name, const std::string& file) {
+  if (H5Aexists_by_name(f, obj.c_str(), name.c_str(), H5P_DEFAULT) <= 0)
+    throw InputError(file + ": attribute " + obj + " " + name + " is missing (not an SHPB run of kolsky?)");
+  hid_t a = H5Aopen_by_name(f, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  double v = NAN;
+  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  return v;
+}
+
+void from_run_file(const std::string& path, BarSignals& sig, ReductionSetup& setup) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw InputError(path + ": cannot open as HDF5");
+  try {
+    sig.time_s = read_dataset(f, "/shpb/gauges/time", path);
+    sig.incident_strain = read_dataset(f, "/shpb/gauges/incident_strain", path);
+    sig.transmitted_strain = read_dataset(f, "/shpb/gauges/transmitted_strain", path);
+    sig.incident_gauge_m = read_attribute(f, "/shpb/gauges/time", "incident_gauge_from_face_m", path);
+    sig.transmitted_gauge_m = read_attribute(f, "/shpb/gauges/time", "transmitted_gauge_from_face_m", path);
+    setup.bar_E_Pa = read_attribute(f, "/meta", "shpb_bar_E_Pa", path);
+    setup.bar_wave_speed_m_s = read_attribute(f, "/meta", "shpb_bar_wave_speed_m_s", path);
+    setup.bar_area_m2 = read_attribute(f, "/meta", "shpb_bar_area_m2", path);
+    setup.specimen_area_m2 = read_attribute(f, "/meta", "shpb_specimen_area_m2", path);
+    setup.specimen_length_m = read_attribute(f, "/meta", "shpb_specimen_length_m", path);
+  } catch (...) {
+    H5Fclose(f);
+    throw;
+  }
+  H5Fclose(f);
+}
+
+// A lab's CSV: a header line with column names, then numbers; '#' lines are comments.
+void from_csv(SceneReader& r, BarSignals& sig, ReductionSetup& setup) {
+  const std::string file = r.path_value("signals.file");
+  const std::string c_time = r.text_value("signals.time_column", {}, std::string("time"));
+  const std::string c_in = r.text_value("signals.incident_column", {}, std::string("incident"));
+  const std::string c_tr = r.text_value("signals.transmitted_column", {}, std::string("transmitted"));
+  const double time_unit = r.quantity("signals.time_unit", Unit::time, {0.0, 1e6, true}, 1.0);
+  const std::string kind = r.text_value("signals.kind", {"strain", "voltage"}, std::string("strain"));
+  const std::string compression = r.text_value("signals.compression", {"negative", "positive"}, std::string("negative"));
+  double per_volt = 1.0;  // strain per volt
+  if (kind == "voltage") {
+    // Wheatstone bridge: strain = V_out / (gain x V_excitation x gauge factor x bridge factor), with
+    // the bridge factor 1/4 for a quarter bridge, 1/2 for a half, 1 for a full (active arms).
+    const double v_exc = r.quantity("signals.bridge.excitation_volts", Unit::none, {0.0, 1e4, true});
+    const double gf = r.quantity("signals.bridge.gauge_factor", Unit::none, {0.0, 100.0, true});
+    const double bf = r.quantity("signals.bridge.bridge_factor", Unit::none, {0.0, 10.0, true});
+    const double gain = r.quantity("signals.bridge.gain", Unit::none, {0.0, 1e9, true}, 1.0);
+    per_volt = 1.0 / (gain * v_exc * gf * bf);
+  }
+  const double sign = compression == "negative" ? -1.0 : 1.0;
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open the signal file");
+  std::string line;
+  int ln = 0;
+  std::vector<std::string> names;
+  while (std::getline(in, line)) {
+    ++ln;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream h(line);
+    std::string cell;
+    while (std::getline(h, cell, ',')) {
+      const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
+      names.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+    }
+    break;
+  }
+  auto column = [&](const std::string& n) {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == n) return k;
+    throw InputError(file + ":" + std::to_string(ln) + ": expected a column \"" + n + "\" in the header, found \"" + line + "\"");
+  };
+  const std::size_t kt = column(c_time), ki = column(c_in), ktr = column(c_tr);
+  while (std::getline(in, line)) {
+    ++ln;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<double> v;
+    std::istringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, ',')) {
+      char* end = nullptr;
+      const double x = std::strtod(cell.c_str(), &end);
+      while (end && (*end == ' ' || *end == '\r' || *end == '\t')) ++end;
+      if (end == cell.c_str() || (end && *end != '\0') || !std::isfinite(x))
+        throw InputError(file + ":" + std::to_string(ln) + ": expected a number, found \"" + cell + "\"");
+      v.push_back(x);
+    }
+    if (v.size() < names.size())
+      throw InputError(file + ":" + std::to_string(ln) + ": expected " + std::to_string(names.size()) + " values, found " +
+                       std::to_string(v.size()));
+    if (!sig.time_s.empty() && v[kt] * time_unit <= sig.time_s.back())
+      throw InputError(file + ":" + std::to_string(ln) + ": time must increase");
+    sig.time_s.push_back(v[kt] * time_unit);
+    sig.incident_strain.push_back(sign * per_volt * v[ki]);
+    sig.transmitted_strain.push_back(sign * per_volt * v[ktr]);
+  }
+  if (sig.time_s.size() < 2) throw InputError(file + ": fewer than two samples");
+  // Equal sampling intervals are what the reduction assumes.
+  const double dt = sig.time_s[1] - sig.time_s[0];
+  for (std::size_t k = 2; k < sig.time_s.size(); ++k)
+    if (std::abs(sig.time_s[k] - sig.time_s[k - 1] - dt) > 1e-3 * dt)
+      throw InputError(file + ": samples must be equally spaced in time (row " + std::to_string(k + 1) + " is not)");
+  const Range positive{0.0, 1e300, true};
+  setup.bar_E_Pa = r.quantity("bars.E", Unit::pressure, {0.0, 1e13, true});
+  const double rho = r.quantity("bars.density", Unit::density, {1.0, 1e5});
+  setup.bar_wave_speed_m_s = std::sqrt(setup.bar_E_Pa / rho);
+  // A diameter (round bars and specimens), or the area itself (e.g. a 2D emulation's D x depth).
+  auto area = [&](const std::string& k) {
+    if (r.has(k + ".area")) {
+      if (r.has(k + ".diameter")) r.fail(k + ".area", "either " + k + ".area or " + k + ".diameter", "both");
+      return r.quantity(k + ".area", Unit::none, {0.0, 1e3, true});  // m^2
+    }
+    const double d = r.quantity(k + ".diameter", Unit::length, positive);
+    return M_PI * 0.25 * d * d;
+  };
+  setup.bar_area_m2 = area("bars");
+  sig.incident_gauge_m = r.quantity("bars.incident_gauge", Unit::length, positive);
+  sig.transmitted_gauge_m = r.quantity("bars.transmitted_gauge", Unit::length, positive);
+  setup.specimen_length_m = r.quantity("specimen.length", Unit::length, positive);
+  setup.specimen_area_m2 = area("specimen");
+}
+
+}  // namespace
+
+int reduce_command(const ReduceOptions& o) {
+  try {
+    BarSignals sig;
+    ReductionSetup setup;
+    const bool h5 = o.input.size() > 3 && o.input.substr(o.input.size() - 3) == ".h5";
+    if (h5) {
+      from_run_file(o.input, sig, setup);
+    } else {
+      SceneReader r(o.input);
+      from_csv(r, sig, setup);
+      r.finish();
+    }
+    ReducedCurves red;
+    try {
+      red = reduce_shpb(sig, setup);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.input + ": " + e.what());
+    }
+    std::string out = o.output;
+    if (out.empty()) out = o.input.substr(0, o.input.find_last_of('.')) + "-reduced.csv";
+    std::ofstream csv(out);
+    csv << "time [s],eps_i,eps_r,eps_t,stress_1wave [Pa],stress_2wave [Pa],rate_1wave [1/s],rate_3wave [1/s],"
+           "strain_1wave,strain_3wave,R\n";
+    csv.precision(10);
+    for (std::size_t k = 0; k < red.time_s.size(); ++k)
+      csv << red.time_s[k] << "," << red.eps_i[k] << "," << red.eps_r[k] << "," << red.eps_t[k] << "," << red.stress_1wave_Pa[k]
+          << "," << red.stress_2wave_Pa[k] << "," << red.rate_1wave[k] << "," << red.rate_3wave[k] << ","
+          << red.strain_1wave[k] << "," << red.strain_3wave[k] << "," << red.R[k] << "\n";
+    if (!csv) {
+      std::cerr << "kolsky: " << out << ": writing failed\n";
+      return 1;
+    }
+    std::cout << "reduced " << sig.time_s.size() << " samples: plateau strain rate " << red.plateau_rate
+              << " 1/s (3-wave), dynamic strength " << red.peak_stress_Pa / 1e6 << " MPa (1-wave) at "
+              << red.peak_time_s * 1e6 << " us after the incident pulse reached the specimen, R = " << red.R_at_peak
+              << " at the peak" << (red.R_at_peak > 0.05 ? " -- not in equilibrium (R > 0.05)" : "") << "\n"
+              << "curves: " << out << "\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "kolsky: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace kolsky

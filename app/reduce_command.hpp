@@ -1,0 +1,18 @@
+#pragma once
+// `kolsky reduce`: the SHPB data reduction on recorded signals — the lab's own run.h5 of an SHPB run,
+// or a real lab's CSV of gauge strains or bridge voltages with a small TOML that describes bars,
+// gauges, bridge and specimen (cases/README.md, "kolsky reduce"). Prints the plateau strain rate,
+// dynamic strength and R at the peak, and writes the reduced curves as CSV.
+#include <string>
+
+namespace kolsky {
+
+struct ReduceOptions {
+  std::string input;   // run.h5, or a .toml describing a CSV of signals
+  std::string output;  // reduced-curve CSV; default beside the input
+};
+
+// Exit status: 0 reduced, 1 writing failed, 2 bad input (or no pulse found).
+int reduce_command(const ReduceOptions& options);
+
+}  // namespace kolsky
