@@ -199,3 +199,28 @@ TEST_CASE("rigid aggregates at 1000 1/s stay stable: finite, ledger within 2 %, 
   check_hard_case(h, run_hard_case(half));
   CHECK(h.broken > 0);
 }
+
+TEST_CASE("SHPB at a high striker speed fragments the concrete and stays stable", "[stability][shpb]") {
+  // The small concrete between 50 mm bars, striker at 40 m/s: above 500 1/s, most bonds break.
+  const auto parsed = parse_scene(std::string(KOLSKY_SOURCE_DIR) + "/cases/shpb/small-2d.toml",
+                                  {"shpb.striker.velocity=\"40 m/s\"", "stop.time=\"120 us\""});
+  SceneRun<2> run(parsed);
+  run.runner.progress = false;
+  const auto res = run.runner.run();
+  INFO(res.status);
+  REQUIRE_FALSE(res.aborted());
+  const auto& sim = run.sim;
+  const auto& b = *run.shpb;
+  for (const auto& v : sim.particles.velocity) REQUIRE(v.allFinite());
+  const double rate = b.specimen_strain() / sim.time_s;
+  std::int64_t broken = 0;
+  for (auto k : sim.broken) broken += k;
+  INFO("mean strain rate " << rate << " 1/s, broken " << broken << " of " << sim.bonds.size() << ", ledger "
+                           << sim.ledger.sampled_error);
+  CHECK(rate > 500.0);
+  CHECK(broken > static_cast<std::int64_t>(sim.bonds.size()) / 2);
+  // The specimen's ledger within 2 % (issue 4), the coupling's energy within 1e-3 of the striker's.
+  CHECK(std::abs(sim.ledger.sampled_error) < 0.02);
+  const double e0 = b.striker_energy_J();
+  CHECK(std::abs(e0 - b.bar_energy_J() - sim.ledger.work_walls_J) < 1e-3 * e0);
+}
