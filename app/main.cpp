@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "design_command.hpp"
 #include "mesostructure_command.hpp"
 #include "reduce_command.hpp"
 #include "run_command.hpp"
@@ -34,6 +35,15 @@ int main(int argc, char** argv) {
   rcmd->add_option("input", reduce.input, "run.h5 of an SHPB run, or a .toml (cases/README.md, kolsky reduce)")->required();
   rcmd->add_option("-o,--output", reduce.output, "CSV of the reduced curves (default: INPUT-reduced.csv)");
 
+  kolsky::DesignOptions design;
+  auto* dcmd = app.add_subcommand("shpb-design", "suggest striker velocity and length (and pulse shaper) for a target strain rate");
+  dcmd->add_option("scene", design.scene_path, "an SHPB scene (bars and specimen)")->required();
+  dcmd->add_option("--rate", design.rate_per_s, "target strain rate, 1/s")->required();
+  dcmd->add_option("--strength", design.strength, "expected dynamic strength, e.g. \"20 MPa\"")->required();
+  dcmd->add_option("--failure-strain", design.failure_strain, "expected strain at the peak, e.g. 0.003")->required();
+  dcmd->add_option("--wave-speed", design.wave_speed, "specimen wave speed, e.g. \"2000 m/s\" (a platen run prints c)")->required();
+  dcmd->add_option("--set", design.overrides, "KEY=VALUE over the scene's value (repeatable)")->allow_extra_args(false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -43,5 +53,6 @@ int main(int argc, char** argv) {
   if (cmd->parsed()) return kolsky::run_command(run);
   if (mcmd->parsed()) return kolsky::mesostructure_command(meso);
   if (rcmd->parsed()) return kolsky::reduce_command(reduce);
+  if (dcmd->parsed()) return kolsky::design_command(design);
   return 0;
 }

@@ -12,6 +12,7 @@
 
 #include "reduce_command.hpp"
 #include "scene_run.hpp"
+#include "shpb_design.hpp"
 #include "wave_reduction.hpp"
 #include "support.hpp"
 
@@ -268,4 +269,73 @@ TEST_CASE("kolsky reduce: a lab's CSV of bridge voltages gives the run's own red
   std::cerr.rdbuf(olderr);
   CHECK(bad == 2);
   CHECK_THAT(e3.str(), Catch::Contains("lab.csv:") && Catch::Contains("expected a number") && Catch::Contains("oops"));
+}
+
+TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieves", "[shpb]") {
+  // The formulas on round numbers: steel bars (c0 5172 m/s, E 210 GPa, A 1e-4 m^2), a 10 mm specimen
+  // of 1e-4 m^2 failing at 20 MPa and 0.004, c_s 2000 m/s, 200 1/s.
+  ShpbDesignInput in;
+  in.target_rate_per_s = 200.0;
+  in.specimen_length_m = 0.01;
+  in.specimen_area_m2 = 1e-4;
+  in.specimen_wave_speed_m_s = 2000.0;
+  in.strength_Pa = 20e6;
+  in.failure_strain = 0.004;
+  in.bar_E_Pa = 210e9;
+  in.bar_wave_speed_m_s = 5172.0;
+  in.bar_area_m2 = 1e-4;
+  in.striker_wave_speed_m_s = 5172.0;
+  in.incident_length_m = 2.0;
+  const auto d = design_shpb(in);
+  const double eps_t = 20e6 / 210e9;
+  CHECK(d.transmitted_strain_at_peak == Approx(eps_t));
+  CHECK(d.striker_velocity_m_s == Approx(200.0 * 0.01 + 2.0 * 5172.0 * eps_t));
+  CHECK(d.equilibrium_time_s == Approx(4.0 * 0.01 / 2000.0));
+  CHECK(d.pulse_duration_s == Approx(2e-5 + 0.004 / 200.0));
+  CHECK(d.striker_length_m == Approx(0.5 * 5172.0 * d.pulse_duration_s));
+  CHECK_FALSE(d.needs_pulse_shaper);  // 20 us to failure against 20 us to equilibrium: just enough
+  in.failure_strain = 0.002;
+  CHECK(design_shpb(in).needs_pulse_shaper);
+
+  // On the emulated bar: the 10 mm elastic plate (quasi-static E 4.08 GPa, c_s 1700 m/s from the
+  // elastic test above), designed for 300 1/s with 'strength' E x 0.004: the run's plateau rate is
+  // within 20 % of the target (measured 339 1/s, +13 %: the mean over the plateau sits above the
+  // rate at the peak, which the estimate aims at).
+  std::string text = shpb_scene(1.0, 300.0, "0.3 m", "1 m");
+  text.replace(text.find("C = \"48.000000 MPa\""), 19, "C = \"100000 MPa\"");
+  text.replace(text.find("T = \"24.000000 MPa\""), 19, "T = \"100000 MPa\"");
+  const auto path = test::write_scene(text, "design");
+  const auto parsed = parse_scene(path);
+  SceneRun<2> probe(parsed);
+  const auto& b = *probe.shpb;
+  ShpbDesignInput e;
+  e.target_rate_per_s = 300.0;
+  e.specimen_length_m = b.specimen_length_m();
+  e.specimen_area_m2 = b.specimen_area_m2();
+  e.specimen_wave_speed_m_s = 1700.0;
+  e.strength_Pa = 4.08e9 * 0.004;
+  e.failure_strain = 0.004;
+  e.bar_E_Pa = b.incident().material().E_Pa;
+  e.bar_wave_speed_m_s = b.incident().wave_speed();
+  e.bar_area_m2 = b.bar_area_m2();
+  e.striker_wave_speed_m_s = b.striker().wave_speed();
+  const auto plan = design_shpb(e);
+  const auto designed = parse_scene(path, {"shpb.striker.velocity=" + std::to_string(plan.striker_velocity_m_s),
+                                           "shpb.striker.length=" + std::to_string(plan.striker_length_m)});
+  SceneRun<2> run(designed);
+  run.runner.progress = false;
+  REQUIRE_FALSE(run.runner.run().aborted());
+  const auto& rb = *run.shpb;
+  BarSignals sig{rb.gauges().time_s, rb.gauges().incident_strain, rb.gauges().transmitted_strain, rb.incident_gauge_m(),
+                 rb.transmitted_gauge_m()};
+  ReductionSetup setup;
+  setup.bar_E_Pa = e.bar_E_Pa;
+  setup.bar_wave_speed_m_s = e.bar_wave_speed_m_s;
+  setup.bar_area_m2 = e.bar_area_m2;
+  setup.specimen_area_m2 = e.specimen_area_m2;
+  setup.specimen_length_m = e.specimen_length_m;
+  const auto red = reduce_shpb(sig, setup);
+  INFO("striker " << plan.striker_velocity_m_s << " m/s, " << plan.striker_length_m << " m: plateau " << red.plateau_rate
+                  << " 1/s for a target of 300");
+  CHECK(red.plateau_rate == Approx(300.0).epsilon(0.2));
 }
