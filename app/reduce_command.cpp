@@ -50,6 +50,13 @@ void from_run_file(const std::string& path, BarSignals& sig, ReductionSetup& set
     setup.bar_area_m2 = read_attribute(f, "/meta", "shpb_bar_area_m2", path);
     setup.specimen_area_m2 = read_attribute(f, "/meta", "shpb_specimen_area_m2", path);
     setup.specimen_length_m = read_attribute(f, "/meta", "shpb_specimen_length_m", path);
+    // Gauges recorded with emulated dispersion are corrected, as a real lab's would be.
+    if (H5Aexists_by_name(f, "/meta", "shpb_gauges_dispersive", H5P_DEFAULT) > 0 &&
+        read_attribute(f, "/meta", "shpb_gauges_dispersive", path) != 0.0) {
+      setup.correct_dispersion = true;
+      setup.bar_diameter_m = read_attribute(f, "/meta", "shpb_bar_diameter_m", path);
+      setup.bar_poisson = read_attribute(f, "/meta", "shpb_bar_poisson", path);
+    }
   } catch (...) {
     H5Fclose(f);
     throw;
@@ -142,6 +149,12 @@ void from_csv(SceneReader& r, BarSignals& sig, ReductionSetup& setup) {
     return M_PI * 0.25 * d * d;
   };
   setup.bar_area_m2 = area("bars");
+  // Pochhammer-Chree correction of the gauges to the faces (needs the bar's diameter and Poisson ratio).
+  setup.correct_dispersion = r.boolean("signals.correct_dispersion", false);
+  if (setup.correct_dispersion) {
+    setup.bar_diameter_m = r.quantity("bars.diameter", Unit::length, positive);
+    setup.bar_poisson = r.quantity("bars.poisson", Unit::none, {0.0, 0.5, true}, 0.29);
+  }
   sig.incident_gauge_m = r.quantity("bars.incident_gauge", Unit::length, positive);
   sig.transmitted_gauge_m = r.quantity("bars.transmitted_gauge", Unit::length, positive);
   setup.specimen_length_m = r.quantity("specimen.length", Unit::length, positive);

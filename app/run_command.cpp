@@ -168,9 +168,12 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   std::string shpb_reduction_problem;
   if (run.shpb) {
     const auto& b = *run.shpb;
-    BarSignals sig{b.gauges().time_s, b.gauges().incident_strain, b.gauges().transmitted_strain, b.incident_gauge_m(),
-                   b.transmitted_gauge_m()};
+    const GaugeRecord rec = b.recorded_gauges();
+    BarSignals sig{rec.time_s, rec.incident_strain, rec.transmitted_strain, b.incident_gauge_m(), b.transmitted_gauge_m()};
     ReductionSetup setup;
+    setup.correct_dispersion = b.emulates_dispersion();
+    setup.bar_diameter_m = b.bar_diameter_m();
+    setup.bar_poisson = b.incident().material().poisson;
     setup.bar_E_Pa = b.incident().material().E_Pa;
     setup.bar_wave_speed_m_s = b.incident().wave_speed();
     setup.bar_area_m2 = b.bar_area_m2();
@@ -184,7 +187,11 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   }
   if (run.shpb) {
     const auto& b = *run.shpb;
-    const auto& g = b.gauges();
+    const GaugeRecord g = b.recorded_gauges();  // as a real (dispersive) gauge would show them, if emulated
+    if (b.emulates_dispersion()) {
+      file.write_doubles("/shpb/gauges_nondispersive/incident_strain", b.gauges().incident_strain, 1, "");
+      file.write_doubles("/shpb/gauges_nondispersive/transmitted_strain", b.gauges().transmitted_strain, 1, "");
+    }
     file.write_doubles("/shpb/gauges/time", g.time_s, 1, "s");
     file.write_doubles("/shpb/gauges/incident_strain", g.incident_strain, 1, "");
     file.write_doubles("/shpb/gauges/transmitted_strain", g.transmitted_strain, 1, "");
@@ -196,6 +203,9 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     file.set_number_attribute("/meta", "shpb_specimen_area_m2", b.specimen_area_m2());
     file.set_number_attribute("/meta", "shpb_specimen_length_m", b.specimen_length_m());
     file.set_number_attribute("/meta", "shpb_time_offset_s", b.time_offset_s());
+    file.set_number_attribute("/meta", "shpb_bar_diameter_m", b.bar_diameter_m());
+    file.set_number_attribute("/meta", "shpb_bar_poisson", b.incident().material().poisson);
+    file.set_number_attribute("/meta", "shpb_gauges_dispersive", b.emulates_dispersion() ? 1.0 : 0.0);
     if (shpb_reduced) {
       const auto& r = *shpb_reduced;
       file.write_doubles("/shpb/reduced/time", r.time_s, 1, "s");

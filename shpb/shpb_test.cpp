@@ -1,6 +1,8 @@
 #include "shpb_test.hpp"
 
 #include <chrono>
+
+#include "dispersion.hpp"
 #include <cmath>
 
 namespace kolsky {
@@ -36,6 +38,7 @@ std::optional<ShpbSpec> read_shpb_scene(SceneReader& r, int dimension) {
                                         dimension == 2 ? "y" : "z");
   s.axis = axis[0] - 'x';
   if (r.has("stop.strain")) s.stop_strain = r.quantity("stop.strain", Unit::none, {0.0, 1.0, true});
+  s.emulate_dispersion = r.boolean(k + "emulate_dispersion", false);
   if (r.has(k + "pulse_shaper")) {
     const std::string p = k + "pulse_shaper.";
     PulseShaperSpec ps;
@@ -211,6 +214,26 @@ void ShpbTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& run
                               return std::nullopt;
                             },
                             [this] { return specimen_strain() / *spec_.stop_strain; }});
+}
+
+template <int D>
+GaugeRecord ShpbTest<D>::recorded_gauges() const {
+  if (!spec_.emulate_dispersion || gauges_.time_s.size() < 2) return gauges_;
+  GaugeRecord g = gauges_;
+  const double c0 = incident_->wave_speed(), dt = g.time_s[1] - g.time_s[0];
+  const DispersionTable table(spec_.bar.poisson);
+  // The reflected pulses reach the incident gauge 2 d / c0 after the incident front (which left the
+  // impact end at t = 0): split there, disperse what came back from the face.
+  const double split = (incident_->length_m() - incident_gauge_from_face_m_) / c0 + 2.0 * incident_gauge_from_face_m_ / c0;
+  std::vector<double> ref(g.time_s.size(), 0.0);
+  for (std::size_t k = 0; k < ref.size(); ++k)
+    if (g.time_s[k] >= split) ref[k] = g.incident_strain[k];
+  ref = shift_dispersion(ref, dt, -incident_gauge_from_face_m_, spec_.bar_diameter_m, c0, table);
+  for (std::size_t k = 0; k < ref.size(); ++k)
+    if (g.time_s[k] >= split) g.incident_strain[k] = ref[k];
+  g.transmitted_strain =
+      shift_dispersion(g.transmitted_strain, dt, -transmitted_gauge_from_face_m_, spec_.bar_diameter_m, c0, table);
+  return g;
 }
 
 template class ShpbTest<2>;

@@ -36,6 +36,9 @@ struct ShpbSpec {
   int axis = 1;
   std::optional<double> stop_strain;
   std::optional<PulseShaperSpec> pulse_shaper;
+  // Record the gauges as a real, dispersive bar would show them: the reflected and transmitted pulses
+  // dispersed over their face-to-gauge distance (Pochhammer-Chree), for checking the correction.
+  bool emulate_dispersion = false;
 };
 
 std::optional<ShpbSpec> read_shpb_scene(SceneReader& reader, int dimension);
@@ -69,6 +72,11 @@ class ShpbTest {
   double transmitted_face_force_N() const;
   double specimen_strain() const;  // (face approach) / L_s, compression positive
   const GaugeRecord& gauges() const { return gauges_; }
+  // The gauges as a real bar would show them (see ShpbSpec::emulate_dispersion); the same as gauges()
+  // without it.
+  GaugeRecord recorded_gauges() const;
+  bool emulates_dispersion() const { return spec_.emulate_dispersion; }
+  double bar_diameter_m() const { return spec_.bar_diameter_m; }
   double incident_gauge_m() const { return incident_gauge_from_face_m_; }
   double transmitted_gauge_m() const { return transmitted_gauge_from_face_m_; }
   // Energy in the bars (striker included) and the striker's before impact.

@@ -1,5 +1,7 @@
 #include "wave_reduction.hpp"
 
+#include "dispersion.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -46,7 +48,8 @@ double pulse_foot(const std::vector<double>& t, const std::vector<double>& y, do
 
 }  // namespace
 
-ReducedCurves reduce_shpb(const BarSignals& s, const ReductionSetup& c) {
+ReducedCurves reduce_shpb(const BarSignals& signals, const ReductionSetup& c) {
+  BarSignals s = signals;
   if (s.time_s.size() < 2 || s.incident_strain.size() != s.time_s.size() || s.transmitted_strain.size() != s.time_s.size())
     throw std::invalid_argument("SHPB reduction: signals empty or of different lengths");
   ReducedCurves r;
@@ -57,6 +60,16 @@ ReducedCurves reduce_shpb(const BarSignals& s, const ReductionSetup& c) {
   r.incident_arrival_at_gauge_s = pulse_foot(s.time_s, s.incident_strain, c.threshold);
   const double reflected_at_gauge = r.incident_arrival_at_gauge_s + 2.0 * lag_in;
   r.transmitted_arrival_at_gauge_s = pulse_foot(s.time_s, s.transmitted_strain, c.threshold);
+  if (c.correct_dispersion) {
+    const DispersionTable table(c.bar_poisson);
+    const double dts = s.time_s[1] - s.time_s[0];
+    std::vector<double> inc(s.incident_strain.size(), 0.0), ref(inc.size(), 0.0);
+    for (std::size_t k = 0; k < inc.size(); ++k) (s.time_s[k] < reflected_at_gauge ? inc : ref)[k] = s.incident_strain[k];
+    inc = shift_dispersion(inc, dts, -s.incident_gauge_m, c.bar_diameter_m, c0, table);
+    ref = shift_dispersion(ref, dts, s.incident_gauge_m, c.bar_diameter_m, c0, table);
+    for (std::size_t k = 0; k < inc.size(); ++k) s.incident_strain[k] = s.time_s[k] < reflected_at_gauge ? inc[k] : ref[k];
+    s.transmitted_strain = shift_dispersion(s.transmitted_strain, dts, s.transmitted_gauge_m, c.bar_diameter_m, c0, table);
+  }
   // Face clock: t = 0 at the incident pulse's arrival at the face; as far as all three are recorded.
   const double t0 = r.incident_arrival_at_gauge_s + lag_in;
   const double dt = s.time_s[1] - s.time_s[0];

@@ -19,6 +19,11 @@ struct ReductionSetup {
   // extrapolated back to zero (a shaped pulse rises slowly).
   double threshold = 0.02;
   double plateau_fraction = 0.8;  // the plateau: where the 3-wave rate is above this fraction of its peak
+  // Dispersion correction (Pochhammer-Chree, shpb/dispersion.hpp) before the shift to the faces: the
+  // incident pulse gains the dispersion of the gauge-to-face distance, the reflected and transmitted
+  // pulses lose theirs. Needs the bar's real diameter and Poisson ratio.
+  bool correct_dispersion = false;
+  double bar_diameter_m = 0.0, bar_poisson = 0.29;
 };
 
 struct ReducedCurves {

@@ -20,6 +20,7 @@ add_executable(kolsky_tests
   test_compression_study.cpp
   test_elastic_bar.cpp
   test_shpb.cpp
+  test_dispersion.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_app kolsky_shpb Catch2::Catch2 PNG::PNG)

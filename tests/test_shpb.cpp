@@ -339,3 +339,46 @@ TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieve
                   << " 1/s for a target of 300");
   CHECK(red.plateau_rate == Approx(300.0).epsilon(0.2));
 }
+
+TEST_CASE("emulated gauge dispersion is undone by the reduction's Pochhammer-Chree correction", "[shpb][dispersion]") {
+  // 50 mm bars (dispersion matters at the pulse's rise), the 10 mm elastic plate, gauges 1 m away.
+  std::string text = shpb_scene(2.0, 420.0, "0.5 m", "1 m");
+  text.replace(text.find("bar_diameter = \"10 mm\""), 22, "bar_diameter = \"50 mm\"\nemulate_dispersion = true");
+  text.replace(text.find("sample_rate = 1e9"), 17, "sample_rate = 1e8");
+  text.replace(text.find("C = \"48.000000 MPa\""), 19, "C = \"100000 MPa\"");
+  text.replace(text.find("T = \"24.000000 MPa\""), 19, "T = \"100000 MPa\"");
+  const auto parsed = parse_scene(test::write_scene(text, "dispersive"));
+  SceneRun<2> run(parsed);
+  run.runner.progress = false;
+  REQUIRE_FALSE(run.runner.run().aborted());
+  const auto& b = *run.shpb;
+  ReductionSetup setup;
+  setup.bar_E_Pa = b.incident().material().E_Pa;
+  setup.bar_wave_speed_m_s = b.incident().wave_speed();
+  setup.bar_area_m2 = b.bar_area_m2();
+  setup.specimen_area_m2 = b.specimen_area_m2();
+  setup.specimen_length_m = b.specimen_length_m();
+  setup.bar_diameter_m = 0.05;
+  const auto ideal_g = b.gauges(), real_g = b.recorded_gauges();
+  const BarSignals ideal{ideal_g.time_s, ideal_g.incident_strain, ideal_g.transmitted_strain, b.incident_gauge_m(),
+                         b.transmitted_gauge_m()};
+  const BarSignals real{real_g.time_s, real_g.incident_strain, real_g.transmitted_strain, b.incident_gauge_m(),
+                        b.transmitted_gauge_m()};
+  const auto truth = reduce_shpb(ideal, setup);
+  const auto raw = reduce_shpb(real, setup);
+  setup.correct_dispersion = true;
+  const auto corrected = reduce_shpb(real, setup);
+  // Compare the 1-wave stress curves over the loading branch (RMS, relative to the peak).
+  auto rms = [&](const ReducedCurves& r) {
+    double s = 0.0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < truth.time_s.size() && truth.time_s[k] <= truth.peak_time_s; ++k, ++n) {
+      const double d = (k < r.stress_1wave_Pa.size() ? r.stress_1wave_Pa[k] : 0.0) - truth.stress_1wave_Pa[k];
+      s += d * d;
+    }
+    return std::sqrt(s / n) / truth.peak_stress_Pa;
+  };
+  INFO("1-wave stress RMS difference from the non-dispersive gauges: raw " << rms(raw) << ", corrected " << rms(corrected));
+  CHECK(rms(corrected) < 0.01);
+  CHECK(rms(corrected) < 0.5 * rms(raw));
+}

@@ -1,0 +1,67 @@
+// Pochhammer-Chree dispersion (issue 4): the first-mode phase velocity against the reference table of
+// REFERENCES.md section 3.2 (Bancroft's root for nu = 0.29) and the cut-off f a / c0 = 0.2619 at
+// d / L = 0.6 that Barr's dispersion.m and Van Lerberghe's SHPB_Processing use; the Fourier-domain
+// correction undoes an emulated dispersion; a dispersed pulse rings.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "dispersion.hpp"
+
+using namespace kolsky;
+
+TEST_CASE("Pochhammer-Chree first mode matches the reference values for nu = 0.29", "[shpb][dispersion]") {
+  const std::vector<std::pair<double, double>> ref = {{0.05, 0.999479}, {0.10, 0.997891}, {0.20, 0.991129},
+                                                      {0.30, 0.978261}, {0.50, 0.921753}, {0.60, 0.872992},
+                                                      {0.80, 0.765579}, {1.00, 0.689272}, {1.20, 0.644043}};
+  for (const auto& [dl, c] : ref) {
+    INFO("d/L = " << dl);
+    // 0.5 %: the issue's bound; the table has six digits, the solver agrees to about 1e-6.
+    CHECK(pochhammer_chree_velocity_ratio(dl, 0.29) == Approx(c).epsilon(0.005));
+    CHECK(pochhammer_chree_velocity_ratio(dl, 0.29) == Approx(c).epsilon(2e-5));
+  }
+  // The codes' cut-off: f a / c0 = (d/L)(c/c0) / 2 = 0.2619 at d/L = 0.6.
+  CHECK(0.5 * 0.6 * pochhammer_chree_velocity_ratio(0.6, 0.29) == Approx(0.26190).epsilon(1e-4));
+  // Low frequency: Rayleigh-Love, c/c0 = 1 - nu^2 pi^2 (a/L)^2, accurate to 1e-5 at d/L = 0.05.
+  CHECK(pochhammer_chree_velocity_ratio(0.05, 0.29) == Approx(1.0 - 0.29 * 0.29 * M_PI * M_PI * 0.025 * 0.025).epsilon(1e-5));
+  // Monotonic fall towards the Rayleigh speed (c_R / c0 = 0.5764 for nu = 0.29), following the mode.
+  double last = 1.0;
+  for (double dl = 0.05; dl <= 2.0; dl += 0.05) {
+    const double c = pochhammer_chree_velocity_ratio(dl, 0.29, last);
+    CHECK(c < last);
+    CHECK(c > 0.5764);
+    last = c;
+  }
+}
+
+TEST_CASE("dispersion correction undoes an emulated dispersion; the dispersed pulse rings", "[shpb][dispersion]") {
+  // A 40 us trapezoidal pulse with 4 us ramps, sampled at 10 MHz, in a 50 mm steel bar (c0 5172 m/s).
+  const double dt = 1e-7, c0 = 5172.0, d = 0.05;
+  std::vector<double> pulse(4096, 0.0);
+  for (std::size_t k = 0; k < pulse.size(); ++k) {
+    const double t = k * dt - 50e-6;
+    if (t > 0 && t < 4e-6) pulse[k] = t / 4e-6;
+    else if (t >= 4e-6 && t < 36e-6) pulse[k] = 1.0;
+    else if (t >= 36e-6 && t < 40e-6) pulse[k] = (40e-6 - t) / 4e-6;
+  }
+  const DispersionTable table(0.29);
+  auto rms = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double s = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
+    return std::sqrt(s / a.size());
+  };
+  double rms_peak = 0.0;
+  for (double p : pulse) rms_peak = std::max(rms_peak, std::abs(p));
+  const auto one = shift_dispersion(pulse, dt, -1.0, d, c0, table);  // 1 m of bar
+  const auto two = shift_dispersion(pulse, dt, -2.0, d, c0, table);
+  const auto back = shift_dispersion(one, dt, 1.0, d, c0, table);
+  INFO("dispersed by 1 m: RMS change " << rms(one, pulse) << ", 2 m: " << rms(two, pulse) << "; round trip " << rms(back, pulse));
+  // Round trip within 1 % RMS (the issue's bound; it is exact but for round-off).
+  CHECK(rms(back, pulse) < 0.01 * rms_peak);
+  CHECK(rms(back, pulse) < 1e-10);
+  // The dispersion is real and grows with distance: the rise rings (Pochhammer oscillations).
+  CHECK(rms(one, pulse) > 0.01);
+  CHECK(rms(two, pulse) > rms(one, pulse));
+  double overshoot = 0.0;
+  for (double v : one) overshoot = std::max(overshoot, v);
+  CHECK(overshoot > 1.02);
+}
