@@ -32,9 +32,7 @@ std::optional<PlatenSpec> read_platen_scene(SceneReader& r, int dimension) {
 template <int D>
 PlatenTest<D>::PlatenTest(const PlatenSpec& spec, const SpecimenReport& sp) : spec_(spec) {
   height_m_ = sp.box_max[spec.axis] - sp.box_min[spec.axis];
-  area_m2_ = D == 2 ? sp.depth_m : 1.0;
-  for (int k = 0; k < D; ++k)
-    if (k != spec.axis) area_m2_ *= sp.box_max[k] - sp.box_min[k];
+  area_m2_ = sp.cross_section_m2(spec.axis);  // 2D: width x depth; a cylinder along the axis: pi R^2
   // Walls are placed on the specimen's extreme surfaces.
   box_lo_ = sp.box_min[spec.axis];
   box_hi_ = sp.box_max[spec.axis];

@@ -78,6 +78,19 @@ class OccupancyRaster {
     }
     return true;
   }
+  // Cells whose centres lie outside the specimen's outline are taken, as those beyond the box.
+  void mark_outside(const SpecimenShape& outline) {
+    if (outline.kind == SpecimenShape::Kind::box) return;
+    Cell c{};
+    for (std::size_t idx = 0; idx < taken_.size(); ++idx) {
+      std::size_t rest = idx;
+      for (int k = 0; k < D; ++k) {
+        c[k] = static_cast<int>(rest % static_cast<std::size_t>(dims_[k]));
+        rest /= static_cast<std::size_t>(dims_[k]);
+      }
+      if (!outline.contains(centre_of(c))) taken_[idx] = 1;
+    }
+  }
   void mark(const std::vector<Cell>& mask, const Cell& at) {
     for (const auto& o : mask) {
       Cell c;
@@ -112,6 +125,7 @@ Mesostructure<D> place_mesostructure(const MesostructureSpec& spec) {
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   double box_measure = 1.0;
   for (double s : spec.box_m) box_measure *= s;
+  if (!spec.outline.box_m.empty()) box_measure = spec.outline.measure();
 
   // Raster fine against the smallest inclusion (1/12 of its diameter in 2D, 1/8 in 3D), coarsened if
   // it would exceed 5e7 cells.
@@ -127,6 +141,7 @@ Mesostructure<D> place_mesostructure(const MesostructureSpec& spec) {
   };
   while (cells(h) > 5e7) h *= 1.2;
   OccupancyRaster<D> raster(spec.box_m, h);
+  if (!spec.outline.box_m.empty()) raster.mark_outside(spec.outline);
   const double half_gap = 0.5 * spec.min_gap_m;
 
   // One shape and orientation per inclusion, tried at `attempts` random cell centres.

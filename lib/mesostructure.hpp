@@ -12,12 +12,14 @@
 #include "grading.hpp"
 #include "inclusion.hpp"
 #include "particles.hpp"
+#include "specimen_shape.hpp"
 
 namespace kolsky {
 
 struct MesostructureSpec {
   std::vector<double> box_m;  // the specimen box, from the origin
-  double aggregate_fraction = 0.0;  // of the box area (2D) or volume (3D)
+  SpecimenShape outline;      // the specimen inside it (box, or a cylinder); fractions are of its measure
+  double aggregate_fraction = 0.0;  // of the specimen's area (2D) or volume (3D)
   std::optional<GradingCurve> grading;
   InclusionShapeSpec aggregate_shape;
   double min_gap_m = 0.0;  // between aggregates, pores and the box faces (half of it to a face)

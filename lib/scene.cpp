@@ -100,6 +100,7 @@ MesostructureSpec read_mesostructure(SceneReader& r, const EngineScene& s) {
   const int D = s.dimension;
   MesostructureSpec spec;
   spec.box_m = s.particles.box_m;
+  spec.outline = s.particles.shape;
   spec.seed = s.seed;
   const Range positive{0.0, 1e300, true};
   spec.aggregate_fraction = r.quantity(m + "aggregate_fraction", Unit::none, {0.0, 0.75}, 0.0);
@@ -258,6 +259,19 @@ EngineScene read_engine_scene(SceneReader& r) {
       if (ps.box_m[k] < 4.0 * ps.r_max_m)
         r.fail(g + "size", "a box at least 4 r_max wide in every direction", "a side of " + std::to_string(ps.box_m[k]) + " m");
     ps.packing_fraction = r.quantity(g + "packing_fraction", Unit::none, {0.1, D == 2 ? 0.86 : 0.64}, 0.0);
+    // Outline: a box (2D: rectangle) or, in 3D, a cylinder whose diameter is the box across its axis.
+    ps.shape.box_m = ps.box_m;
+    const std::string shape = r.text_value(g + "shape", D == 2 ? std::vector<std::string>{"box"}
+                                                               : std::vector<std::string>{"box", "cylinder"},
+                                           std::string("box"));
+    if (shape == "cylinder") {
+      ps.shape.kind = SpecimenShape::Kind::cylinder;
+      ps.shape.axis = r.text_value(g + "cylinder_axis", {"x", "y", "z"}, std::string("z"))[0] - 'x';
+      const int a = (ps.shape.axis + 1) % 3, b = (ps.shape.axis + 2) % 3;
+      if (std::abs(ps.box_m[a] - ps.box_m[b]) > 1e-9 * ps.box_m[a])
+        r.fail(g + "size", "equal sizes across the cylinder's axis (they are its diameter)",
+               num(ps.box_m[a] * 1e3) + " and " + num(ps.box_m[b] * 1e3) + " mm");
+    }
     ps.phase = r.text_value(g + "phase", {});
     if (s.interfaces.phase_index(ps.phase) < 0) r.fail(g + "phase", "a phase defined under [materials]", "\"" + ps.phase + "\"");
   } else {

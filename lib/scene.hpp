@@ -11,6 +11,7 @@
 #include "mesostructure.hpp"
 #include "scene_reader.hpp"
 #include "simulation.hpp"
+#include "specimen_shape.hpp"
 
 namespace kolsky {
 
@@ -24,6 +25,7 @@ struct ParticleSource {
   std::string kind;  // "generate" or "csv"
   // generate
   std::vector<double> box_m;
+  SpecimenShape shape;  // box (2D: rectangle) or cylinder, in box_m
   double r_min_m = 0.0, r_max_m = 0.0, packing_fraction = 0.0;
   std::string phase;
   // csv

@@ -12,6 +12,14 @@
 
 namespace kolsky {
 
+double SpecimenReport::cross_section_m2(int axis) const {
+  if (cylinder_axis >= 0 && axis == cylinder_axis) return M_PI * cylinder_radius_m * cylinder_radius_m;
+  double a = depth_m > 0.0 ? depth_m : 1.0;
+  for (std::size_t k = 0; k < box_min.size(); ++k)
+    if (static_cast<int>(k) != axis) a *= box_max[k] - box_min[k];
+  return a;
+}
+
 std::string SpecimenReport::text(const InterfaceTable& table) const {
   std::ostringstream o;
   o << "specimen: " << particles << " spheres (";
@@ -22,6 +30,9 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
   o << ")\n  coordination " << coordination << " (bonded up to d = " << bond_range << " (R_A + R_B)), porosity "
     << 100.0 * porosity << " %, mean diameter " << mean_diameter_m * 1e3 << " mm";
   if (depth_m > 0) o << ", depth " << depth_m * 1e3 << " mm";
+  if (shape == "cylinder")
+    o << "\n  cylinder of radius " << cylinder_radius_m * 1e3 << " mm along " << static_cast<char>('x' + cylinder_axis)
+      << ", carved from the box packing (" << carved << " spheres outside it removed)";
   if (rigid)
     o << "\n  rigid clumps: " << rigid_clumps << " bodies of " << rigid_members << " spheres; "
       << bonds_inside_rigid_clumps << " bonds inside them dropped (coordination counts the bonds left)";
@@ -95,6 +106,7 @@ void apply_mesostructure(const MesostructureSpec& spec, const InterfaceTable& ta
       assign_mesostructure<D>(meso, static_cast<std::uint8_t>(table.phase_index("aggregate")), P);
   double box = 1.0;
   for (double s : spec.box_m) box *= s;
+  if (!spec.outline.box_m.empty()) box = spec.outline.measure();  // fractions are of the specimen
   rep.has_mesostructure = true;
   rep.aggregates = meso.aggregates.size();
   rep.aggregates_given_up = meso.aggregates_given_up;
@@ -174,8 +186,24 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
     rep.generator_max_overlap = g.max_overlap_ratio;
     rep.generator_sweeps = g.sweeps;
     rep.generator_converged = g.max_overlap_ratio <= spec.overlap_tolerance;
-    box_measure = 1.0;
-    for (double s : src.box_m) box_measure *= s;
+    box_measure = src.shape.measure();
+    if (src.shape.kind == SpecimenShape::Kind::cylinder) {
+      // Carve the cylinder out of the box packing: a sphere stays if it lies wholly inside.
+      std::vector<std::int32_t> kept;
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (src.shape.contains(P.position[i], P.radius[i])) kept.push_back(static_cast<std::int32_t>(i));
+      rep.carved = P.size() - kept.size();
+      P = P.select(kept);
+      std::iota(P.id.begin(), P.id.end(), 0);
+      rep.shape = "cylinder";
+      rep.cylinder_axis = src.shape.axis;
+      // The radius the spheres reach (the outline's, less the gap the carving leaves).
+      const int a = (src.shape.axis + 1) % 3, b = (src.shape.axis + 2) % 3;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        const double dx = P.position[i][a] - 0.5 * src.shape.box_m[a], dy = P.position[i][b] - 0.5 * src.shape.box_m[b];
+        rep.cylinder_radius_m = std::max(rep.cylinder_radius_m, std::sqrt(dx * dx + dy * dy) + P.radius[i]);
+      }
+    }
   } else {
     read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
   }

@@ -25,6 +25,12 @@ struct SpecimenReport {
   bool generator_converged = true;
   double build_seconds = 0.0;
   std::vector<double> box_min, box_max;  // bounding box of the spheres (surfaces included)
+  std::string shape = "box";             // the outline (box or cylinder)
+  int cylinder_axis = -1;                // a cylinder's axis, -1 for a box
+  double cylinder_radius_m = 0.0;        // a cylinder's radius (its outline's, spheres inside it)
+  std::size_t carved = 0;                // spheres of the box packing left outside the outline
+  // Cross-section normal to an axis that loading uses (2D: width x depth).
+  double cross_section_m2(int axis) const;
   // Mesostructure (when the scene has one): what was asked and what was placed.
   bool has_mesostructure = false;
   std::size_t aggregates = 0, aggregates_given_up = 0, pores = 0, pores_given_up = 0, removed_in_pores = 0;

@@ -59,9 +59,7 @@ ShpbTest<D>::ShpbTest(const ShpbSpec& spec, const SpecimenReport& sp) : spec_(sp
   box_lo_ = sp.box_min[spec.axis];
   box_hi_ = sp.box_max[spec.axis];
   length_m_ = box_hi_ - box_lo_;
-  specimen_area_m2_ = D == 2 ? sp.depth_m : 1.0;
-  for (int k = 0; k < D; ++k)
-    if (k != spec.axis) specimen_area_m2_ *= sp.box_max[k] - sp.box_min[k];
+  specimen_area_m2_ = sp.cross_section_m2(spec.axis);
   // 2D: the bar's cross-section is its diameter times the specimen depth (MODEL.md section 6), so that
   // bar and specimen impedances are per the same depth.
   bar_area_m2_ = D == 2 ? spec.bar_diameter_m * sp.depth_m : M_PI * 0.25 * spec.bar_diameter_m * spec.bar_diameter_m;

@@ -166,3 +166,38 @@ TEST_CASE("rigid aggregates: the breakable network without the bonds inside aggr
   CHECK(worst < 1e-12);
   CHECK(b.sim.broken[i_agg * 2] + b.sim.broken[i_agg * 2 + 1] == 0);
 }
+
+TEST_CASE("a 3D cylinder specimen: carved from the packing, aggregates inside, stress over pi R^2", "[concrete][packing]") {
+  const std::string text =
+      "dimension = 3\nseed = 4\n[concrete]\naggregate_factor = 2\n[particles]\nsource = \"generate\"\ncoordination = 6\n"
+      "[particles.generate]\nsize = [\"12 mm\", \"12 mm\", \"10 mm\"]\nshape = \"cylinder\"\nr_min = \"0.3 mm\"\n"
+      "r_max = \"0.45 mm\"\nphase = \"mortar\"\npacking_fraction = 0.55\n[mesostructure]\naggregate_fraction = 0.2\n"
+      "shape = \"polyhedron\"\nmin_gap = \"0.3 mm\"\n[mesostructure.grading]\nkind = \"fuller\"\nd_min = \"2 mm\"\n"
+      "d_max = \"4 mm\"\n[platen]\nstrain_rate = 10\n[stop]\nstrain = 1e-4\n";
+  const auto parsed = parse_scene(write(text, "cylinder"));
+  SceneRun<3> run(parsed);
+  const auto& P = run.sim.particles;
+  const auto& rep = run.specimen;
+  REQUIRE(rep.shape == "cylinder");
+  CHECK(rep.carved > 0);
+  double r_reach = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double rho = std::hypot(P.position[i].x() - 6e-3, P.position[i].y() - 6e-3);
+    CHECK(rho + P.radius[i] <= 6e-3 * (1 + 1e-12));  // wholly inside
+    r_reach = std::max(r_reach, rho + P.radius[i]);
+  }
+  CHECK(rep.cylinder_radius_m == Approx(r_reach));
+  CHECK(run.platen->area_m2() == Approx(M_PI * r_reach * r_reach));
+  // Aggregates were placed inside the cylinder: their fraction is of its volume, and the aggregate
+  // spheres' share of the sphere volume follows it.
+  CHECK(rep.aggregates > 0);
+  CHECK(rep.aggregate_fraction_placed > 0.1);
+  CHECK(rep.aggregate_sphere_fraction == Approx(rep.aggregate_fraction_placed).margin(0.08));
+  // Porosity is of the cylinder: a dense 3D packing, 40-50 %.
+  CHECK(rep.porosity > 0.35);
+  CHECK(rep.porosity < 0.55);
+  // A 2D scene cannot be a cylinder.
+  std::string flat = small_case_text();
+  flat.replace(flat.find("phase = \"mortar\""), 16, "phase = \"mortar\"\nshape = \"cylinder\"");
+  CHECK_THROWS_AS(parse_scene(write(flat, "flatcyl")), InputError);
+}

@@ -1,0 +1,45 @@
+#pragma once
+// The outline of a specimen (issue 3: rectangle in 2D, box and cylinder in 3D; discs and notched
+// beams come later, so a shape is a kind plus what it needs). The packing is generated in the
+// shape's bounding box from the origin and carved: a sphere stays if it lies wholly inside.
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace kolsky {
+
+struct SpecimenShape {
+  enum class Kind { box, cylinder };
+  Kind kind = Kind::box;
+  std::vector<double> box_m;  // bounding box from the origin
+  int axis = 2;               // cylinder axis (its diameter is the box's extent across it)
+
+  std::string name() const { return kind == Kind::box ? "box" : "cylinder"; }
+  double radius_m() const { return 0.5 * box_m[(axis + 1) % 3]; }
+  // Whether a point lies inside, grown by `grow_m` inwards (a sphere of radius r: contains(x, r)).
+  template <class Vec>
+  bool contains(const Vec& x, double inset_m = 0.0) const {
+    for (std::size_t k = 0; k < box_m.size(); ++k)
+      if (x[k] < inset_m || x[k] > box_m[k] - inset_m) return false;
+    if (kind == Kind::box) return true;
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    const double dx = x[a] - 0.5 * box_m[a], dy = x[b] - 0.5 * box_m[b], R = radius_m() - inset_m;
+    return dx * dx + dy * dy <= R * R;
+  }
+  // Area (2D) or volume (3D).
+  double measure() const {
+    double m = 1.0;
+    for (double s : box_m) m *= s;
+    return kind == Kind::box ? m : M_PI * radius_m() * radius_m() * box_m[axis];
+  }
+  // Cross-section normal to `load_axis` (3D; a 2D caller multiplies its width by the depth).
+  double cross_section(int load_axis) const {
+    if (kind == Kind::cylinder && load_axis == axis) return M_PI * radius_m() * radius_m();
+    double m = 1.0;
+    for (std::size_t k = 0; k < box_m.size(); ++k)
+      if (static_cast<int>(k) != load_axis) m *= box_m[k];
+    return m;  // a cylinder loaded across its axis has no constant section: the box's is reported
+  }
+};
+
+}  // namespace kolsky
