@@ -168,17 +168,8 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   std::string shpb_reduction_problem;
   if (run.shpb) {
     const auto& b = *run.shpb;
-    const GaugeRecord rec = b.recorded_gauges();
-    BarSignals sig{rec.time_s, rec.incident_strain, rec.transmitted_strain, b.incident_gauge_m(), b.transmitted_gauge_m()};
-    ReductionSetup setup;
-    setup.correct_dispersion = b.emulates_dispersion();
-    setup.bar_diameter_m = b.bar_diameter_m();
-    setup.bar_poisson = b.incident().material().poisson;
-    setup.bar_E_Pa = b.incident().material().E_Pa;
-    setup.bar_wave_speed_m_s = b.incident().wave_speed();
-    setup.bar_area_m2 = b.bar_area_m2();
-    setup.specimen_area_m2 = b.specimen_area_m2();
-    setup.specimen_length_m = b.specimen_length_m();
+    const BarSignals sig = b.recorded_signals();
+    const ReductionSetup setup = b.reduction_setup();
     try {
       shpb_reduced = reduce_shpb(sig, setup);
     } catch (const std::invalid_argument& e) {

@@ -42,18 +42,11 @@ template <int D>
 void PlatenTest<D>::add_walls(Simulation<D>& sim) {
   using Vec = typename Dim<D>::Vec;
   const double E = spec_.E_c_Pa ? *spec_.E_c_Pa : sim.interfaces.max_modulus_Pa();
-  Wall<D> bottom, top;
-  bottom.name = "bottom";
-  top.name = "top";
-  bottom.point = top.point = Vec::Zero();
-  bottom.point[spec_.axis] = box_lo_;
-  top.point[spec_.axis] = box_hi_;
-  bottom.normal = Vec::Unit(spec_.axis);
-  top.normal = -Vec::Unit(spec_.axis);
+  Wall<D> bottom = axis_wall<D>("bottom", spec_.axis, box_lo_, true, E);
+  Wall<D> top = axis_wall<D>("top", spec_.axis, box_hi_, false, E);
   const double speed = spec_.ramp_time_s > 0.0 ? 0.0 : platen_speed_m_s();
   top.velocity_m_s = -speed * Vec::Unit(spec_.axis);
   for (auto* w : {&bottom, &top}) {
-    w->E_c_Pa = E;
     w->tan_mu = std::tan(spec_.mu_deg * M_PI / 180.0);
     w->nu_c = spec_.mu_deg > 0.0 ? spec_.nu_c : 0.0;
   }

@@ -16,7 +16,7 @@ struct SpecimenShape {
 
   std::string name() const { return kind == Kind::box ? "box" : "cylinder"; }
   double radius_m() const { return 0.5 * box_m[(axis + 1) % 3]; }
-  // Whether a point lies inside, grown by `grow_m` inwards (a sphere of radius r: contains(x, r)).
+  // Whether a point lies at least `inset_m` inside (a sphere of radius r lies wholly inside: contains(x, r)).
   template <class Vec>
   bool contains(const Vec& x, double inset_m = 0.0) const {
     for (std::size_t k = 0; k < box_m.size(); ++k)

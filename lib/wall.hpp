@@ -36,4 +36,17 @@ struct Wall {
   bool frictional() const { return tan_mu > 0.0 && nu_c > 0.0; }
 };
 
+// A frictionless wall on the plane x[axis] = at, its normal along +axis (`facing_up`) or -axis: the
+// loading faces on a specimen's two ends (platens, bar faces).
+template <int D>
+Wall<D> axis_wall(std::string name, int axis, double at, bool facing_up, double E_c_Pa) {
+  using Vec = typename Dim<D>::Vec;
+  Wall<D> w;
+  w.name = std::move(name);
+  w.point[axis] = at;
+  w.normal = facing_up ? Vec(Vec::Unit(axis)) : Vec(-Vec::Unit(axis));
+  w.E_c_Pa = E_c_Pa;
+  return w;
+}
+
 }  // namespace kolsky

@@ -67,21 +67,11 @@ ShpbTest<D>::ShpbTest(const ShpbSpec& spec, const SpecimenReport& sp) : spec_(sp
 
 template <int D>
 void ShpbTest<D>::add_walls(Simulation<D>& sim) {
-  using Vec = typename Dim<D>::Vec;
   const double E = spec_.face_E_c_Pa ? *spec_.face_E_c_Pa : sim.interfaces.max_modulus_Pa();
-  Wall<D> in, tr;
-  in.name = "incident_face";
-  tr.name = "transmitted_face";
-  in.point = tr.point = Vec::Zero();
-  in.point[spec_.axis] = box_lo_;
-  tr.point[spec_.axis] = box_hi_;
-  in.normal = Vec::Unit(spec_.axis);
-  tr.normal = -Vec::Unit(spec_.axis);
-  in.E_c_Pa = tr.E_c_Pa = E;
   in_face_ = sim.walls.size();
-  sim.walls.push_back(in);
+  sim.walls.push_back(axis_wall<D>("incident_face", spec_.axis, box_lo_, true, E));
   tr_face_ = sim.walls.size();
-  sim.walls.push_back(tr);
+  sim.walls.push_back(axis_wall<D>("transmitted_face", spec_.axis, box_hi_, false, E));
 }
 
 template <int D>
@@ -232,6 +222,26 @@ GaugeRecord ShpbTest<D>::recorded_gauges() const {
   g.transmitted_strain =
       shift_dispersion(g.transmitted_strain, dt, -transmitted_gauge_from_face_m_, spec_.bar_diameter_m, c0, table);
   return g;
+}
+
+template <int D>
+BarSignals ShpbTest<D>::recorded_signals() const {
+  const GaugeRecord g = recorded_gauges();
+  return {g.time_s, g.incident_strain, g.transmitted_strain, incident_gauge_from_face_m_, transmitted_gauge_from_face_m_};
+}
+
+template <int D>
+ReductionSetup ShpbTest<D>::reduction_setup() const {
+  ReductionSetup s;
+  s.bar_E_Pa = spec_.bar.E_Pa;
+  s.bar_wave_speed_m_s = incident_->wave_speed();
+  s.bar_area_m2 = bar_area_m2_;
+  s.specimen_area_m2 = specimen_area_m2_;
+  s.specimen_length_m = length_m_;
+  s.correct_dispersion = spec_.emulate_dispersion;
+  s.bar_diameter_m = spec_.bar_diameter_m;
+  s.bar_poisson = spec_.bar.poisson;
+  return s;
 }
 
 template class ShpbTest<2>;

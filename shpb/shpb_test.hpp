@@ -20,6 +20,7 @@
 #include "scene_reader.hpp"
 #include "series_recorder.hpp"
 #include "simulation.hpp"
+#include "wave_reduction.hpp"
 #include "specimen.hpp"
 
 namespace kolsky {
@@ -76,6 +77,10 @@ class ShpbTest {
   // without it.
   GaugeRecord recorded_gauges() const;
   bool emulates_dispersion() const { return spec_.emulate_dispersion; }
+  // What the lab's reduction needs from this bar: the recorded gauges with their distances, and the
+  // bars' and specimen's constants (with the dispersion correction when the gauges emulate it).
+  BarSignals recorded_signals() const;
+  ReductionSetup reduction_setup() const;
   double bar_diameter_m() const { return spec_.bar_diameter_m; }
   double incident_gauge_m() const { return incident_gauge_from_face_m_; }
   double transmitted_gauge_m() const { return transmitted_gauge_from_face_m_; }

@@ -2,11 +2,12 @@
 // bar makes a pulse of v_0 / (2 c_0) lasting 2 L_st / c_0; it runs 2 m unchanged (characteristics
 // at Courant number 1 are exact); the free end reflects it with the opposite sign; the impact
 // conserves energy and momentum.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "elastic_bar.hpp"
+#include "pulse_shaper.hpp"
 
 using namespace kolsky;
 
@@ -103,8 +104,6 @@ TEST_CASE("a striker of higher impedance rebounds less and sends a longer steppe
   CHECK(striker.energy_J() + incident.energy_J() == Approx(e0).epsilon(1e-9));
   CHECK(striker.momentum() + incident.momentum() == Approx(p0).epsilon(1e-9));
 }
-
-#include "pulse_shaper.hpp"
 
 TEST_CASE("an elastic pulse shaper ramps the pulse as a spring between two bars: F = F_inf (1 - exp(-t/tau))",
           "[shpb][bars]") {

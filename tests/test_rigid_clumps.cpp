@@ -85,9 +85,12 @@ TEST_CASE("union mass properties: spheres apart are exact, a lens is removed onc
     const auto mp = union_mass_properties({Eigen::Vector3d::Zero(), d * axis}, {R, R}, kRho);
     const double lens = 2.0 * cap_volume(R, h);
     const double m = 2.0 * sphere_mass(R) - kRho * lens;
-    // Tolerances: the column rule integrates the lens (4 % of the volume here) to better than 0.2 % of
-    // itself at width R/24 (measured 0.05 %); so 1e-4 of the mass, 2e-4 of the inertia.
+    // Tolerances: the column rule integrates the lens (4 % of the volume here) to 0.2 % of itself at
+    // width R/24 (measured 0.17 %; 0.34 % at R/12, 0.06 % at R/48: it converges as h^1.5, the rim's
+    // square-root edge), so 1e-4 of the mass (measured 4.9e-5) and 2e-4 of the inertia (8e-6).
     CHECK(mp.overlap_volume_m3 == Approx(lens).epsilon(2e-3));
+    const auto fine = union_mass_properties({Eigen::Vector3d::Zero(), d * axis}, {R, R}, kRho, 1.0 / 48.0);
+    CHECK(std::abs(fine.overlap_volume_m3 - lens) < 0.5 * std::abs(mp.overlap_volume_m3 - lens));
     CHECK(mp.mass_kg == Approx(m).epsilon(1e-4));
     // The centre sits on the midpoint by symmetry; the columns break it by their width (R/24) times
     // the lens's share of the mass, squared: measured 1.8e-5 R.

@@ -146,14 +146,8 @@ TEST_CASE("SHPB on an elastic, unbreakable specimen: modulus, equilibrium, 1- an
   std::int64_t broken = 0;
   for (auto k : run.sim.broken) broken += k;
   REQUIRE(broken == 0);
-  BarSignals sig{b.gauges().time_s, b.gauges().incident_strain, b.gauges().transmitted_strain, b.incident_gauge_m(),
-                 b.transmitted_gauge_m()};
-  ReductionSetup setup;
-  setup.bar_E_Pa = b.incident().material().E_Pa;
-  setup.bar_wave_speed_m_s = b.incident().wave_speed();
-  setup.bar_area_m2 = b.bar_area_m2();
-  setup.specimen_area_m2 = b.specimen_area_m2();
-  setup.specimen_length_m = b.specimen_length_m();
+  const BarSignals sig = b.recorded_signals();
+  const ReductionSetup setup = b.reduction_setup();
   const auto red = reduce_shpb(sig, setup);
   // 3-wave strain against the transmitted (1-wave) stress: the specimen's modulus within 5 %.
   const double E_shpb = slope_between(red.strain_3wave, red.stress_1wave_Pa, 0.2 * red.peak_stress_Pa,
@@ -273,14 +267,14 @@ TEST_CASE("kolsky reduce: a lab's CSV of bridge voltages gives the run's own red
 
 TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieves", "[shpb]") {
   // The formulas on round numbers: steel bars (c0 5172 m/s, E 210 GPa, A 1e-4 m^2), a 10 mm specimen
-  // of 1e-4 m^2 failing at 20 MPa and 0.004, c_s 2000 m/s, 200 1/s.
+  // of 1e-4 m^2 failing at 20 MPa and 0.005, c_s 2000 m/s, 200 1/s.
   ShpbDesignInput in;
   in.target_rate_per_s = 200.0;
   in.specimen_length_m = 0.01;
   in.specimen_area_m2 = 1e-4;
   in.specimen_wave_speed_m_s = 2000.0;
   in.strength_Pa = 20e6;
-  in.failure_strain = 0.004;
+  in.failure_strain = 0.005;
   in.bar_E_Pa = 210e9;
   in.bar_wave_speed_m_s = 5172.0;
   in.bar_area_m2 = 1e-4;
@@ -291,10 +285,10 @@ TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieve
   CHECK(d.transmitted_strain_at_peak == Approx(eps_t));
   CHECK(d.striker_velocity_m_s == Approx(200.0 * 0.01 + 2.0 * 5172.0 * eps_t));
   CHECK(d.equilibrium_time_s == Approx(4.0 * 0.01 / 2000.0));
-  CHECK(d.pulse_duration_s == Approx(2e-5 + 0.004 / 200.0));
+  CHECK(d.pulse_duration_s == Approx(2e-5 + 0.005 / 200.0));
   CHECK(d.striker_length_m == Approx(0.5 * 5172.0 * d.pulse_duration_s));
-  CHECK_FALSE(d.needs_pulse_shaper);  // 20 us to failure against 20 us to equilibrium: just enough
-  in.failure_strain = 0.002;
+  CHECK_FALSE(d.needs_pulse_shaper);  // 25 us to failure against 20 us to equilibrium
+  in.failure_strain = 0.003;          // 15 us: it would fail before equilibrium
   CHECK(design_shpb(in).needs_pulse_shaper);
 
   // On the emulated bar: the 10 mm elastic plate (quasi-static E 4.08 GPa, c_s 1700 m/s from the
@@ -326,15 +320,7 @@ TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieve
   run.runner.progress = false;
   REQUIRE_FALSE(run.runner.run().aborted());
   const auto& rb = *run.shpb;
-  BarSignals sig{rb.gauges().time_s, rb.gauges().incident_strain, rb.gauges().transmitted_strain, rb.incident_gauge_m(),
-                 rb.transmitted_gauge_m()};
-  ReductionSetup setup;
-  setup.bar_E_Pa = e.bar_E_Pa;
-  setup.bar_wave_speed_m_s = e.bar_wave_speed_m_s;
-  setup.bar_area_m2 = e.bar_area_m2;
-  setup.specimen_area_m2 = e.specimen_area_m2;
-  setup.specimen_length_m = e.specimen_length_m;
-  const auto red = reduce_shpb(sig, setup);
+  const auto red = reduce_shpb(rb.recorded_signals(), rb.reduction_setup());
   INFO("striker " << plan.striker_velocity_m_s << " m/s, " << plan.striker_length_m << " m: plateau " << red.plateau_rate
                   << " 1/s for a target of 300");
   CHECK(red.plateau_rate == Approx(300.0).epsilon(0.2));
@@ -352,13 +338,9 @@ TEST_CASE("emulated gauge dispersion is undone by the reduction's Pochhammer-Chr
   run.runner.progress = false;
   REQUIRE_FALSE(run.runner.run().aborted());
   const auto& b = *run.shpb;
-  ReductionSetup setup;
-  setup.bar_E_Pa = b.incident().material().E_Pa;
-  setup.bar_wave_speed_m_s = b.incident().wave_speed();
-  setup.bar_area_m2 = b.bar_area_m2();
-  setup.specimen_area_m2 = b.specimen_area_m2();
-  setup.specimen_length_m = b.specimen_length_m();
-  setup.bar_diameter_m = 0.05;
+  ReductionSetup setup = b.reduction_setup();  // the correction on, as the run sets it
+  REQUIRE(setup.correct_dispersion);
+  setup.correct_dispersion = false;
   const auto ideal_g = b.gauges(), real_g = b.recorded_gauges();
   const BarSignals ideal{ideal_g.time_s, ideal_g.incident_strain, ideal_g.transmitted_strain, b.incident_gauge_m(),
                          b.transmitted_gauge_m()};

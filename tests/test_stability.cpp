@@ -153,6 +153,7 @@ void check_hard_case(const HardCase& h, const HardCase& half) {
     CHECK(c->completed);
     CHECK(c->finite);
     // Energy: the ledger closes within 2 % of the work done at every sample (issue 3).
+    INFO("worst ledger residual / work " << c->worst_balance);
     CHECK(c->worst_balance < 0.02);
   }
   // Speed bounds from the loading. No sphere's kinetic energy exceeds the work the platens have done
@@ -160,7 +161,7 @@ void check_hard_case(const HardCase& h, const HardCase& half) {
   // at the platen speed v_p and a free face (the lateral faces, the pores) reflects it into tension,
   // doubling it: 2 v_p bounds the bulk of the motion, and the 99th percentile of the speeds must stay
   // below 2.5 v_p (measured 1.98-2.03 v_p). Single spheres go faster where pores and fragments focus
-  // the waves (measured 3.1-4.7 v_p); those are checked against half the step below.
+  // the waves (measured 3.2-4.7 v_p); those are checked against half the step below.
   for (const auto* c : {&h, &half}) CHECK_FALSE(c->faster_than_work);
   INFO("fastest sphere that left the specimen " << h.max_speed_outside << " m/s");
   INFO("fastest sphere " << h.max_speed << " m/s (" << half.max_speed << " at half the step), platen " << h.platen_speed
@@ -182,8 +183,11 @@ void check_hard_case(const HardCase& h, const HardCase& half) {
 
 }  // namespace
 
-TEST_CASE("1000 1/s with 10x aggregate stays stable: finite, ledger within 2 %, speed bounded", "[stability][concrete]") {
-  const std::vector<std::string> set = {"platen.strain_rate=\"1000 1/s\"", "concrete.aggregate_factor=10", "stop.strain=0.08"};
+namespace {
+
+// The small concrete at 1000 1/s with `variant`, at the default step and at half of it.
+void check_at_1000(const std::string& variant) {
+  const std::vector<std::string> set = {"platen.strain_rate=\"1000 1/s\"", variant, "stop.strain=0.08"};
   auto half = set;
   half.push_back("time_step.safety_factor=0.25");
   const auto h = run_hard_case(set);
@@ -191,13 +195,14 @@ TEST_CASE("1000 1/s with 10x aggregate stays stable: finite, ledger within 2 %, 
   CHECK(h.broken > 0);
 }
 
+}  // namespace
+
+TEST_CASE("1000 1/s with 10x aggregate stays stable: finite, ledger within 2 %, speed bounded", "[stability][concrete]") {
+  check_at_1000("concrete.aggregate_factor=10");
+}
+
 TEST_CASE("rigid aggregates at 1000 1/s stay stable: finite, ledger within 2 %, speed bounded", "[stability][concrete][clumps]") {
-  const std::vector<std::string> set = {"platen.strain_rate=\"1000 1/s\"", "concrete.aggregates=rigid", "stop.strain=0.08"};
-  auto half = set;
-  half.push_back("time_step.safety_factor=0.25");
-  const auto h = run_hard_case(set);
-  check_hard_case(h, run_hard_case(half));
-  CHECK(h.broken > 0);
+  check_at_1000("concrete.aggregates=rigid");
 }
 
 TEST_CASE("SHPB at a high striker speed fragments the concrete and stays stable", "[stability][shpb]") {
