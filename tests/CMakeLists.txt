@@ -29,5 +29,7 @@ target_compile_definitions(kolsky_tests PRIVATE KOLSKY_SOURCE_DIR="${CMAKE_SOURC
 add_dependencies(kolsky_tests kolsky)
 # ctest -j2 runs two test processes on two cores: one OpenMP thread each, passive waiting, so they
 # do not spin against each other (tests that need two threads set them explicitly).
-catch_discover_tests(kolsky_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+# --warn NoTests: a test whose name ctest mangled (a ';' splits it) matches nothing and must fail,
+# not pass empty.
+catch_discover_tests(kolsky_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} EXTRA_ARGS --warn NoTests
                      PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")

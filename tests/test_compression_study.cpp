@@ -75,7 +75,7 @@ TEST_CASE("small concrete: f_c rises with the strain rate, cracks rank ITZ > mor
   CHECK(r1000.broken_percent_all > 3.0 * r1.broken_percent_all);
 }
 
-TEST_CASE("small concrete: stiffer aggregates break less; rigid ones never, and stiffen the specimen", "[study][concrete]") {
+TEST_CASE("small concrete: stiffer aggregates break less, rigid ones never, and stiffen the specimen", "[study][concrete]") {
   // At 10 1/s, measured: aggregate bonds broken 1.8 % (2x), 0.047 % (5x), 0 (10x).
   const auto a2 = run_small(at("10")), a5 = run_small(at("10", {"concrete.aggregate_factor=5"}));
   const auto a10 = run_small(at("10", {"concrete.aggregate_factor=10"}));

@@ -33,7 +33,7 @@ TEST_CASE("Pochhammer-Chree first mode matches the reference values for nu = 0.2
   }
 }
 
-TEST_CASE("dispersion correction undoes an emulated dispersion; the dispersed pulse rings", "[shpb][dispersion]") {
+TEST_CASE("dispersion correction undoes an emulated dispersion, the dispersed pulse rings", "[shpb][dispersion]") {
   // A 40 us trapezoidal pulse with 4 us ramps, sampled at 10 MHz, in a 50 mm steel bar (c0 5172 m/s).
   const double dt = 1e-7, c0 = 5172.0, d = 0.05;
   std::vector<double> pulse(4096, 0.0);

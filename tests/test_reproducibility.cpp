@@ -56,7 +56,7 @@ TEMPLATE_TEST_CASE_SIG("the same scene on 1 and 2 threads gives bit-identical se
   CHECK(one.step_broken == two.step_broken);
 }
 
-TEST_CASE("repeated runs of the same scene and seed are identical; another seed is not", "[reproducibility]") {
+TEST_CASE("repeated runs of the same scene and seed are identical, another seed is not", "[reproducibility]") {
   const auto path = test::write_scene(test::platen_scene(2, 6.0, "", 24, 48, 100.0, 0.002), "seed");
   const auto a = run_with_threads<2>(path, 2);
   const auto b = run_with_threads<2>(path, 2);

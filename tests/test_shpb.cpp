@@ -48,7 +48,7 @@ double interpolate(const std::vector<double>& t, const std::vector<double>& y, d
 
 }  // namespace
 
-TEST_CASE("SHPB coupling: striker energy = bar waves + work on the specimen; gauges give the face forces",
+TEST_CASE("SHPB coupling: striker energy = bar waves + work on the specimen, gauges give the face forces",
           "[shpb]") {
   const auto parsed = parse_scene(test::write_scene(shpb_scene(5.0, 200.0), "shpb"));
   SceneRun<2> run(parsed);
