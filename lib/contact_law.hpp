@@ -67,8 +67,11 @@ template <int D, bool Bonds, bool Shear>
     }
     return false;
   }
-  const double inv_d = 1.0 / std::sqrt(d2);
-  const double d = d2 * inv_d;
+  // 1/d2 and sqrt(d2) are independent, so the divider and the square-root unit work side by side
+  // instead of one after the other (this is on the critical path of every pair).
+  const double inv_d2 = 1.0 / d2;
+  const double d = std::sqrt(d2);
+  const double inv_d = d * inv_d2;
   const Vec n = dx * inv_d;          // unit normal A -> B
   const double overlap = r_sum - d;  // U > 0 in compression
   const double r_min = std::min(k.r_a, k.r_b);

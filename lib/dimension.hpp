@@ -61,7 +61,10 @@ template <> struct Dim<3> {
     Vec t = fs - fs.dot(n) * n;
     t += (w_mean.dot(n) * dt) * n.cross(t);  // twist (small rotation)
     const double t2 = t.squaredNorm();
-    return t2 > 0.0 ? Vec(t * std::sqrt(norm2 / t2)) : Vec::Zero();
+    if (!(t2 > 0.0)) return Vec::Zero();
+    // sqrt(norm2 / t2) written as sqrt(norm2 t2) * (1 / t2): the division runs beside the square root.
+    const double inv_t2 = 1.0 / t2;
+    return t * (std::sqrt(norm2 * t2) * inv_t2);
   }
   static double norm2(const Shear& s) { return s.squaredNorm(); }
   static double dot_shear(const Shear& a, const Shear& b) { return a.dot(b); }

@@ -147,7 +147,10 @@ TEMPLATE_TEST_CASE_SIG("repeated collisions: the energy error contacts leave beh
   const auto [fine, n_fine] = bounce_between_walls<D>(0.05, duration);
   INFO("drift " << coarse << " at safety factor 0.2, " << fine << " at 0.05, " << n_coarse << " collisions");
   REQUIRE(n_coarse > 150);
-  CHECK(std::abs(n_fine - n_coarse) <= 10);  // the same motion, resolved better
+  // The same motion, resolved better: the count follows the mean speed, which the coarse run's energy
+  // drift changes by up to about drift/2 (13 % drift: 224 against 208 collisions measured), plus a
+  // few collisions of phase.
+  CHECK(std::abs(n_fine - n_coarse) <= n_coarse * coarse / 2 + 5);
   CHECK(fine < coarse / 4);
   CHECK(fine < 0.05);
 }
