@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "interrupt.hpp"
 #include "run_file.hpp"
 #include "scene_run.hpp"
 #include "stress_strain.hpp"
@@ -223,7 +224,9 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
             << (res.wall_seconds > 0 ? sim.step * static_cast<double>(sim.particles.size()) / res.wall_seconds / 1e6 : 0.0)
             << " M particle-steps/s, " << omp_get_max_threads() << " threads), simulated time " << sim.time_s << " s\n";
   if (platen) {
-    std::cout << "  peak stress f_c = " << platen->peak().stress_Pa / 1e6 << " MPa at strain " << platen->peak().strain
+    // A stopped run may not have reached its peak: its highest stress is not shown as an f_c.
+    std::cout << (res.aborted() ? "  highest stress before the stop (not a confirmed f_c) = " : "  peak stress f_c = ")
+              << platen->peak().stress_Pa / 1e6 << " MPa at strain " << platen->peak().strain
               << " (alpha_d = " << sim.damping_alpha << ")\n";
     const auto& tp = platen->transient_peak();
     if (platen->arrival_time_s() && tp.stress_Pa > 0.5 * platen->peak().stress_Pa)
@@ -286,6 +289,7 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
 int run_command(const RunOptions& opt) {
   try {
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
+    install_interrupt_handlers();  // Ctrl-C or a batch system's SIGTERM ends the run with its output kept
     const ParsedScene parsed = parse_scene(opt.scene_path, opt.overrides);
     return parsed.engine.dimension == 2 ? run_dimension<2>(parsed, opt) : run_dimension<3>(parsed, opt);
   } catch (const InputError& e) {

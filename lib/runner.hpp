@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "interrupt.hpp"
 #include "series_recorder.hpp"
 #include "simulation.hpp"
 
@@ -53,6 +54,10 @@ class Runner {
           if ((why = s.reached())) break;
         if (why) {
           res.stop_reason = *why;
+          break;
+        }
+        if (const int sig = interrupt_signal().load(std::memory_order_relaxed)) [[unlikely]] {
+          res.status = std::string("aborted: interrupted by ") + signal_name(sig) + " at step " + std::to_string(sim_.step);
           break;
         }
         sim_.advance();

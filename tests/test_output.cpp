@@ -93,10 +93,10 @@ TEST_CASE("a 2D run writes the documented layout and stays exactly in the plane"
   CHECK(rows == time.size());
 }
 
-TEST_CASE("a run killed mid-way leaves the series recorded so far readable", "[output]") {
-  std::string text = test::platen_scene(2, 12.0, "[output]\nsample_every = 20\n", 24, 48, 0.01, 0.5);
-  const auto scene = test::write_scene(text, "killed");
-  const auto out = test::temp_dir("killed");
+namespace {
+
+// Starts `kolsky run` on a scene in a child process and returns once its run.h5 holds a few batches.
+pid_t start_run_until_recorded(const std::string& scene, const std::string& out) {
   const pid_t child = fork();
   REQUIRE(child >= 0);
   if (child == 0) {
@@ -104,23 +104,59 @@ TEST_CASE("a run killed mid-way leaves the series recorded so far readable", "[o
     execl(KOLSKY_BINARY, KOLSKY_BINARY, "run", scene.c_str(), "-o", out.c_str(), "-q", static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  // Let it record a few batches, then kill it without warning.
   const auto h5 = out + "/run.h5";
   for (int k = 0; k < 200; ++k) {
     usleep(50000);
     if (std::filesystem::exists(h5) && std::filesystem::file_size(h5) > 200000) break;
   }
   usleep(300000);
-  kill(child, SIGKILL);
-  int status = 0;
-  waitpid(child, &status, 0);
-  REQUIRE(WIFSIGNALED(status));
-  hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
-  REQUIRE(f >= 0);
+  return child;
+}
+
+void check_series_increasing(hid_t f) {
   const auto time = read_doubles(f, "/series/time");
   CHECK(time.size() >= 200);  // at least one batch
   for (std::size_t k = 1; k < time.size(); ++k) CHECK(time[k] > time[k - 1]);
+}
+
+}  // namespace
+
+TEST_CASE("a run killed mid-way leaves the series recorded so far readable", "[output]") {
+  std::string text = test::platen_scene(2, 12.0, "[output]\nsample_every = 20\n", 24, 48, 0.01, 0.5);
+  const auto scene = test::write_scene(text, "killed");
+  const auto out = test::temp_dir("killed");
+  const pid_t child = start_run_until_recorded(scene, out);
+  kill(child, SIGKILL);  // without warning
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(WIFSIGNALED(status));
+  hid_t f = H5Fopen((out + "/run.h5").c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  check_series_increasing(f);
   CHECK(read_text_attribute(f, "/meta", "status") == "running");  // it never claims to be complete
+  H5Fclose(f);
+}
+
+TEST_CASE("a run stopped by SIGTERM (a batch system's time limit) ends as stopped and writes all it has", "[output]") {
+  std::string text = test::platen_scene(2, 12.0, "[output]\nsample_every = 20\n", 24, 48, 0.01, 0.5);
+  const auto scene = test::write_scene(text, "terminated");
+  const auto out = test::temp_dir("terminated");
+  const pid_t child = start_run_until_recorded(scene, out);
+  kill(child, SIGTERM);
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 3);  // stopped, as for a watchdog abort: not a completed run
+  hid_t f = H5Fopen((out + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  check_series_increasing(f);
+  const auto st = read_text_attribute(f, "/meta", "status");
+  INFO(st);
+  CHECK(st.rfind("aborted: interrupted by SIGTERM", 0) == 0);
+  // The final state is written, as after any stop: positions of every sphere, all finite.
+  const auto pos = read_doubles(f, "/particles/position");
+  CHECK(pos.size() > 0);
+  CHECK(std::all_of(pos.begin(), pos.end(), [](double x) { return std::isfinite(x); }));
   H5Fclose(f);
 }
 
