@@ -24,18 +24,11 @@ int design_command(const DesignOptions& o) {
       constexpr int D = decltype(dim)::value;
       SceneRun<D> r(parsed);
       const auto& b = *r.shpb;
-      ShpbDesignInput in;
+      ShpbDesignInput in = b.design_input();
       in.target_rate_per_s = o.rate_per_s;
-      in.specimen_length_m = b.specimen_length_m();
-      in.specimen_area_m2 = b.specimen_area_m2();
       in.specimen_wave_speed_m_s = *c_s;
       in.strength_Pa = *strength;
       in.failure_strain = o.failure_strain;
-      in.bar_E_Pa = b.incident().material().E_Pa;
-      in.bar_wave_speed_m_s = b.incident().wave_speed();
-      in.bar_area_m2 = b.bar_area_m2();
-      in.striker_wave_speed_m_s = b.striker().wave_speed();
-      in.incident_length_m = b.incident().length_m();
       const auto d = design_shpb(in);
       std::cout << "SHPB design for " << o.rate_per_s << " 1/s (1D estimates; specimen " << in.specimen_length_m * 1e3
                 << " mm long, c_s " << *c_s << " m/s, strength " << *strength / 1e6 << " MPa at strain " << o.failure_strain
@@ -43,10 +36,19 @@ int design_command(const DesignOptions& o) {
                 << ", transmitted at the peak " << d.transmitted_strain_at_peak << ")\n  striker length "
                 << d.striker_length_m << " m (pulse " << d.pulse_duration_s * 1e6 << " us = equilibrium "
                 << d.equilibrium_time_s * 1e6 << " us + loading to failure)\n  gauges at least " << d.min_gauge_distance_m
-                << " m from the faces\n  pulse shaper: " << (d.needs_pulse_shaper ? "needed" : "not needed") << "\n";
+                << " m from the faces\n  pulse shaper: " << (d.needs_pulse_shaper ? "needed" : "not needed (if wanted:)")
+                << " a disc " << d.shaper.diameter_m * 1e3 << " mm across, " << d.shaper.thickness_m * 1e3 << " mm thick ("
+                << (b.pulse_shaper() ? "the scene's material" : "annealed copper, E 117 GPa, yield 90 MPa, H 550 MPa")
+                << "): 90 % of the force after " << d.shaper.rise_time_90_s * 1e6 << " us, a step of "
+                << 100.0 * d.shaper.yield_step_fraction << " % at yield, strain " << d.shaper.final_strain
+                << " by the end of a long pulse\n";
       for (const auto& n : d.notes) std::cout << "  note: " << n << "\n";
       std::cout << "run it with: kolsky run " << o.scene_path << " --set shpb.striker.velocity=\"" << d.striker_velocity_m_s
-                << " m/s\" --set shpb.striker.length=\"" << d.striker_length_m << " m\"; the run reports the plateau rate it got\n";
+                << " m/s\" --set shpb.striker.length=\"" << d.striker_length_m << " m\"";
+      if (d.needs_pulse_shaper)
+        std::cout << " --set shpb.pulse_shaper.diameter=\"" << d.shaper.diameter_m << " m\" --set shpb.pulse_shaper.thickness=\""
+                  << d.shaper.thickness_m << " m\"";
+      std::cout << "; the run reports the plateau rate it got\n";
     };
     if (e.dimension == 2) run(std::integral_constant<int, 2>{});
     else run(std::integral_constant<int, 3>{});

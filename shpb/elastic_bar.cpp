@@ -14,9 +14,9 @@ ElasticBar::ElasticBar(std::string name, const BarMaterial& m, double area, doub
   dx_m_ = length / static_cast<double>(cells);
   dt_s_ = dx_m_ / c_m_s_;
   impedance_ = m.density_kg_m3 * c_m_s_ * area;
-  f_.assign(cells + 1, 0.0);
-  g_.assign(cells + 1, 0.0);
-  shift_.resize(cells + 1);
+  n_ = cells + 1;
+  f_.assign(n_, 0.0);
+  g_.assign(n_, 0.0);
 }
 
 void ElasticBar::set_velocity(double v) {
@@ -25,18 +25,19 @@ void ElasticBar::set_velocity(double v) {
 }
 
 void ElasticBar::step(double left_force, double right_force) {
-  const std::size_t n = f_.size();
-  // Characteristics at Courant number 1: a shift by one node is the exact solution.
-  for (std::size_t k = n - 1; k >= 1; --k) f_[k] = f_[k - 1];
-  for (std::size_t k = 0; k + 1 < n; ++k) g_[k] = g_[k + 1];
+  // Characteristics at Courant number 1: a shift by one node is the exact solution. f moves right
+  // (node k now holds what k - 1 held: the origin steps back), g moves left (the origin steps on);
+  // the slot that comes free at each end is the one the end condition writes.
+  f_origin_ = f_origin_ == 0 ? n_ - 1 : f_origin_ - 1;
+  g_origin_ = wrap(g_origin_ + 1);
   // Ends: F = Z (f - g) at each, with the wave that just arrived given.
-  f_[0] = g_[0] + left_force / impedance_;
-  g_[n - 1] = f_[n - 1] - right_force / impedance_;
+  f(0) = g(0) + left_force / impedance_;
+  g(n_ - 1) = f(n_ - 1) - right_force / impedance_;
 }
 
 std::size_t ElasticBar::node_at(double x) const {
   const double k = std::round(x / dx_m_);
-  if (k < 0.0 || k > static_cast<double>(f_.size() - 1))
+  if (k < 0.0 || k > static_cast<double>(n_ - 1))
     throw std::invalid_argument("bar " + name_ + ": position " + std::to_string(x) + " m is outside the bar");
   return static_cast<std::size_t>(k);
 }
@@ -45,9 +46,9 @@ double ElasticBar::energy_J() const {
   // Per unit length: 1/2 rho A v^2 + F^2 / (2 E A) = 1/2 rho A ((f+g)^2 + (f-g)^2) = rho A (f^2 + g^2).
   const double per = material_.density_kg_m3 * area_m2_ * dx_m_;
   double e = 0.0;
-  for (std::size_t k = 0; k < f_.size(); ++k) {
-    const double w = (k == 0 || k + 1 == f_.size()) ? 0.5 : 1.0;
-    e += w * (f_[k] * f_[k] + g_[k] * g_[k]);
+  for (std::size_t k = 0; k < n_; ++k) {
+    const double w = (k == 0 || k + 1 == n_) ? 0.5 : 1.0;
+    e += w * (f(k) * f(k) + g(k) * g(k));
   }
   return per * e;
 }
@@ -55,9 +56,9 @@ double ElasticBar::energy_J() const {
 double ElasticBar::momentum() const {
   const double per = material_.density_kg_m3 * area_m2_ * dx_m_;
   double p = 0.0;
-  for (std::size_t k = 0; k < f_.size(); ++k) {
-    const double w = (k == 0 || k + 1 == f_.size()) ? 0.5 : 1.0;
-    p += w * (f_[k] + g_[k]);
+  for (std::size_t k = 0; k < n_; ++k) {
+    const double w = (k == 0 || k + 1 == n_) ? 0.5 : 1.0;
+    p += w * (f(k) + g(k));
   }
   return per * p;
 }

@@ -5,6 +5,8 @@
 // wave g one node left, exactly (no numerical dispersion, no damping). Particle velocity v = f + g
 // (+x positive), axial force F = Z (f - g) with compression positive, Z = rho c_0 A the impedance.
 // The ends take a force (compression positive: what presses on the end face) or are free.
+// The waves are stored in ring buffers: moving a wave one node is a change of the buffer's origin, so
+// a step costs the same for any bar length (a 2 m bar at the DEM's step has some 20,000 nodes).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -31,21 +33,21 @@ class ElasticBar {
   double impedance() const { return impedance_; }  // Z = rho c_0 A [kg/s]
   double wave_speed() const { return c_m_s_; }
   const BarMaterial& material() const { return material_; }
-  std::size_t nodes() const { return f_.size(); }
+  std::size_t nodes() const { return n_; }
 
   // The whole bar moving rigidly, unstressed (a striker before impact).
   void set_velocity(double v_m_s);
 
   // The waves that arrive at the ends in the next step (before the end conditions act on them).
-  double arriving_at_left() const { return g_[1]; }                 // left-going, reaching node 0
-  double arriving_at_right() const { return f_[f_.size() - 2]; }    // right-going, reaching node N
+  double arriving_at_left() const { return g(1); }        // left-going, reaching node 0
+  double arriving_at_right() const { return f(n_ - 2); }  // right-going, reaching node N
   // One step: waves move one node; the ends then take the given compressive forces. The force that
   // an end carries and its velocity after the step follow from the wave that arrived.
   void step(double left_force_N, double right_force_N);
 
-  double velocity(std::size_t node) const { return f_[node] + g_[node]; }
-  double force(std::size_t node) const { return impedance_ * (f_[node] - g_[node]); }  // compression +
-  double strain(std::size_t node) const { return (f_[node] - g_[node]) / c_m_s_; }     // compression +
+  double velocity(std::size_t node) const { return f(node) + g(node); }
+  double force(std::size_t node) const { return impedance_ * (f(node) - g(node)); }  // compression +
+  double strain(std::size_t node) const { return (f(node) - g(node)) / c_m_s_; }     // compression +
   double left_velocity() const { return velocity(0); }
   double right_velocity() const { return velocity(nodes() - 1); }
   std::size_t node_at(double x_m) const;  // nearest node to a position along the bar
@@ -58,7 +60,15 @@ class ElasticBar {
   std::string name_;
   BarMaterial material_;
   double area_m2_, length_m_, dx_m_, dt_s_, c_m_s_, impedance_;
-  std::vector<double> f_, g_, shift_;
+  std::size_t n_;
+  // Node k's right-going wave is f_[(k + f_origin_) % n_], its left-going one g_[(k + g_origin_) % n_].
+  std::vector<double> f_, g_;
+  std::size_t f_origin_ = 0, g_origin_ = 0;
+  std::size_t wrap(std::size_t p) const { return p >= n_ ? p - n_ : p; }
+  double f(std::size_t k) const { return f_[wrap(k + f_origin_)]; }
+  double g(std::size_t k) const { return g_[wrap(k + g_origin_)]; }
+  double& f(std::size_t k) { return f_[wrap(k + f_origin_)]; }
+  double& g(std::size_t k) { return g_[wrap(k + g_origin_)]; }
 };
 
 // Force between two bar ends pressed together (a's right end on b's left end), from the waves

@@ -12,9 +12,11 @@ namespace kolsky {
 
 struct PulseShaperSpec {
   double diameter_m = 0.0, thickness_m = 0.0;
-  double E_Pa = 117e9;          // annealed copper by default
-  double yield_Pa = 70e6;
-  double hardening_Pa = 300e6;  // H = d sigma / d eps_p
+  // Annealed OFHC copper by default: E 117 GPa and the secant of its Johnson-Cook curve
+  // sigma = 90 MPa + 292 MPa eps_p^0.31 (Johnson & Cook 1985) from yield to eps_p = 0.4.
+  double E_Pa = 117e9;
+  double yield_Pa = 90e6;
+  double hardening_Pa = 550e6;  // H = d sigma / d eps_p
 };
 
 class PulseShaper {

@@ -231,6 +231,24 @@ BarSignals ShpbTest<D>::recorded_signals() const {
 }
 
 template <int D>
+ShpbDesignInput ShpbTest<D>::design_input() const {
+  ShpbDesignInput in;
+  in.specimen_length_m = length_m_;
+  in.specimen_area_m2 = specimen_area_m2_;
+  in.bar_E_Pa = spec_.bar.E_Pa;
+  in.bar_wave_speed_m_s = incident_->wave_speed();
+  in.bar_area_m2 = bar_area_m2_;
+  in.striker_wave_speed_m_s = striker_->wave_speed();
+  in.incident_length_m = incident_->length_m();
+  in.striker_impedance_kg_s = striker_->impedance();
+  in.bar_impedance_kg_s = incident_->impedance();
+  if (spec_.pulse_shaper) in.shaper_material = *spec_.pulse_shaper;
+  in.dimension = D;
+  in.depth_m = D == 2 ? bar_area_m2_ / spec_.bar_diameter_m : 0.0;
+  return in;
+}
+
+template <int D>
 ReductionSetup ShpbTest<D>::reduction_setup() const {
   ReductionSetup s;
   s.bar_E_Pa = spec_.bar.E_Pa;

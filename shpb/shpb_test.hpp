@@ -16,6 +16,7 @@
 
 #include "elastic_bar.hpp"
 #include "pulse_shaper.hpp"
+#include "shpb_design.hpp"
 #include "runner.hpp"
 #include "scene_reader.hpp"
 #include "series_recorder.hpp"
@@ -81,6 +82,10 @@ class ShpbTest {
   // bars' and specimen's constants (with the dispersion correction when the gauges emulate it).
   BarSignals recorded_signals() const;
   ReductionSetup reduction_setup() const;
+  // The bars and specimen of this test as the design helper needs them (the target, strength,
+  // failure strain and specimen wave speed are the caller's); the shaper material is the scene's
+  // disc if it has one, else copper.
+  ShpbDesignInput design_input() const;
   double bar_diameter_m() const { return spec_.bar_diameter_m; }
   double incident_gauge_m() const { return incident_gauge_from_face_m_; }
   double transmitted_gauge_m() const { return transmitted_gauge_from_face_m_; }

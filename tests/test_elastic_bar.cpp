@@ -8,6 +8,7 @@
 
 #include "elastic_bar.hpp"
 #include "pulse_shaper.hpp"
+#include "shpb_design.hpp"
 
 using namespace kolsky;
 
@@ -190,4 +191,50 @@ TEST_CASE("an elastic-plastic pulse shaper dissipates what it does not give back
   CHECK(striker.energy_J() + incident.energy_J() + shaper.work_J() == Approx(e0).epsilon(1e-4));
   CHECK(shaper.work_J() > 0.01 * e0);
   CHECK(shaper.elastic_energy_J() < 0.1 * shaper.work_J());
+}
+
+TEST_CASE("a pulse shaper sized by the design helper ramps the pulse in the time it was sized for",
+          "[shpb][bars][design]") {
+  // The helper's closed form (shpb_design.hpp) against the disc as the bars step it: 20 mm steel
+  // bars, a 0.6 m striker at 6 m/s, copper, sized for 90 % of the force after 40 us and a final strain
+  // of 0.3. Before the striker's own reflection returns (2 L_st / c0 = 232 us) the closed form is
+  // exact for the model up to the step (dt = 0.04 us): time to 90 % within 0.5 % (measured 40.04 us),
+  // F_y / F_inf (measured 0.4394 against 0.4386) and the strain after 5 tau within 1 %.
+  const double v0 = 6.0, rise = 40e-6;
+  ElasticBar striker("striker", steel, area, 0.6, 3000);
+  ElasticBar incident("incident", steel, area, 2.0, 10000);
+  striker.set_velocity(v0);
+  ShpbDesignInput in;
+  in.striker_impedance_kg_s = striker.impedance();
+  in.bar_impedance_kg_s = incident.impedance();
+  in.shaper_max_strain = 0.3;
+  const auto d = design_pulse_shaper(in, v0, rise);
+  INFO("disc " << d.diameter_m * 1e3 << " mm x " << d.thickness_m * 1e3 << " mm, tau " << d.time_constant_s * 1e6
+               << " us, step " << d.yield_step_fraction);
+  REQUIRE(d.diameter_m < 0.02);  // it fits on the bar
+  CHECK(d.area_m2 == Approx(M_PI * 0.25 * d.diameter_m * d.diameter_m));
+  PulseShaperSpec ps = in.shaper_material;
+  ps.diameter_m = d.diameter_m;
+  ps.thickness_m = d.thickness_m;
+  PulseShaper shaper(ps, d.area_m2);
+  const double F_inf = v0 / (1.0 / striker.impedance() + 1.0 / incident.impedance());
+  const double dt = incident.dt_s();
+  double t90 = -1.0, first_yield_F = -1.0;
+  for (int n = 1; n * dt < 5.0 * d.time_constant_s + rise; ++n) {
+    const double F = shaper.step_force(striker, incident, dt);
+    striker.step(0.0, F);
+    incident.step(F, 0.0);
+    if (first_yield_F < 0 && shaper.plastic_strain() > 0.0) first_yield_F = F;
+    if (t90 < 0 && F >= 0.9 * F_inf) t90 = (n - 0.5) * dt;  // F acts over the step ending at n dt
+  }
+  REQUIRE(2.0 * 0.6 / striker.wave_speed() > 5.0 * d.time_constant_s + rise);  // no reflection yet
+  INFO("t90 " << t90 * 1e6 << " us; F at first yield " << first_yield_F / F_inf << " F_inf; strain "
+              << shaper.compression_m() / d.thickness_m);
+  CHECK(t90 == Approx(rise).epsilon(0.005));
+  CHECK(first_yield_F / F_inf == Approx(d.yield_step_fraction).epsilon(0.01));
+  // After 5 tau the force is within exp(-5) (1 - F_y/F_inf) of F_inf, so the strain is short of the
+  // final one by that share of its plastic part.
+  const double strain = shaper.compression_m() / d.thickness_m;
+  const double short_by = std::exp(-5.0) * (1.0 - d.yield_step_fraction) * F_inf / d.area_m2 / ps.hardening_Pa;
+  CHECK(strain == Approx(d.final_strain - short_by).epsilon(0.01));
 }

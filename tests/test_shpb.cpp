@@ -288,6 +288,8 @@ TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieve
   CHECK(d.pulse_duration_s == Approx(2e-5 + 0.005 / 200.0));
   CHECK(d.striker_length_m == Approx(0.5 * 5172.0 * d.pulse_duration_s));
   CHECK_FALSE(d.needs_pulse_shaper);  // 25 us to failure against 20 us to equilibrium
+  CHECK(d.max_equilibrium_rate_per_s == Approx(0.005 / 2e-5));
+  CHECK(d.shaper.diameter_m == 0.0);  // no impedances given: no shaper sized
   in.failure_strain = 0.003;          // 15 us: it would fail before equilibrium
   CHECK(design_shpb(in).needs_pulse_shaper);
 
@@ -302,17 +304,11 @@ TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieve
   const auto parsed = parse_scene(path);
   SceneRun<2> probe(parsed);
   const auto& b = *probe.shpb;
-  ShpbDesignInput e;
+  ShpbDesignInput e = b.design_input();
   e.target_rate_per_s = 300.0;
-  e.specimen_length_m = b.specimen_length_m();
-  e.specimen_area_m2 = b.specimen_area_m2();
   e.specimen_wave_speed_m_s = 1700.0;
   e.strength_Pa = 4.08e9 * 0.004;
   e.failure_strain = 0.004;
-  e.bar_E_Pa = b.incident().material().E_Pa;
-  e.bar_wave_speed_m_s = b.incident().wave_speed();
-  e.bar_area_m2 = b.bar_area_m2();
-  e.striker_wave_speed_m_s = b.striker().wave_speed();
   const auto plan = design_shpb(e);
   const auto designed = parse_scene(path, {"shpb.striker.velocity=" + std::to_string(plan.striker_velocity_m_s),
                                            "shpb.striker.length=" + std::to_string(plan.striker_length_m)});
@@ -363,4 +359,48 @@ TEST_CASE("emulated gauge dispersion is undone by the reduction's Pochhammer-Chr
   INFO("1-wave stress RMS difference from the non-dispersive gauges: raw " << rms(raw) << ", corrected " << rms(corrected));
   CHECK(rms(corrected) < 0.01);
   CHECK(rms(corrected) < 0.5 * rms(raw));
+}
+
+TEST_CASE("a pulse shaper sized by the design helper brings the small concrete into equilibrium at 50 1/s",
+          "[shpb][design][concrete]") {
+  // cases/shpb/small-2d.toml (50 x 50 mm concrete, 50 mm bars) designed for 50 1/s as the rate ladder
+  // does it (strength 9.3 MPa, failure strain 0.003, c_s 2000 m/s). A step pulse loads the 50 mm
+  // specimen faster than it equilibrates (measured R = 0.40 at the peak, 1.7 transits after arrival);
+  // the sized copper disc ramps the load over the four transits t_eq = 100 us and the peak comes in
+  // equilibrium (measured R = 0.011 at 101 us). Its apparent strength falls with R (9.78 -> 7.99 MPa):
+  // the step pulse's excess is inertia, not material.
+  const std::string scene = std::string(KOLSKY_SOURCE_DIR) + "/cases/shpb/small-2d.toml";
+  const auto parsed = parse_scene(scene);
+  SceneRun<2> probe(parsed);
+  ShpbDesignInput in = probe.shpb->design_input();
+  in.target_rate_per_s = 50.0;
+  in.specimen_wave_speed_m_s = 2000.0;
+  in.strength_Pa = 9.3e6;
+  in.failure_strain = 0.003;
+  const auto plan = design_shpb(in);
+  REQUIRE(plan.needs_pulse_shaper);
+  INFO("striker " << plan.striker_velocity_m_s << " m/s, " << plan.striker_length_m << " m; disc "
+                  << plan.shaper.diameter_m * 1e3 << " x " << plan.shaper.thickness_m * 1e3 << " mm");
+  std::vector<std::string> sets = {"shpb.striker.velocity=" + std::to_string(plan.striker_velocity_m_s),
+                                   "shpb.striker.length=" + std::to_string(plan.striker_length_m)};
+  auto reduce = [&](const std::vector<std::string>& overrides) {
+    SceneRun<2> run(parse_scene(scene, overrides));
+    run.runner.progress = false;
+    REQUIRE_FALSE(run.runner.run().aborted());
+    return reduce_shpb(run.shpb->recorded_signals(), run.shpb->reduction_setup());
+  };
+  const auto step = reduce(sets);
+  sets.push_back("shpb.pulse_shaper.diameter=" + std::to_string(plan.shaper.diameter_m));
+  sets.push_back("shpb.pulse_shaper.thickness=" + std::to_string(plan.shaper.thickness_m));
+  const auto shaped = reduce(sets);
+  INFO("step pulse: R " << step.R_at_peak << ", " << step.peak_stress_Pa / 1e6 << " MPa, plateau " << step.plateau_rate
+                        << " 1/s; shaped: R " << shaped.R_at_peak << ", " << shaped.peak_stress_Pa / 1e6
+                        << " MPa at " << shaped.peak_time_s * 1e6 << " us, plateau " << shaped.plateau_rate << " 1/s");
+  CHECK(step.R_at_peak > 0.2);
+  CHECK(shaped.R_at_peak < 0.05);  // the lab's equilibrium criterion (MODEL.md section 8)
+  CHECK(shaped.peak_stress_Pa < step.peak_stress_Pa);
+  // Both near the target: the 1D estimate aims at the step pulse's plateau (measured 54 1/s); the ramp
+  // holds a lower mean rate while the specimen equilibrates (measured 42 1/s).
+  CHECK(step.plateau_rate == Approx(50.0).epsilon(0.15));
+  CHECK(shaped.plateau_rate == Approx(50.0).epsilon(0.25));
 }
