@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "design_command.hpp"
+#include "dif_command.hpp"
 #include "mesostructure_command.hpp"
 #include "reduce_command.hpp"
 #include "run_command.hpp"
@@ -44,6 +45,16 @@ int main(int argc, char** argv) {
   dcmd->add_option("--wave-speed", design.wave_speed, "specimen wave speed, e.g. \"2000 m/s\" (a platen run prints c)")->required();
   dcmd->add_option("--set", design.overrides, "KEY=VALUE over the scene's value (repeatable)")->allow_extra_args(false);
 
+  kolsky::DifCommandOptions dif;
+  auto* fcmd = app.add_subcommand("dif", "DIF table of finished runs against CEB-FIP MC1990 and fib MC2010 (CSV and HDF5)");
+  fcmd->add_option("runs", dif.inputs, "run.h5 files, or directories searched for run.h5")->required();
+  fcmd->add_option("--reference", dif.reference, "run.h5 whose strength is DIF = 1 (default: the slowest completed platen run)");
+  fcmd->add_option("--f-cm", dif.f_cm, "mean compressive strength for MC1990, e.g. \"45 MPa\" (default 45 MPa, the paper's)");
+  fcmd->add_option("--normalise", dif.normalisation,
+                   "code values: reference (divided by the code at the reference rate, default) or raw (the code's own DIF)");
+  fcmd->add_option("--band", dif.band, "flag rows whose ratio to a code is outside [1/(1+band), 1+band] (default 0.25)");
+  fcmd->add_option("-o,--output", dif.output, "output path without extension: writes OUTPUT.csv and OUTPUT.h5 (default: dif)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,5 +65,6 @@ int main(int argc, char** argv) {
   if (mcmd->parsed()) return kolsky::mesostructure_command(meso);
   if (rcmd->parsed()) return kolsky::reduce_command(reduce);
   if (dcmd->parsed()) return kolsky::design_command(design);
+  if (fcmd->parsed()) return kolsky::dif_command(dif);
   return 0;
 }

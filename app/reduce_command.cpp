@@ -1,12 +1,11 @@
 #include "reduce_command.hpp"
 
-#include <hdf5.h>
-
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "run_file_reader.hpp"
 #include "scene_reader.hpp"
 #include "wave_reduction.hpp"
 
@@ -14,54 +13,26 @@ namespace kolsky {
 
 namespace {
 
-std::vector<double> read_dataset(hid_t f, const std::string& path, const std::string& file) {
-  hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-  if (d < 0) throw InputError(file + ": no dataset " + path + " (not an SHPB run of kolsky?)");
-  hid_t s = H5Dget_space(d);
-  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
-  if (!v.empty()) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(s);
-  H5Dclose(d);
-  return v;
-}
-
-double read_attribute(hid_t f, const std::string& obj, const std::string& name, const std::string& file) {
-  if (H5Aexists_by_name(f, obj.c_str(), name.c_str(), H5P_DEFAULT) <= 0)
-    throw InputError(file + ": attribute " + obj + " " + name + " is missing (not an SHPB run of kolsky?)");
-  hid_t a = H5Aopen_by_name(f, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
-  double v = NAN;
-  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
-  H5Aclose(a);
-  return v;
-}
-
 void from_run_file(const std::string& path, BarSignals& sig, ReductionSetup& setup) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw InputError(path + ": cannot open as HDF5");
-  try {
-    sig.time_s = read_dataset(f, "/shpb/gauges/time", path);
-    sig.incident_strain = read_dataset(f, "/shpb/gauges/incident_strain", path);
-    sig.transmitted_strain = read_dataset(f, "/shpb/gauges/transmitted_strain", path);
-    sig.incident_gauge_m = read_attribute(f, "/shpb/gauges/time", "incident_gauge_from_face_m", path);
-    sig.transmitted_gauge_m = read_attribute(f, "/shpb/gauges/time", "transmitted_gauge_from_face_m", path);
-    setup.bar_E_Pa = read_attribute(f, "/meta", "shpb_bar_E_Pa", path);
-    setup.bar_wave_speed_m_s = read_attribute(f, "/meta", "shpb_bar_wave_speed_m_s", path);
-    setup.bar_area_m2 = read_attribute(f, "/meta", "shpb_bar_area_m2", path);
-    setup.specimen_area_m2 = read_attribute(f, "/meta", "shpb_specimen_area_m2", path);
-    setup.specimen_length_m = read_attribute(f, "/meta", "shpb_specimen_length_m", path);
-    // Gauges recorded with emulated dispersion are corrected, as a real lab's would be.
-    if (H5Aexists_by_name(f, "/meta", "shpb_gauges_dispersive", H5P_DEFAULT) > 0 &&
-        read_attribute(f, "/meta", "shpb_gauges_dispersive", path) != 0.0) {
-      setup.correct_dispersion = true;
-      setup.bar_diameter_m = read_attribute(f, "/meta", "shpb_bar_diameter_m", path);
-      setup.bar_poisson = read_attribute(f, "/meta", "shpb_bar_poisson", path);
-    }
-  } catch (...) {
-    H5Fclose(f);
-    throw;
+  const RunFileReader f(path);
+  if (!f.has_dataset("/shpb/gauges/time"))
+    throw InputError(path + ": no dataset /shpb/gauges/time (not an SHPB run of kolsky?)");
+  sig.time_s = f.doubles("/shpb/gauges/time");
+  sig.incident_strain = f.doubles("/shpb/gauges/incident_strain");
+  sig.transmitted_strain = f.doubles("/shpb/gauges/transmitted_strain");
+  sig.incident_gauge_m = f.number("/shpb/gauges/time", "incident_gauge_from_face_m");
+  sig.transmitted_gauge_m = f.number("/shpb/gauges/time", "transmitted_gauge_from_face_m");
+  setup.bar_E_Pa = f.number("/meta", "shpb_bar_E_Pa");
+  setup.bar_wave_speed_m_s = f.number("/meta", "shpb_bar_wave_speed_m_s");
+  setup.bar_area_m2 = f.number("/meta", "shpb_bar_area_m2");
+  setup.specimen_area_m2 = f.number("/meta", "shpb_specimen_area_m2");
+  setup.specimen_length_m = f.number("/meta", "shpb_specimen_length_m");
+  // Gauges recorded with emulated dispersion are corrected, as a real lab's would be.
+  if (f.number_if("/meta", "shpb_gauges_dispersive").value_or(0.0) != 0.0) {
+    setup.correct_dispersion = true;
+    setup.bar_diameter_m = f.number("/meta", "shpb_bar_diameter_m");
+    setup.bar_poisson = f.number("/meta", "shpb_bar_poisson");
   }
-  H5Fclose(f);
 }
 
 // A lab's CSV: a header line with column names, then numbers; '#' lines are comments.

@@ -34,6 +34,13 @@ void print_broken_fractions(const Simulation<D>& sim) {
   std::cout << "\n";
 }
 
+// The --set overrides as one line, "KEY=VALUE; KEY=VALUE", so a run names the variant it was.
+std::string join_overrides(const std::vector<std::string>& overrides) {
+  std::string s;
+  for (const auto& o : overrides) s += (s.empty() ? "" : "; ") + o;
+  return s;
+}
+
 template <int D>
 void write_final_state(RunFile& f, const Simulation<D>& sim) {
   const auto& P = sim.particles;
@@ -118,13 +125,15 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   RunFile file;
   file.create(h5,
               {{"version", kVersion}, {"git_revision", kGitRevision}, {"scene_path", scene.path},
-               {"dimension", std::to_string(D)}},
+               {"dimension", std::to_string(D)}, {"loading", parsed.shpb ? "shpb" : parsed.platen ? "platen" : "none"},
+               {"overrides", join_overrides(opt.overrides)}},
               {{"seed", static_cast<double>(scene.seed)}, {"threads", static_cast<double>(omp_get_max_threads())},
                {"dt", sim.dt_s}, {"damping_alpha", sim.damping_alpha}, {"sample_every", static_cast<double>(sim.sample_every)},
                {"depth", rep.depth_m}, {"particles", static_cast<double>(rep.particles)},
                {"bonds", static_cast<double>(rep.bonds)}, {"coordination", rep.coordination},
                {"porosity", rep.porosity}},
               scene.text, rec.columns());
+  if (parsed.platen) file.set_number_attribute("/meta", "platen_strain_rate_per_s", parsed.platen->strain_rate_per_s);
   rec.open(&file, csv);
   if (!opt.quiet) std::cerr << run.header();
 

@@ -11,6 +11,7 @@ add_library(kolsky_engine
   packing.cpp
   scene_reader.cpp
   run_file.cpp
+  run_file_reader.cpp
   series_recorder.cpp
   scene.cpp
   sphere_csv.cpp

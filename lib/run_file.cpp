@@ -63,9 +63,7 @@ hid_t RunFile::ensure_group(const std::string& path) {
   return g;
 }
 
-void RunFile::create(const std::string& path, const std::vector<std::pair<std::string, std::string>>& meta_text,
-                     const std::vector<std::pair<std::string, double>>& meta_numbers, const std::string& scene_text,
-                     const std::vector<SeriesColumn>& columns) {
+void RunFile::create_file(const std::string& path) {
   path_ = path;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by return codes here
   hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
@@ -73,6 +71,19 @@ void RunFile::create(const std::string& path, const std::vector<std::pair<std::s
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
   if (file_ < 0) throw std::runtime_error("cannot create " + path);
+}
+
+void RunFile::create_tables(const std::string& path, const std::string& kind) {
+  create_file(path);
+  hid_t meta = ensure_group("/meta");
+  attr_text(meta, "kind", kind);
+  H5Gclose(meta);
+}
+
+void RunFile::create(const std::string& path, const std::vector<std::pair<std::string, std::string>>& meta_text,
+                     const std::vector<std::pair<std::string, double>>& meta_numbers, const std::string& scene_text,
+                     const std::vector<SeriesColumn>& columns) {
+  create_file(path);
   hid_t meta = ensure_group("/meta");
   for (const auto& [k, v] : meta_text) attr_text(meta, k, v);
   for (const auto& [k, v] : meta_numbers) attr_number(meta, k, v);

@@ -26,6 +26,8 @@ class RunFile {
   void create(const std::string& path, const std::vector<std::pair<std::string, std::string>>& meta_text,
               const std::vector<std::pair<std::string, double>>& meta_numbers, const std::string& scene_text,
               const std::vector<SeriesColumn>& columns);
+  // Creates a file for tables (a DIF table, a sweep): /meta with the given kind, no series.
+  void create_tables(const std::string& path, const std::string& kind);
   void append_rows(const std::vector<std::vector<double>>& rows);  // rows of columns.size() values
   // Ends series mode; the writers below may then add the final state.
   void close_series();
@@ -40,6 +42,7 @@ class RunFile {
 
  private:
   hid_t ensure_group(const std::string& path);
+  void create_file(const std::string& path);
   hid_t write_array(const std::string& name, hid_t type, const void* data, std::size_t count, std::size_t cols);
   std::string path_;
   hid_t file_ = -1;

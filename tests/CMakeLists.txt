@@ -21,6 +21,8 @@ add_executable(kolsky_tests
   test_elastic_bar.cpp
   test_shpb.cpp
   test_dispersion.cpp
+  test_dif_codes.cpp
+  test_dif_table.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_app kolsky_shpb Catch2::Catch2 PNG::PNG)

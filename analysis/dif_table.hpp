@@ -1,0 +1,49 @@
+#pragma once
+// The DIF table (issue 5; MODEL.md section 9): each run's strength divided by the strength of a
+// named reference run, next to the CEB-FIP MC1990 and fib MC2010 compression curves and the ratio to
+// each. The normalisation of the code values is explicit: `raw` is the code's own DIF at the run's
+// rate (relative to the code's quasi-static 30e-6 1/s), `reference` divides it by the code's value at
+// the reference run's rate, so that both sides are relative to the same rate. Values above the codes'
+// 300 1/s are labelled extrapolated; each row keeps its inertia or equilibrium indicators, and a row
+// outside the band (ratio to the code outside [1/(1+band), 1+band]) is flagged.
+#include <string>
+#include <vector>
+
+#include "run_summary.hpp"
+
+namespace kolsky {
+
+enum class DifNormalisation { raw, reference };
+
+struct DifOptions {
+  double f_cm_Pa = 45e6;  // for MC1990 (the paper's quasi-static concrete: 44-47 MPa)
+  DifNormalisation normalisation = DifNormalisation::reference;
+  double band = 0.25;
+};
+
+struct DifRow {
+  RunSummary run;
+  double dif = 0.0;
+  double mc1990 = 0.0, mc2010 = 0.0;              // normalised as the options say
+  double ratio_mc1990 = 0.0, ratio_mc2010 = 0.0;  // dif / code
+  bool extrapolated = false;                      // rate above 300 1/s
+  bool outside_band = false;                      // against either code
+};
+
+struct DifTable {
+  DifOptions options;
+  RunSummary reference;
+  std::vector<DifRow> rows;  // by loading, then by rate
+};
+
+DifTable make_dif_table(const std::vector<RunSummary>& runs, const RunSummary& reference, const DifOptions& options);
+
+std::string normalisation_name(DifNormalisation n);
+// CSV with a header of columns and units (cases/README.md documents them); '#' lines state the
+// reference, f_cm and the normalisation.
+void write_dif_csv(const DifTable& t, const std::string& path);
+// HDF5: /dif/<column> datasets and attributes for the reference and the options.
+void write_dif_h5(const DifTable& t, const std::string& path);
+std::string format_dif_table(const DifTable& t);  // for the console
+
+}  // namespace kolsky
