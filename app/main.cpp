@@ -4,6 +4,7 @@
 
 #include "design_command.hpp"
 #include "dif_command.hpp"
+#include "fragments_command.hpp"
 #include "mesostructure_command.hpp"
 #include "reduce_command.hpp"
 #include "run_command.hpp"
@@ -55,6 +56,13 @@ int main(int argc, char** argv) {
   fcmd->add_option("--band", dif.band, "flag rows whose ratio to a code is outside [1/(1+band), 1+band] (default 0.25)");
   fcmd->add_option("-o,--output", dif.output, "output path without extension: writes OUTPUT.csv and OUTPUT.h5 (default: dif)");
 
+  kolsky::FragmentsOptions frag;
+  auto* gcmd = app.add_subcommand("fragments", "fragments and aggregate pieces of a run's snapshot: sizes, sieve curves, Rosin-Rammler, Grady");
+  gcmd->add_option("run", frag.run, "run.h5 of a finished run")->required();
+  gcmd->add_option("--snapshot", frag.snapshot, "peak or end (default end)");
+  gcmd->add_option("--toughness", frag.toughness_MPa_sqrt_m, "K_IC in MPa m^0.5 for Grady's size (default 1.0)");
+  gcmd->add_option("-o,--output", frag.output, "output prefix (default: <run dir>/fragments-<snapshot>)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,5 +74,6 @@ int main(int argc, char** argv) {
   if (rcmd->parsed()) return kolsky::reduce_command(reduce);
   if (dcmd->parsed()) return kolsky::design_command(design);
   if (fcmd->parsed()) return kolsky::dif_command(dif);
+  if (gcmd->parsed()) return kolsky::fragments_command(frag);
   return 0;
 }

@@ -48,7 +48,7 @@ void write_final_state(RunFile& f, const Simulation<D>& sim) {
   // Outputs are in specimen order (the id given when built or imported), not memory order.
   std::vector<std::size_t> slot(n);
   for (std::size_t s = 0; s < n; ++s) slot[P.id[s]] = s;
-  std::vector<double> pos(3 * n, 0.0), vel(3 * n, 0.0), ang(3 * n, 0.0), rad(n);
+  std::vector<double> pos(3 * n, 0.0), vel(3 * n, 0.0), ang(3 * n, 0.0), rad(n), mass(n);
   std::vector<std::int64_t> phase(n), clump(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto s = slot[k];
@@ -60,6 +60,7 @@ void write_final_state(RunFile& f, const Simulation<D>& sim) {
     else
       for (int c = 0; c < 3; ++c) ang[3 * k + c] = P.angular_velocity[s][c];
     rad[k] = P.radius[s];
+    mass[k] = P.mass[s] / sim.mass_scale;  // unscaled: the specimen's real mass
     phase[k] = P.phase[s];
     clump[k] = P.clump[s];
   }
@@ -67,6 +68,8 @@ void write_final_state(RunFile& f, const Simulation<D>& sim) {
   f.write_doubles("/particles/velocity", vel, 3, "m/s");
   f.write_doubles("/particles/angular_velocity", ang, 3, "rad/s");
   f.write_doubles("/particles/radius", rad, 1, "m");
+  f.write_doubles("/particles/mass", mass, 1, "kg");  // the sphere's own (a rigid clump's member too), unscaled
+  f.set_number_attribute("/meta", "rigid_clumps", static_cast<double>(sim.clumps.size()));
   f.write_ints("/particles/phase", phase);
   f.write_ints("/particles/clump", clump);
   const auto& B = sim.bonds;
