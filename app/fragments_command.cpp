@@ -69,7 +69,8 @@ int fragments_command(const FragmentsOptions& o) {
 
     const double d_min = 2.0 * *std::min_element(in.radius_m.begin(), in.radius_m.end());
     double largest = d_min;
-    for (const auto& f : fragments) largest = std::max(largest, f.size_m);
+    for (const auto* set : {&fragments, &pieces, &aggregates})  // every curve ends at 100 %
+      for (const auto& f : *set) largest = std::max(largest, f.size_m);
     const auto sieve = sieve_series(d_min, largest);
     const auto curve = passing_curve(fragments, sieve), piece_curve = passing_curve(pieces, sieve),
                built_curve = passing_curve(aggregates, sieve);

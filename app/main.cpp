@@ -5,6 +5,7 @@
 #include "design_command.hpp"
 #include "dif_command.hpp"
 #include "fragments_command.hpp"
+#include "report_command.hpp"
 #include "mesostructure_command.hpp"
 #include "reduce_command.hpp"
 #include "run_command.hpp"
@@ -63,6 +64,14 @@ int main(int argc, char** argv) {
   gcmd->add_option("--toughness", frag.toughness_MPa_sqrt_m, "K_IC in MPa m^0.5 for Grady's size (default 1.0)");
   gcmd->add_option("-o,--output", frag.output, "output prefix (default: <run dir>/fragments-<snapshot>)");
 
+  kolsky::ReportOptions report;
+  auto* pcmd = app.add_subcommand("report", "tables and figures (PNG, SVG) of a set of runs: DIF, stress-strain, cracks, fragments, SHPB signals");
+  pcmd->add_option("runs", report.inputs, "run.h5 files, or directories searched for run.h5")->required();
+  pcmd->add_option("-o,--output", report.output_dir, "directory for the tables and figures (default: report)");
+  pcmd->add_option("--reference", report.reference, "run.h5 whose strength is DIF = 1 (default: the slowest completed platen run)");
+  pcmd->add_option("--f-cm", report.f_cm, "mean compressive strength for MC1990 (default 45 MPa)");
+  pcmd->add_option("--snapshot", report.snapshot, "snapshot for crack maps and fragments: peak or end (default end)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -75,5 +84,6 @@ int main(int argc, char** argv) {
   if (dcmd->parsed()) return kolsky::design_command(design);
   if (fcmd->parsed()) return kolsky::dif_command(dif);
   if (gcmd->parsed()) return kolsky::fragments_command(frag);
+  if (pcmd->parsed()) return kolsky::report_command(report);
   return 0;
 }

@@ -1,0 +1,293 @@
+#!/usr/bin/python3
+"""Figures of `kolsky report` (issue 5): reads the manifest the command wrote (report.json: the runs,
+the DIF table, the fragment files) and the HDF5 files it names, and writes PNG and SVG figures:
+stress-strain curves, DIF against log rate with the code curves and the paper's DEM points, broken
+bonds per interface against strain, crack maps (aggregate red, ITZ blue, mortar green, as in the
+paper), fragment size distributions, SHPB gauge signals with R(t).
+
+Run by `kolsky report`; needs Debian's python3-matplotlib and python3-h5py.
+"""
+import json
+import math
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+# The paper's colours for the interface types (Nitka & Tejchman, Figs. 8-9).
+INTERFACE_COLOURS = {"aggregate": "tab:red", "itz": "tab:blue", "mortar": "tab:green"}
+# The compression paper's DEM DIF (platen loading, breakable aggregate 2x; MODEL.md section 9).
+PAPER_DEM_DIF = [(1, 1.05), (10, 1.15), (50, 1.80), (100, 2.40), (1000, 18.0)]
+
+
+def save(fig, out_dir, name, written):
+    for ext in ("png", "svg"):
+        path = os.path.join(out_dir, f"{name}.{ext}")
+        fig.savefig(path, dpi=150 if ext == "png" else None, bbox_inches="tight")
+        written.append(path)
+    plt.close(fig)
+
+
+def series(f, name):
+    return np.asarray(f["series"][name][()]) if name in f["series"] else None
+
+
+def texts(dataset):
+    """A string dataset as a list of str (a one-element one is stored as a scalar)."""
+    return [n.decode() if isinstance(n, bytes) else str(n) for n in np.atleast_1d(dataset[()])]
+
+
+def interface_colour(name):
+    return INTERFACE_COLOURS.get(name.lower(), "tab:gray")
+
+
+def stress_strain(runs, out_dir, written):
+    """Platen runs below 500 1/s, platen runs at 500 1/s and above (wave dominated: a scale of their
+    own), SHPB runs with the back-face (1-wave) and front-face (2-wave) stresses."""
+    slow = [r for r in runs if r["loading"] == "platen" and r["rate_per_s"] < 500]
+    fast = [r for r in runs if r["loading"] == "platen" and r["rate_per_s"] >= 500]
+    shpb = [r for r in runs if r["loading"] == "shpb"]
+    panels = [(g, t) for g, t in ((slow, "platen"), (fast, "platen, >= 500 1/s"),
+                                  (shpb, "SHPB: 3-wave strain; back face (1-wave) solid, front face (2-wave) dashed"))
+              if g]
+    if not panels:
+        return
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 4.5), squeeze=False)
+    for ax, (group, title) in zip(axes[0], panels):
+        for r in sorted(group, key=lambda r: r["rate_per_s"]):
+            with h5py.File(r["path"], "r") as f:
+                if r["loading"] == "platen":
+                    x, y, y2 = series(f, "strain"), series(f, "stress"), None
+                else:
+                    red = f["shpb/reduced"]
+                    x, y, y2 = red["strain_3wave"][()], red["stress_1wave"][()], red["stress_2wave"][()]
+            if x is None or y is None or len(x) == 0:
+                continue
+            line, = ax.plot(100.0 * np.asarray(x), np.asarray(y) / 1e6, label=f"{r['rate_per_s']:.3g} 1/s")
+            if y2 is not None:
+                ax.plot(100.0 * np.asarray(x), np.asarray(y2) / 1e6, "--", color=line.get_color(), lw=0.8)
+        ax.set_title(f"Stress-strain, {title}", fontsize=9)
+        ax.set_xlabel("strain [%]")
+        ax.set_ylabel("stress [MPa]")
+        ax.grid(alpha=0.3)
+        ax.legend(title="strain rate", fontsize=8)
+    fig.tight_layout()
+    save(fig, out_dir, "stress_strain", written)
+
+
+def dif_figure(dif_path, out_dir, written):
+    with h5py.File(dif_path, "r") as f:
+        d = f["dif"]
+        rate, dif = d["rate"][()], d["dif"][()]
+        apparent = d["apparent"][()] > 0.5
+        loading = texts(d["loading"])
+        meta = f["meta"].attrs
+        ref_rate = float(meta["reference_rate_per_s"])
+        f_cm = float(meta["f_cm_Pa"])
+        norm = meta["normalisation"]
+        norm = norm.decode() if isinstance(norm, bytes) else str(norm)
+    fcm_mpa = f_cm / 1e6
+
+    def mc1990(e):
+        a = 1.0 / (5.0 + 9.0 * fcm_mpa / 10.0)
+        x = e / 30e-6
+        return np.where(e <= 30.0, x ** (1.026 * a), 10 ** (6.156 * a - 2.0) * np.cbrt(x))
+
+    def mc2010(e):
+        x = e / 30e-6
+        return np.where(e <= 30.0, x ** 0.014, 0.012 * np.cbrt(x))
+
+    lo = min(1e-2, rate.min() / 2)
+    e = np.logspace(math.log10(lo), 3.3, 400)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for code, fn, style in (("CEB-FIP MC1990", mc1990, "-"), ("fib MC2010", mc2010, "--")):
+        y = fn(e)
+        if norm == "reference":
+            y = y / fn(np.array(ref_rate))
+        valid = e <= 300.0
+        line, = ax.plot(e[valid], y[valid], style, color="k" if style == "-" else "0.4",
+                        label=f"{code} compression" + (f" (f_cm {fcm_mpa:g} MPa)" if "1990" in code else ""))
+        ax.plot(e[~valid], y[~valid], style, color=line.get_color(), alpha=0.35)  # extrapolated
+    ax.axvline(300.0, color="0.7", lw=0.8)
+    ax.text(310.0, ax.get_ylim()[0] * 1.05 if ax.get_ylim()[0] > 0 else 1.0, "codes' limit 300 1/s", fontsize=7,
+            color="0.4", rotation=90, va="bottom")
+    markers = {"platen": ("o", "tab:orange", "platen", "wave dominated"),
+               "shpb": ("s", "tab:purple", "SHPB", "not in equilibrium, R > 0.05")}
+    for kind, (m, c, name, why) in markers.items():
+        sel = np.array([l == kind for l in loading])
+        if not sel.any():
+            continue
+        ok = sel & ~apparent
+        bad = sel & apparent
+        if ok.any():
+            ax.plot(rate[ok], dif[ok], m, color=c, ms=8, label=f"this lab, {name}")
+        if bad.any():
+            ax.plot(rate[bad], dif[bad], m, mfc="none", color=c, ms=8,
+                    label=f"this lab, {name}: apparent ({why})")
+    pr, pd = zip(*PAPER_DEM_DIF)
+    ax.plot(pr, pd, "x", color="tab:red", ms=8, mew=2, label="Nitka & Tejchman DEM (platen, 2x aggregate)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("strain rate [1/s]")
+    ax.set_ylabel("DIF = f_c / f_c(reference) [-]")
+    ax.set_title(f"DIF against strain rate (reference {ref_rate:g} 1/s; code curves: {norm} normalisation)",
+                 fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7, loc="upper left")
+    save(fig, out_dir, "dif", written)
+
+
+def broken_bonds(r, out_dir, name, written):
+    with h5py.File(r["path"], "r") as f:
+        strain = series(f, "strain") if r["loading"] == "platen" else series(f, "shpb_specimen_strain")
+        if strain is None:
+            return
+        names = texts(f["bonds/interface_names"])
+        fig, ax = plt.subplots(figsize=(6.5, 4.5))
+        for iface in names:
+            t, s = series(f, f"broken_percent_{iface}_tensile"), series(f, f"broken_percent_{iface}_shear")
+            if t is None or s is None:
+                continue
+            c = interface_colour(iface)
+            ax.plot(100 * strain, t + s, color=c, label=f"{iface}: tensile + shear")
+            ax.plot(100 * strain, s, ":", color=c, label=f"{iface}: shear")
+    ax.set_xlabel("strain [%]")
+    ax.set_ylabel("broken bonds [% of the type's initial bonds]")
+    ax.set_title(f"Broken bonds per interface, {r['label']}", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    save(fig, out_dir, f"broken_{name}", written)
+
+
+def crack_map(r, out_dir, name, written, snapshot="end"):
+    with h5py.File(r["path"], "r") as f:
+        g = f"snapshots/{snapshot}"
+        if g not in f:
+            return
+        pos = f[g]["position"][()].reshape(-1, 3)
+        failure = f[g]["bond_failure"][()]
+        ij = f["bonds/particles"][()].reshape(-1, 2)
+        iface = f["bonds/interface"][()]
+        names = texts(f["bonds/interface_names"])
+        radius = f["particles/radius"][()]
+        clump = f["particles/clump"][()]
+        dim = int(f["meta"].attrs["dimension"].decode() if isinstance(f["meta"].attrs["dimension"], bytes)
+                  else f["meta"].attrs["dimension"])
+    keep = np.ones(len(pos), bool)
+    title_extra = ""
+    if dim == 3:  # a slab through the middle, two largest radii thick
+        zc = 0.5 * (pos[:, 2].min() + pos[:, 2].max())
+        keep = np.abs(pos[:, 2] - zc) < 2 * radius.max()
+        title_extra = " (slab through the middle)"
+    fig, ax = plt.subplots(figsize=(6, 6))
+    agg = clump >= 0  # aggregate spheres a shade darker than mortar, so the mesostructure shows
+    ax.scatter(1e3 * pos[keep & ~agg, 0], 1e3 * pos[keep & ~agg, 1], s=1, color="0.87", zorder=1)
+    ax.scatter(1e3 * pos[keep & agg, 0], 1e3 * pos[keep & agg, 1], s=2, color="tan", zorder=1)
+    broken = failure != 0
+    both = keep[ij[:, 0]] & keep[ij[:, 1]]
+    for k, iface_name in enumerate(names):
+        sel = broken & both & (iface == k)
+        if not sel.any():
+            continue
+        # Each broken bond as a crack facet: across the bond at its midpoint, as long as the spheres' radii
+        # (the contact's width), so the facets of one crack join up along it.
+        a, b = pos[ij[sel, 0], :2], pos[ij[sel, 1], :2]
+        mid, d = 0.5 * (a + b), b - a
+        t = np.stack([-d[:, 1], d[:, 0]], axis=1) / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
+        half = 0.5 * (radius[ij[sel, 0]] + radius[ij[sel, 1]])[:, None] * t
+        segs = 1e3 * np.stack([mid - half, mid + half], axis=1)
+        ax.add_collection(LineCollection(segs, colors=interface_colour(iface_name), linewidths=1.2,
+                                         label=f"{iface_name}: {sel.sum()} broken", zorder=2))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title(f"Cracks (broken bonds) at the {snapshot}{title_extra}, {r['label']}", fontsize=9)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=3, frameon=False)
+    save(fig, out_dir, f"cracks_{snapshot}_{name}", written)
+
+
+def fragment_sizes(r, out_dir, name, written):
+    path = r.get("fragments")
+    if not path or not os.path.exists(path):
+        return
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    with h5py.File(path, "r") as f:
+        for group, label, style in (("fragments", "all fragments", "-"), ("aggregate_pieces", "aggregate pieces", "--"),
+                                    ("aggregates_as_built", "aggregates as built", ":")):
+            if group not in f:
+                continue
+            g = f[group]
+            sieve, passing = g["sieve"][()], g["passing_by_mass"][()]
+            x50 = float(g["sieve"].attrs.get("rosin_rammler_x50_m", 0.0))
+            extra = f" (Rosin-Rammler x50 {1e3 * x50:.3g} mm)" if x50 > 0 else ""
+            ax.plot(1e3 * sieve, 100 * passing, style, marker=".", label=label + extra)
+        snapshot = f["meta"].attrs["snapshot"]
+        snapshot = snapshot.decode() if isinstance(snapshot, bytes) else snapshot
+    ax.set_xscale("log")
+    ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    ax.set_xlabel("sieve size [mm]")
+    ax.set_ylabel("passing by mass [%]")
+    ax.set_title(f"Fragment size distribution at the {snapshot}, {r['label']}", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    save(fig, out_dir, f"fragments_{name}", written)
+
+
+def shpb_signals(r, out_dir, name, written):
+    with h5py.File(r["path"], "r") as f:
+        g = f["shpb/gauges"]
+        t, ei, et = g["time"][()], g["incident_strain"][()], g["transmitted_strain"][()]
+        red = f["shpb/reduced"]
+        tr, R = red["time"][()], red["R"][()]
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 6), sharex=False)
+    a1.plot(1e6 * t, 1e6 * ei, label="incident bar gauge")
+    a1.plot(1e6 * t, 1e6 * et, label="transmitted bar gauge")
+    a1.set_xlabel("time [us]")
+    a1.set_ylabel("strain [1e-6], compression +")
+    a1.set_title(f"SHPB gauge signals, {r['label']}", fontsize=9)
+    a1.grid(alpha=0.3)
+    a1.legend(fontsize=8)
+    a2.plot(1e6 * tr, R, color="tab:purple")
+    a2.axhline(0.05, color="0.5", ls="--", lw=0.8, label="equilibrium criterion R = 0.05")
+    a2.set_xlabel("time at the specimen faces [us]")
+    a2.set_ylabel("R(t) = 2 |F_in - F_tr| / (F_in + F_tr) [-]")
+    a2.set_ylim(0, min(2.0, max(0.2, float(np.nanmax(R)) if len(R) else 1.0)))
+    a2.grid(alpha=0.3)
+    a2.legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, out_dir, f"shpb_{name}", written)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: kolsky_report.py REPORT_DIR/report.json")
+    manifest_path = sys.argv[1]
+    with open(manifest_path) as fh:
+        m = json.load(fh)
+    out_dir = os.path.dirname(os.path.abspath(manifest_path))
+    written = []
+    runs = m["runs"]
+    stress_strain(runs, out_dir, written)
+    if m.get("dif"):
+        dif_figure(m["dif"], out_dir, written)
+    for r in runs:
+        name = r["name"]
+        broken_bonds(r, out_dir, name, written)
+        crack_map(r, out_dir, name, written, m.get("snapshot", "end"))
+        fragment_sizes(r, out_dir, name, written)
+        if r["loading"] == "shpb":
+            shpb_signals(r, out_dir, name, written)
+    for p in written:
+        print(p)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,130 @@
+#include "report_command.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "dif_command.hpp"
+#include "dif_table.hpp"
+#include "fragment_input.hpp"
+#include "fragments_command.hpp"
+#include "run_summary.hpp"
+#include "scene_reader.hpp"
+
+#ifndef KOLSKY_REPORT_SCRIPT
+#error "KOLSKY_REPORT_SCRIPT must name analysis/report/kolsky_report.py"
+#endif
+
+namespace kolsky {
+
+namespace {
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;  // no control characters in labels or paths
+    o += c;
+  }
+  return o + "\"";
+}
+
+// A short file-name-safe name for a run: its number, its scene's name, loading and rate.
+std::string run_name(std::size_t k, const RunSummary& r) {
+  std::string stem;
+  for (char c : r.label.substr(0, r.label.find(' ')))
+    stem += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ? c : '_';
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%g", r.rate_per_s);
+  return std::to_string(k) + "-" + stem + "-" + r.loading + "-" + rate;
+}
+
+// The Python that has Debian's matplotlib and h5py: the system's, not a virtual environment's.
+std::string find_python() {
+  for (const char* p : {"/usr/bin/python3", "python3"}) {
+    const std::string probe = std::string(p) + " -c 'import matplotlib, h5py' > /dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return p;
+  }
+  return "";
+}
+
+}  // namespace
+
+int report_command(const ReportOptions& o) {
+  namespace fs = std::filesystem;
+  try {
+    const auto files = find_run_files(o.inputs);
+    if (files.empty()) throw InputError("no run.h5 found in the inputs");
+    std::error_code ec;
+    fs::create_directories(o.output_dir, ec);
+    if (ec || !fs::is_directory(o.output_dir))
+      throw InputError("output directory " + o.output_dir + ": cannot be created (" + ec.message() + ")");
+    std::vector<RunSummary> runs;
+    for (const auto& p : files) runs.push_back(read_run_summary(p));
+
+    // The DIF table, when there is a reference.
+    std::string dif_h5;
+    {
+      DifCommandOptions d;
+      d.inputs = files;
+      d.reference = o.reference;
+      d.f_cm = o.f_cm;
+      d.output = (fs::path(o.output_dir) / "dif").string();
+      bool has_platen = !o.reference.empty();
+      for (const auto& r : runs) has_platen = has_platen || (r.loading == "platen" && r.completed());
+      if (has_platen && files.size() >= 1) {
+        if (dif_command(d) != 0) return 2;
+        dif_h5 = d.output + ".h5";
+      } else {
+        std::cout << "no DIF table: no completed platen run to be the reference (name one with --reference)\n";
+      }
+    }
+
+    // Fragments of each run at the snapshot, and the manifest for the figures.
+    std::ofstream m(fs::path(o.output_dir) / "report.json");
+    m << "{\n  \"snapshot\": " << json_string(o.snapshot) << ",\n  \"dif\": " << json_string(dif_h5) << ",\n  \"runs\": [\n";
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const auto& r = runs[k];
+      const std::string name = run_name(k, r);
+      std::string frag;
+      const auto snaps = snapshot_names(r.path);
+      if (std::find(snaps.begin(), snaps.end(), o.snapshot) != snaps.end()) {
+        FragmentsOptions fo;
+        fo.run = r.path;
+        fo.snapshot = o.snapshot;
+        fo.output = (fs::path(o.output_dir) / ("fragments-" + name)).string();
+        if (fragments_command(fo) == 0) frag = fo.output + ".h5";
+      }
+      m << "    {\"name\": " << json_string(name) << ", \"label\": " << json_string(r.label) << ", \"path\": "
+        << json_string(fs::absolute(r.path).string()) << ", \"loading\": " << json_string(r.loading)
+        << ", \"rate_per_s\": " << r.rate_per_s << ", \"fragments\": " << json_string(frag) << "}"
+        << (k + 1 < runs.size() ? "," : "") << "\n";
+    }
+    m << "  ]\n}\n";
+    m.close();
+    if (!m) throw std::runtime_error("cannot write the report manifest in " + o.output_dir);
+
+    const std::string python = find_python();
+    if (python.empty()) {
+      std::cerr << "kolsky report: the figures need Debian's python3-matplotlib and python3-h5py (apt-get install "
+                   "python3-matplotlib python3-h5py); the tables are in " << o.output_dir << "\n";
+      return 1;
+    }
+    const std::string cmd = python + " '" + std::string(KOLSKY_REPORT_SCRIPT) + "' '" +
+                            (fs::path(o.output_dir) / "report.json").string() + "'";
+    std::cout << "figures:\n" << std::flush;
+    if (std::system(cmd.c_str()) != 0) {
+      std::cerr << "kolsky report: drawing the figures failed (" << cmd << "); the tables are in " << o.output_dir << "\n";
+      return 1;
+    }
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "kolsky: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace kolsky
