@@ -6,6 +6,7 @@
 #include "dif_command.hpp"
 #include "fragments_command.hpp"
 #include "report_command.hpp"
+#include "sweep_command.hpp"
 #include "mesostructure_command.hpp"
 #include "reduce_command.hpp"
 #include "run_command.hpp"
@@ -72,6 +73,14 @@ int main(int argc, char** argv) {
   pcmd->add_option("--f-cm", report.f_cm, "mean compressive strength for MC1990 (default 45 MPa)");
   pcmd->add_option("--snapshot", report.snapshot, "snapshot for crack maps and fragments: peak or end (default end)");
 
+  kolsky::SweepOptions sweep;
+  auto* scmd = app.add_subcommand("sweep", "run every case of a sweep file (resumable; under mpirun spread over the ranks) and write its tables");
+  scmd->add_option("sweep", sweep.sweep_path, "sweep file (TOML, see cases/README.md, kolsky sweep)")->required();
+  scmd->add_option("--parallel", sweep.parallel_runs, "runs at once on this machine (per MPI rank); default: the sweep file's")
+      ->check(CLI::Range(1, 256));
+  scmd->add_option("--threads-per-run", sweep.threads_per_run, "OpenMP threads of each run; default: the sweep file's")
+      ->check(CLI::Range(1, 1024));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -85,5 +94,6 @@ int main(int argc, char** argv) {
   if (fcmd->parsed()) return kolsky::dif_command(dif);
   if (gcmd->parsed()) return kolsky::fragments_command(frag);
   if (pcmd->parsed()) return kolsky::report_command(report);
+  if (scmd->parsed()) return kolsky::sweep_command(sweep);
   return 0;
 }

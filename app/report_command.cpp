@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "dif_command.hpp"
 #include "dif_table.hpp"
@@ -96,7 +97,17 @@ int report_command(const ReportOptions& o) {
         fo.run = r.path;
         fo.snapshot = o.snapshot;
         fo.output = (fs::path(o.output_dir) / ("fragments-" + name)).string();
-        if (fragments_command(fo) == 0) frag = fo.output + ".h5";
+        // Its summary lines stay in the fragments files; the console gets one line per run.
+        std::ostringstream quiet;
+        auto* old = std::cout.rdbuf(quiet.rdbuf());
+        const int st = fragments_command(fo);
+        std::cout.rdbuf(old);
+        if (st == 0) {
+          frag = fo.output + ".h5";
+          const std::string q = quiet.str();
+          const auto a = q.find('\n') + 1;
+          std::cout << "fragments of " << name << ":" << q.substr(a, q.find('\n', a) - a) << "\n";
+        }
       }
       m << "    {\"name\": " << json_string(name) << ", \"label\": " << json_string(r.label) << ", \"path\": "
         << json_string(fs::absolute(r.path).string()) << ", \"loading\": " << json_string(r.loading)

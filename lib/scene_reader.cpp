@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <charconv>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -306,6 +307,29 @@ std::vector<std::string> SceneReader::string_list(const std::string& key, std::s
     const auto* s = a->get(k)->as_string();
     if (!s) fail(key + "[" + std::to_string(k) + "]", "a string", describe(*a->get(k)));
     out.emplace_back(s->get());
+  }
+  return out;
+}
+
+std::vector<std::string> SceneReader::value_texts(const std::string& key, std::size_t size) {
+  const std::string expected =
+      "an array of " + (size == kAnyLength ? std::string("values") : std::to_string(size) + " values") +
+      " (strings, numbers or booleans)";
+  const auto& n = require(key, expected);
+  const auto* a = n.as_array();
+  if (!a || a->empty() || (size != kAnyLength && a->size() != size))
+    fail(key, expected, a ? "an array of " + std::to_string(a->size()) : describe(n));
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < a->size(); ++k) {
+    const toml::node* v = a->get(k);
+    if (const auto* s = v->as_string()) out.emplace_back(s->get());
+    else if (const auto* i = v->as_integer()) out.emplace_back(std::to_string(i->get()));
+    else if (const auto* d = v->as_floating_point()) {
+      char buf[32];  // the shortest text that reads back as the same double: 0.05, not 0.05000000000000000277
+      const auto res = std::to_chars(buf, buf + sizeof buf, d->get());
+      out.emplace_back(buf, res.ptr);
+    } else if (const auto* b = v->as_boolean()) out.emplace_back(b->get() ? "true" : "false");
+    else fail(key + "[" + std::to_string(k) + "]", "a string, number or boolean", describe(*v));
   }
   return out;
 }

@@ -53,9 +53,14 @@ class SceneReader {
   std::vector<double> vector(const std::string& key, Unit unit, std::size_t size, Range range,
                              std::optional<std::vector<double>> fallback = {});
   std::vector<std::string> string_list(const std::string& key, std::size_t size);
+  // A non-empty array of strings, numbers or booleans, each as the text of a --set value ("0.1 1/s",
+  // "5", "true"); any length unless `size` is given.
+  std::vector<std::string> value_texts(const std::string& key, std::size_t size = kAnyLength);
   // Names of the sub-tables of a table ("materials" -> {"mortar", ...}), in file order.
   std::vector<std::string> subtables(const std::string& key);
 
+  // Marks a table as expected even if it is empty (e.g. a sweep case with no overrides).
+  void accept(const std::string& key) { known_.insert(key); }
   // Raises for the first key that no getter asked for.
   void finish();
 

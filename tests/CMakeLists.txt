@@ -25,6 +25,7 @@ add_executable(kolsky_tests
   test_dif_table.cpp
   test_fragments.cpp
   test_report.cpp
+  test_sweep.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_app kolsky_shpb Catch2::Catch2 PNG::PNG)

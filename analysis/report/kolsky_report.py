@@ -285,8 +285,9 @@ def main():
         fragment_sizes(r, out_dir, name, written)
         if r["loading"] == "shpb":
             shpb_signals(r, out_dir, name, written)
-    for p in written:
-        print(p)
+    pngs = [p for p in written if p.endswith(".png")]
+    print(f"{len(pngs)} figures (PNG and SVG) in {out_dir}: " + ", ".join(os.path.basename(p) for p in pngs[:3]) +
+          (", ..." if len(pngs) > 3 else ""))
 
 
 if __name__ == "__main__":

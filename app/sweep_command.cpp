@@ -1,0 +1,329 @@
+#include "sweep_command.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <limits>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <thread>
+
+#ifdef KOLSKY_WITH_MPI
+#define OMPI_SKIP_MPICXX 1  // the C interface only: no C++ bindings to link
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+#endif
+
+#include "dif_table.hpp"
+#include "interrupt.hpp"
+#include "report_command.hpp"
+#include "run_file.hpp"
+#include "run_file_reader.hpp"
+#include "run_summary.hpp"
+#include "scene_run.hpp"
+#include "sweep_plan.hpp"
+
+extern char** environ;
+
+namespace kolsky {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Ranks {
+  int rank = 0, size = 1;
+  bool mpi = false;
+};
+
+// MPI only when a launcher started us (mpirun, srun): a lone `kolsky sweep` must not need one.
+Ranks start_ranks() {
+  Ranks r;
+#ifdef KOLSKY_WITH_MPI
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) r.mpi = true;
+  if (r.mpi) {
+    MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &r.size);
+  }
+#endif
+  return r;
+}
+
+void barrier(const Ranks& r) {
+#ifdef KOLSKY_WITH_MPI
+  if (r.mpi) MPI_Barrier(MPI_COMM_WORLD);
+#else
+  (void)r;
+#endif
+}
+
+void finish_ranks(const Ranks& r) {
+#ifdef KOLSKY_WITH_MPI
+  if (r.mpi) MPI_Finalize();
+#else
+  (void)r;
+#endif
+}
+
+std::string self_path() {
+  std::error_code ec;
+  const auto p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find the kolsky program (/proc/self/exe)");
+  return p.string();
+}
+
+bool completed(const std::string& dir) {
+  const std::string h5 = dir + "/run.h5";
+  if (!fs::exists(h5)) return false;
+  try {
+    return RunFileReader(h5).text_or("/meta", "status", "") == "completed";
+  } catch (const InputError&) {
+    return false;  // unreadable: run it again
+  }
+}
+
+// Starts `kolsky run` for a case with its output and log in `dir`; returns the child's pid.
+pid_t spawn_case(const std::string& self, const SweepCase& c, const std::string& dir, int threads) {
+  fs::create_directories(dir);
+  std::vector<std::string> args = {self, "run", c.scene, "-o", dir, "-q", "--threads", std::to_string(threads)};
+  for (const auto& o : c.overrides) {
+    args.push_back("--set");
+    args.push_back(o);
+  }
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const std::string log = dir + "/log.txt";
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, self.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (err != 0) throw std::runtime_error("cannot start " + self + " for case " + c.name);
+  return pid;
+}
+
+// The sweep's tables: one row per case with its summary and, per group, its DIF against the group's
+// slowest completed platen run.
+int write_tables(const SweepPlan& plan) {
+  struct Row {
+    const SweepCase* c = nullptr;
+    std::string status = "not run";
+    std::optional<RunSummary> s;
+    std::optional<DifRow> dif;
+    std::string reference;
+  };
+  std::vector<Row> rows;
+  for (const auto& c : plan.cases) {
+    Row r;
+    r.c = &c;
+    const std::string h5 = plan.output_dir + "/cases/" + c.name + "/run.h5";
+    if (fs::exists(h5)) {
+      try {
+        r.s = read_run_summary(h5);
+        r.status = r.s->status;
+      } catch (const InputError& e) {
+        r.status = std::string("unreadable: ") + e.what();
+      }
+    }
+    rows.push_back(r);
+  }
+  const auto f_cm = parse_quantity(plan.f_cm, Unit::pressure);
+  std::map<std::string, std::vector<std::size_t>> groups;
+  for (std::size_t k = 0; k < rows.size(); ++k) groups[rows[k].c->group].push_back(k);
+  for (const auto& [g, members] : groups) {
+    const RunSummary* ref = nullptr;
+    std::vector<RunSummary> runs;
+    for (auto k : members)
+      if (rows[k].s) {
+        runs.push_back(*rows[k].s);
+        if (rows[k].s->loading == "platen" && rows[k].s->completed() && (!ref || rows[k].s->rate_per_s < ref->rate_per_s))
+          ref = &*rows[k].s;
+      }
+    if (!ref) continue;
+    DifOptions o;
+    o.f_cm_Pa = f_cm.value_or(45e6);
+    const auto table = make_dif_table(runs, *ref, o);
+    const std::string stem = plan.output_dir + "/dif" + (g.empty() ? "" : "-" + g);
+    write_dif_csv(table, stem + ".csv");
+    write_dif_h5(table, stem + ".h5");
+    for (auto k : members)
+      for (const auto& d : table.rows)
+        if (rows[k].s && d.run.path == rows[k].s->path) {
+          rows[k].dif = d;
+          rows[k].reference = ref->path;
+        }
+  }
+  // CSV and HDF5 of the case table.
+  std::ofstream csv(plan.output_dir + "/sweep.csv");
+  csv << "case,group,scene,overrides,status,loading,rate_per_s,strength_MPa,dif,mc1990,mc2010,apparent,indicators,"
+         "wall_seconds,reference\n";
+  csv.precision(6);
+  auto q = [](const std::string& s) {
+    std::string o = "\"";
+    for (char ch : s) o += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return o + "\"";
+  };
+  RunFile h5;
+  h5.create_tables(plan.output_dir + "/sweep.h5", "sweep");
+  h5.set_text_attribute("/meta", "sweep_file", plan.path);
+  std::vector<std::string> names, statuses, groups_col, overrides_col, loading;
+  std::vector<double> rate, strength, dif, mc90, mc10, apparent, wall;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  int unfinished = 0;
+  for (const auto& r : rows) {
+    std::string ov;
+    for (const auto& o : r.c->overrides) ov += (ov.empty() ? "" : "; ") + o;
+    const bool has = r.s.has_value();
+    unfinished += !(has && r.s->completed());
+    csv << q(r.c->name) << "," << q(r.c->group) << "," << q(r.c->scene) << "," << q(ov) << "," << q(r.status) << ","
+        << (has ? r.s->loading : "") << ",";
+    if (has) csv << r.s->rate_per_s << "," << r.s->strength_Pa / 1e6;
+    else csv << ",";
+    csv << ",";
+    if (r.dif) csv << r.dif->dif << "," << r.dif->mc1990 << "," << r.dif->mc2010;
+    else csv << ",,";
+    csv << "," << (has ? std::to_string(r.s->apparent()) : "") << "," << q(has ? r.s->indicators() : "") << ","
+        << (has ? r.s->wall_seconds : 0.0) << "," << q(r.reference) << "\n";
+    names.push_back(r.c->name);
+    statuses.push_back(r.status);
+    groups_col.push_back(r.c->group);
+    overrides_col.push_back(ov);
+    loading.push_back(has ? r.s->loading : "");
+    rate.push_back(has ? r.s->rate_per_s : nan);
+    strength.push_back(has ? r.s->strength_Pa : nan);
+    dif.push_back(r.dif ? r.dif->dif : nan);
+    mc90.push_back(r.dif ? r.dif->mc1990 : nan);
+    mc10.push_back(r.dif ? r.dif->mc2010 : nan);
+    apparent.push_back(has ? (r.s->apparent() ? 1.0 : 0.0) : nan);
+    wall.push_back(has ? r.s->wall_seconds : nan);
+  }
+  h5.write_strings("/cases/name", names);
+  h5.write_strings("/cases/status", statuses);
+  h5.write_strings("/cases/group", groups_col);
+  h5.write_strings("/cases/overrides", overrides_col);
+  h5.write_strings("/cases/loading", loading);
+  h5.write_doubles("/cases/rate", rate, 1, "1/s");
+  h5.write_doubles("/cases/strength", strength, 1, "Pa");
+  h5.write_doubles("/cases/dif", dif, 1, "");
+  h5.write_doubles("/cases/mc1990", mc90, 1, "");
+  h5.write_doubles("/cases/mc2010", mc10, 1, "");
+  h5.write_doubles("/cases/apparent", apparent, 1, "");
+  h5.write_doubles("/cases/wall_seconds", wall, 1, "s");
+  h5.close();
+  if (!csv) throw std::runtime_error("cannot write " + plan.output_dir + "/sweep.csv");
+  // The console table.
+  std::printf("%-40s %-10s %10s %9s %7s  %s\n", "case", "status", "rate[1/s]", "f[MPa]", "DIF", "indicators");
+  for (const auto& r : rows) {
+    if (r.s)
+      std::printf("%-40s %-10s %10.4g %9.4g %7s  %s\n", r.c->name.c_str(), r.s->completed() ? "completed" : "STOPPED",
+                  r.s->rate_per_s, r.s->strength_Pa / 1e6, r.dif ? std::to_string(r.dif->dif).substr(0, 6).c_str() : "-",
+                  r.s->indicators().c_str());
+    else
+      std::printf("%-40s %-10s\n", r.c->name.c_str(), r.status.c_str());
+  }
+  std::printf("tables: %s/sweep.csv, %s/sweep.h5 and the DIF tables %s/dif*.csv\n", plan.output_dir.c_str(),
+              plan.output_dir.c_str(), plan.output_dir.c_str());
+  return unfinished;
+}
+
+}  // namespace
+
+int sweep_command(const SweepOptions& o) {
+  Ranks ranks;
+  try {
+    SweepPlan plan = read_sweep_plan(o.sweep_path);
+    if (o.parallel_runs > 0) plan.parallel_runs = o.parallel_runs;
+    if (o.threads_per_run > 0) plan.threads_per_run = o.threads_per_run;
+    if (!parse_quantity(plan.f_cm, Unit::pressure))
+      throw InputError(o.sweep_path + ": sweep.f_cm: expected a pressure such as \"45 MPa\", found \"" + plan.f_cm + "\"");
+    // Every case's scene and overrides are checked before anything runs.
+    for (const auto& c : plan.cases) {
+      try {
+        parse_scene(c.scene, c.overrides);
+      } catch (const InputError& e) {
+        throw InputError(o.sweep_path + ": case " + c.name + ": " + e.what());
+      }
+    }
+    ranks = start_ranks();
+    install_interrupt_handlers();
+    const std::string self = o.program.empty() ? self_path() : o.program;
+    fs::create_directories(plan.output_dir);
+    std::vector<const SweepCase*> mine;
+    for (std::size_t k = 0; k < plan.cases.size(); ++k)
+      if (static_cast<int>(k % static_cast<std::size_t>(ranks.size)) == ranks.rank) mine.push_back(&plan.cases[k]);
+    if (ranks.rank == 0)
+      std::cout << "sweep " << o.sweep_path << ": " << plan.cases.size() << " cases, " << ranks.size << " rank(s) x "
+                << plan.parallel_runs << " run(s) at once x " << plan.threads_per_run << " thread(s); output "
+                << plan.output_dir << "\n"
+                << std::flush;
+    std::map<pid_t, const SweepCase*> running;
+    std::size_t next = 0;
+    auto reap = [&](bool block) {
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, block ? 0 : WNOHANG);
+      if (pid <= 0) return false;
+      const auto it = running.find(pid);
+      if (it == running.end()) return true;
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      std::cout << "[rank " << ranks.rank << "] " << it->second->name << ": "
+                << (code == 0 ? "completed" : code == 3 ? "stopped (see its log.txt)" : "failed, exit " + std::to_string(code))
+                << "\n"
+                << std::flush;
+      running.erase(it);
+      return true;
+    };
+    while (next < mine.size() || !running.empty()) {
+      if (interrupt_signal().load()) {
+        for (const auto& [pid, c] : running) kill(pid, SIGTERM);  // each run writes what it has
+        while (!running.empty()) reap(true);
+        break;
+      }
+      if (next < mine.size() && static_cast<int>(running.size()) < plan.parallel_runs) {
+        const SweepCase* c = mine[next++];
+        const std::string dir = plan.output_dir + "/cases/" + c->name;
+        if (completed(dir)) {
+          std::cout << "[rank " << ranks.rank << "] " << c->name << ": done already\n";
+          continue;
+        }
+        std::cout << "[rank " << ranks.rank << "] " << c->name << ": running\n" << std::flush;
+        running[spawn_case(self, *c, dir, plan.threads_per_run)] = c;
+        continue;
+      }
+      if (!reap(false)) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    barrier(ranks);
+    int unfinished = 0;
+    if (ranks.rank == 0) {
+      unfinished = write_tables(plan);
+      if (plan.report) {
+        ReportOptions ro;
+        ro.inputs = {plan.output_dir + "/cases"};
+        ro.output_dir = plan.output_dir + "/report";
+        ro.f_cm = plan.f_cm;
+        std::cout << "report of all cases (DIF against the slowest completed platen run): " << ro.output_dir << "\n"
+                  << std::flush;
+        if (report_command(ro) != 0) std::cout << "the report was not completed (see above); the tables are written\n";
+      }
+    }
+    finish_ranks(ranks);
+    return interrupt_signal().load() || unfinished > 0 ? 3 : 0;
+  } catch (const InputError& e) {
+    std::cerr << "kolsky: " << e.what() << "\n";
+    finish_ranks(ranks);
+    return 2;
+  }
+}
+
+}  // namespace kolsky

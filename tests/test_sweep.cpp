@@ -1,0 +1,161 @@
+// Sweeps (issue 5): the plan a sweep file makes (product of the vary tables, explicit cases, groups),
+// its errors, and a real sweep of three small runs: its tables hold the runs' own numbers, a second
+// call reruns nothing, and `mpirun -np 2` gives the same tables from two ranks.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "run_file_reader.hpp"
+#include "scene_reader.hpp"
+#include "support.hpp"
+#include "sweep_command.hpp"
+#include "sweep_plan.hpp"
+
+using namespace kolsky;
+
+namespace {
+
+std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/" + name) << text;
+  return dir + "/" + name;
+}
+
+int sweep_quiet(SweepOptions o, std::string* out_text = nullptr) {
+  o.program = KOLSKY_BINARY;
+  std::ostringstream out, err;
+  auto* old_out = std::cout.rdbuf(out.rdbuf());
+  auto* old_err = std::cerr.rdbuf(err.rdbuf());
+  int status = -1;
+  try {
+    status = sweep_command(o);
+  } catch (const std::exception& e) {
+    err << "exception: " << e.what();
+  }
+  std::cout.rdbuf(old_out);
+  std::cerr.rdbuf(old_err);
+  if (out_text) *out_text = out.str() + err.str();
+  return status;
+}
+
+}  // namespace
+
+TEST_CASE("a sweep file makes the product of its vary tables plus its explicit cases, grouped", "[sweep]") {
+  const auto dir = test::temp_dir("sweep-plan");
+  write_file(dir, "base.toml", "");
+  const auto path = write_file(dir, "s.toml",
+                               "[sweep]\nbase = \"base.toml\"\ngroup_by = [\"concrete.aggregate_factor\"]\nset = [\"stop.strain=0.01\"]\n"
+                               "[vary.agg]\nkey = \"concrete.aggregate_factor\"\nvalues = [2, 5]\n"
+                               "[vary.rate]\nkey = \"platen.strain_rate\"\nvalues = [\"1 1/s\", 0.5, \"100 1/s\"]\n"
+                               "[cases.special]\nscene = \"other.toml\"\nset = [\"platen.strain_rate=1000 1/s\"]\n");
+  const auto p = read_sweep_plan(path);
+  REQUIRE(p.cases.size() == 7);  // 2 x 3 + 1
+  CHECK(p.cases[0].name == "agg-2__rate-1_1_s");
+  CHECK(p.cases[1].name == "agg-2__rate-0.5");  // a number keeps its shortest text
+  CHECK(p.cases[5].name == "agg-5__rate-100_1_s");
+  CHECK(p.cases[0].overrides ==
+        std::vector<std::string>{"stop.strain=0.01", "concrete.aggregate_factor=2", "platen.strain_rate=1 1/s"});
+  CHECK(p.cases[0].scene == dir + "/base.toml");  // relative to the sweep file
+  CHECK(p.cases[0].group == "concrete.aggregate_factor-2");
+  CHECK(p.cases[4].group == "concrete.aggregate_factor-5");
+  CHECK(p.cases[6].name == "special");
+  CHECK(p.cases[6].scene == dir + "/other.toml");
+  CHECK(p.cases[6].group == "concrete.aggregate_factor-");  // does not set it: a group of its own
+  CHECK(p.output_dir == "out/s");
+  // An empty case table is the base scene as it is.
+  const auto plain = write_file(dir, "plain.toml", "[sweep]\nbase = \"base.toml\"\n[cases.as_is]\n");
+  REQUIRE(read_sweep_plan(plain).cases.size() == 1);
+  CHECK(read_sweep_plan(plain).cases[0].overrides.empty());
+
+  auto fails = [&](const std::string& text, const std::string& expected) {
+    const auto bad = write_file(dir, "bad.toml", text);
+    INFO(text);
+    CHECK_THROWS_WITH(read_sweep_plan(bad), Catch::Contains(expected));
+  };
+  fails("[vary.rate]\nkey = \"platen.strain_rate\"\nvalues = [\"1 1/s\"]\n", "sweep.base");
+  fails("[sweep]\nbase = \"b.toml\"\n", "[vary.NAME] tables or [cases.NAME] tables");
+  fails("[sweep]\nbase = \"b.toml\"\nparalel_runs = 2\n[cases.a]\nset = [\"a=1\"]\n", "paralel_runs");
+  fails("[sweep]\nbase = \"b.toml\"\n[vary.r]\nkey = \"x\"\nvalues = []\n", "vary.r.values");
+  fails("[sweep]\nbase = \"b.toml\"\n[cases.a]\nset = [\"stop.strain\"]\n", "is not KEY=VALUE");
+}
+
+TEST_CASE("kolsky sweep runs its cases, writes tables of their own numbers, and resumes without rerunning", "[sweep]") {
+  const auto dir = test::temp_dir("sweep");
+  const auto scene = write_file(dir, "plate.toml", test::platen_scene(2, 6.0, "post_peak_fraction = 0.7\n", 24, 48, 10.0, 0.01));
+  const auto path = write_file(dir, "rates.toml",
+                               "[sweep]\nbase = \"plate.toml\"\noutput = \"" + dir + "/out\"\nparallel_runs = 2\n"
+                               "[vary.rate]\nkey = \"platen.strain_rate\"\nvalues = [\"1 1/s\", \"100 1/s\", \"1000 1/s\"]\n"
+                               "[cases.broken]\nset = [\"platen.strain_rate=10 1/s\", \"damping.alpha=0.05\"]\n");
+  SweepOptions o;
+  o.sweep_path = path;
+  std::string text;
+  REQUIRE(sweep_quiet(o, &text) == 0);
+  INFO(text);
+  const std::vector<std::string> cases = {"rate-1_1_s", "rate-100_1_s", "rate-1000_1_s", "broken"};
+  std::vector<std::string> names;
+  std::vector<double> strength, dif;
+  {  // closed again before the sweep rewrites its tables below
+    const RunFileReader sweep(dir + "/out/sweep.h5");
+    names = sweep.strings("/cases/name");
+    strength = sweep.doubles("/cases/strength");
+    dif = sweep.doubles("/cases/dif");
+  }
+  REQUIRE(names == cases);
+  const double ref = RunFileReader(dir + "/out/cases/rate-1_1_s/run.h5").number("/meta", "peak_stress_Pa");
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const RunFileReader run(dir + "/out/cases/" + cases[k] + "/run.h5");
+    CHECK(run.text("/meta", "status") == "completed");
+    CHECK(strength[k] == run.number("/meta", "peak_stress_Pa"));
+    CHECK(dif[k] == run.number("/meta", "peak_stress_Pa") / ref);  // the slowest platen run is the reference
+  }
+  CHECK(std::filesystem::exists(dir + "/out/sweep.csv"));
+  CHECK(std::filesystem::exists(dir + "/out/dif.csv"));
+  // Resume: nothing is rerun (the files stay as they were).
+  const auto before = std::filesystem::last_write_time(dir + "/out/cases/rate-100_1_s/run.h5");
+  REQUIRE(sweep_quiet(o, &text) == 0);
+  CHECK(text.find("rate-100_1_s: done already") != std::string::npos);
+  CHECK(std::filesystem::last_write_time(dir + "/out/cases/rate-100_1_s/run.h5") == before);
+
+  // Across two MPI ranks (OpenMPI from Debian), the same tables.
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) {
+    WARN("mpirun not installed: the MPI part is skipped");
+    return;
+  }
+  const auto mpi_path = write_file(dir, "rates-mpi.toml", [&] {
+    std::ifstream f(path);
+    std::string s((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    s.replace(s.find(dir + "/out"), dir.size() + 4, dir + "/out-mpi");
+    return s;
+  }());
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe " +
+                          std::string(KOLSKY_BINARY) + " sweep " + mpi_path + " --parallel 1 > " + dir + "/mpi.log 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream log(dir + "/mpi.log");
+  const std::string log_text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  INFO(log_text);
+  REQUIRE(WIFEXITED(rc));
+  REQUIRE(WEXITSTATUS(rc) == 0);
+  CHECK(log_text.find("[rank 1]") != std::string::npos);  // both ranks ran cases
+  CHECK(log_text.find("[rank 0]") != std::string::npos);
+  const RunFileReader mpi(dir + "/out-mpi/sweep.h5");
+  CHECK(mpi.strings("/cases/name") == cases);
+  CHECK(mpi.doubles("/cases/strength") == strength);  // bit-identical: each run is deterministic
+}
+
+TEST_CASE("kolsky sweep checks every case before it runs any", "[sweep][input]") {
+  const auto dir = test::temp_dir("sweep-bad");
+  write_file(dir, "plate.toml", test::platen_scene(2, 6.0, ""));
+  const auto path = write_file(dir, "s.toml",
+                               "[sweep]\nbase = \"plate.toml\"\noutput = \"" + dir + "/out\"\n"
+                               "[vary.rate]\nkey = \"platen.strain_rat\"\nvalues = [\"1 1/s\"]\n");
+  SweepOptions o;
+  o.sweep_path = path;
+  std::string text;
+  CHECK(sweep_quiet(o, &text) == 2);
+  CHECK(text.find("case rate-1_1_s") != std::string::npos);
+  CHECK(text.find("strain_rat") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir + "/out/cases"));  // nothing ran
+}
