@@ -71,6 +71,7 @@ TEST_CASE("every scene shipped in cases/ parses, builds and explains", "[input]"
   std::size_t seen = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(std::filesystem::path(KOLSKY_SOURCE_DIR) / "cases")) {
     if (entry.path().extension() != ".toml") continue;
+    if (entry.path().parent_path().filename() == "sweeps") continue;  // sweep files: test_sweep.cpp
     INFO(entry.path().string());
     RunOptions opt;
     opt.scene_path = entry.path().string();

@@ -10,6 +10,7 @@
 
 #include "run_file_reader.hpp"
 #include "scene_reader.hpp"
+#include "scene_run.hpp"
 #include "support.hpp"
 #include "sweep_command.hpp"
 #include "sweep_plan.hpp"
@@ -158,4 +159,20 @@ TEST_CASE("kolsky sweep checks every case before it runs any", "[sweep][input]")
   CHECK(text.find("case rate-1_1_s") != std::string::npos);
   CHECK(text.find("strain_rat") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir + "/out/cases"));  // nothing ran
+}
+
+TEST_CASE("every sweep file shipped in cases/sweeps reads, and every case's scene parses", "[sweep][input]") {
+  std::size_t seen = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(KOLSKY_SOURCE_DIR) / "cases" / "sweeps")) {
+    if (e.path().extension() != ".toml") continue;
+    INFO(e.path().string());
+    const auto plan = read_sweep_plan(e.path().string());
+    CHECK(plan.cases.size() >= 5);
+    for (const auto& c : plan.cases) {
+      INFO(c.name);
+      CHECK_NOTHROW(parse_scene(c.scene, c.overrides));
+    }
+    ++seen;
+  }
+  CHECK(seen >= 3);  // small-rates, paper, paper-variants
 }
