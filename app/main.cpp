@@ -7,6 +7,7 @@
 #include "fragments_command.hpp"
 #include "report_command.hpp"
 #include "sweep_command.hpp"
+#include "export_command.hpp"
 #include "mesostructure_command.hpp"
 #include "reduce_command.hpp"
 #include "run_command.hpp"
@@ -81,6 +82,11 @@ int main(int argc, char** argv) {
   scmd->add_option("--threads-per-run", sweep.threads_per_run, "OpenMP threads of each run; default: the sweep file's")
       ->check(CLI::Range(1, 1024));
 
+  kolsky::ExportOptions exp;
+  auto* ecmd = app.add_subcommand("export", "a run's snapshots as ParaView files (.vtu spheres and bonds, .pvd series)");
+  ecmd->add_option("run", exp.run, "run.h5 of a finished run")->required();
+  ecmd->add_option("-o,--output", exp.output_dir, "directory (default: <run dir>/paraview)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -95,5 +101,6 @@ int main(int argc, char** argv) {
   if (gcmd->parsed()) return kolsky::fragments_command(frag);
   if (pcmd->parsed()) return kolsky::report_command(report);
   if (scmd->parsed()) return kolsky::sweep_command(sweep);
+  if (ecmd->parsed()) return kolsky::export_command(exp);
   return 0;
 }

@@ -140,6 +140,9 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   rec.open(&file, csv);
   if (!opt.quiet) std::cerr << run.header();
 
+  // The state before loading, kept in memory (the file is in series mode until the end): the
+  // reference for displacement fields and the first frame of a ParaView series.
+  const Snapshot initial = take_snapshot(sim);
   const RunResult res = runner.run();
   rec.close(res.status);
   file.close_series();
@@ -151,6 +154,7 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     write_final_state(file, sim);
     Snapshot end = take_snapshot(sim);
     if (platen) end.attributes = {{"strain", platen->strain()}, {"stress_Pa", platen->stress_Pa()}};
+    write_snapshot(file, "initial", initial);
     write_snapshot(file, "end", end);
     if (platen && platen->peak_snapshot()) write_snapshot(file, "peak", *platen->peak_snapshot());
   }
