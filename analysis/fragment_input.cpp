@@ -8,8 +8,8 @@ namespace kolsky {
 std::vector<std::string> snapshot_names(const std::string& path) {
   const RunFileReader f(path);
   std::vector<std::string> names;
-  for (const char* s : {"peak", "end"})
-    if (f.has_dataset(std::string("/snapshots/") + s + "/position")) names.emplace_back(s);
+  for (const auto& s : f.children("/snapshots"))
+    if (f.has_dataset("/snapshots/" + s + "/position")) names.push_back(s);
   return names;
 }
 

@@ -35,8 +35,8 @@ int export_command(const ExportOptions& o) {
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir)) throw InputError("output directory " + dir + ": cannot be created");
     std::vector<std::pair<double, std::vector<std::string>>> frames;
-    for (const char* name : {"initial", "peak", "end"}) {
-      const std::string g = std::string("/snapshots/") + name;
+    for (const auto& name : f.children("/snapshots")) {  // initial, peak, end and any strain-X; ordered by time below
+      const std::string g = "/snapshots/" + name;
       if (!f.has_dataset(g + "/position")) continue;
       VtkFrame fr;
       fr.name = name;

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   kolsky::FragmentsOptions frag;
   auto* gcmd = app.add_subcommand("fragments", "fragments and aggregate pieces of a run's snapshot: sizes, sieve curves, Rosin-Rammler, Grady");
   gcmd->add_option("run", frag.run, "run.h5 of a finished run")->required();
-  gcmd->add_option("--snapshot", frag.snapshot, "peak or end (default end)");
+  gcmd->add_option("--snapshot", frag.snapshot, "end (default), peak, initial or strain-<value> ([platen] snapshot_strains)");
   gcmd->add_option("--toughness", frag.toughness_MPa_sqrt_m, "K_IC in MPa m^0.5 for Grady's size (default 1.0)");
   gcmd->add_option("-o,--output", frag.output, "output prefix (default: <run dir>/fragments-<snapshot>)");
 
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   pcmd->add_option("-o,--output", report.output_dir, "directory for the tables and figures (default: report)");
   pcmd->add_option("--reference", report.reference, "run.h5 whose strength is DIF = 1 (default: the slowest completed platen run)");
   pcmd->add_option("--f-cm", report.f_cm, "mean compressive strength for MC1990 (default 45 MPa)");
-  pcmd->add_option("--snapshot", report.snapshot, "snapshot for crack maps and fragments: peak or end (default end)");
+  pcmd->add_option("--snapshot", report.snapshot, "snapshot for crack maps and fragments: end (default), peak, initial or strain-<value>");
 
   kolsky::SweepOptions sweep;
   auto* scmd = app.add_subcommand("sweep", "run every case of a sweep file (resumable; under mpirun spread over the ranks) and write its tables");

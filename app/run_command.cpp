@@ -157,6 +157,8 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     write_snapshot(file, "initial", initial);
     write_snapshot(file, "end", end);
     if (platen && platen->peak_snapshot()) write_snapshot(file, "peak", *platen->peak_snapshot());
+    if (platen)
+      for (const auto& [name, snap] : platen->strain_snapshots()) write_snapshot(file, name, snap);
   }
   else file.set_text_attribute("/meta", "final_state", "not written: non-finite positions or velocities");
   file.set_text_attribute("/meta", "stop_reason", res.stop_reason);

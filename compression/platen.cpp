@@ -15,6 +15,11 @@ std::optional<PlatenSpec> read_platen_scene(SceneReader& r, int dimension) {
   s.mu_deg = r.quantity("platen.mu_c", Unit::angle_deg, {0.0, 89.9}, 0.0);
   s.nu_c = r.quantity("platen.nu_c", Unit::none, {0.0, 10.0}, 0.2);
   s.ramp_time_s = r.quantity("platen.ramp_time", Unit::time, {0.0, 1e6}, 0.0);
+  if (r.has("platen.snapshot_strains")) {
+    s.snapshot_strains = r.vector("platen.snapshot_strains", Unit::none, SceneReader::kAnyLength, {0.0, 1.0, true});
+    if (!std::is_sorted(s.snapshot_strains.begin(), s.snapshot_strains.end()))
+      r.fail("platen.snapshot_strains", "strains in ascending order", "an unsorted list");
+  }
   const std::string axis = r.text_value("platen.axis", dimension == 2 ? std::vector<std::string>{"x", "y"}
                                                                       : std::vector<std::string>{"x", "y", "z"},
                                         dimension == 2 ? "y" : "z");
@@ -101,6 +106,14 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
                       if (!arrival_time_s_) curve_arrival_index_ = curve_strain_.size() + 1;
                       curve_strain_.push_back(strain());
                       curve_stress_.push_back(s);
+                      // Crack maps at given strains: the first sample at or past each.
+                      while (strain_snapshots_.size() < spec_.snapshot_strains.size() &&
+                             strain() >= spec_.snapshot_strains[strain_snapshots_.size()]) {
+                        Snapshot snap = take_snapshot(*sim_);
+                        snap.attributes = {{"strain", strain()}, {"stress_Pa", s}};
+                        strain_snapshots_.emplace_back("strain-" + num(spec_.snapshot_strains[strain_snapshots_.size()]),
+                                                       std::move(snap));
+                      }
                       if (arrival_time_s_ && s > peak_snapshot_stress_Pa_) {  // keep the state of the highest sample
                         peak_snapshot_stress_Pa_ = s;
                         peak_snapshot_ = take_snapshot(*sim_);

@@ -25,6 +25,7 @@ struct PlatenSpec {
   double mu_deg = 0.0;
   double nu_c = 0.2;
   double ramp_time_s = 0.0;
+  std::vector<double> snapshot_strains;  // crack maps at these strains (ascending), besides peak and end
   int axis = 1;  // loading axis: y
   std::optional<double> stop_strain;
   std::optional<double> stop_post_peak_fraction;  // stop when stress < fraction * peak after the peak
@@ -88,6 +89,8 @@ class PlatenTest {
   const std::vector<double>& curve_stress_Pa() const { return curve_stress_; }
   // The state at the sample with the highest stress (the peak to within one sample interval).
   const std::optional<Snapshot>& peak_snapshot() const { return peak_snapshot_; }
+  // The states at the scene's snapshot_strains that the run reached: ("strain-0.002", snapshot).
+  const std::vector<std::pair<std::string, Snapshot>>& strain_snapshots() const { return strain_snapshots_; }
   // Steps to reach the stop strain (for choosing the sampling interval), if known.
   std::optional<double> expected_steps(double dt_s) const;
 
@@ -103,6 +106,7 @@ class PlatenTest {
   double max_top_stress_Pa_ = 0.0;
   std::vector<double> curve_strain_, curve_stress_;
   std::optional<Snapshot> peak_snapshot_;
+  std::vector<std::pair<std::string, Snapshot>> strain_snapshots_;
   double peak_snapshot_stress_Pa_ = 0.0;
 };
 

@@ -1,5 +1,6 @@
 #include "run_file_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene_reader.hpp"  // InputError
@@ -115,6 +116,25 @@ std::vector<std::string> RunFileReader::strings(const std::string& dataset) cons
   H5Dclose(d);
   if (ok < 0) throw InputError(path_ + ": dataset " + dataset + " is not text");
   return out;
+}
+
+
+
+std::vector<std::string> RunFileReader::children(const std::string& group) const {
+  std::vector<std::string> names;
+  if (!has_dataset(group)) return names;  // has_dataset checks that the link exists
+  hid_t g = H5Gopen2(file_, group.c_str(), H5P_DEFAULT);
+  if (g < 0) return names;
+  H5Literate(
+      g, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+      [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+        static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+        return 0;
+      },
+      &names);
+  H5Gclose(g);
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 }  // namespace kolsky

@@ -27,6 +27,7 @@ class RunFileReader {
   std::vector<double> doubles(const std::string& dataset, std::size_t* cols = nullptr) const;
   std::vector<std::int64_t> ints(const std::string& dataset) const;
   std::vector<std::string> strings(const std::string& dataset) const;
+  std::vector<std::string> children(const std::string& group) const;  // names of its members, sorted; none if absent
 
  private:
   std::string path_;

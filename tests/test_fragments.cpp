@@ -188,5 +188,5 @@ TEST_CASE("fragments of a pulverised run: the same partition as a breadth-first 
   CHECK(fragments_command(o) == 0);
   CHECK(std::filesystem::file_size(dir + "/frag-passing.csv") > 0);
   o.snapshot = "middle";
-  CHECK_THROWS_WITH(read_fragment_input(o.run, o.snapshot), Catch::Contains("no snapshot \"middle\" (it has: peak, end)"));
+  CHECK_THROWS_WITH(read_fragment_input(o.run, o.snapshot), Catch::Contains("no snapshot \"middle\" (it has: end, initial, peak)"));
 }

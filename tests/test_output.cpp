@@ -187,7 +187,8 @@ double read_number_attribute(hid_t f, const char* obj, const char* name) {
 
 TEST_CASE("a platen run keeps snapshots at its peak and its end, and broken percentages in its series", "[output]") {
   const auto out = test::temp_dir("snap");
-  const auto r = test::run_kolsky(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml", out);
+  const auto r = test::run_kolsky(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml", out, 0,
+                                  {"platen.snapshot_strains=[0.0005, 0.001]"});
   REQUIRE(r.status == 0);
   hid_t f = H5Fopen((out + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   REQUIRE(f >= 0);
@@ -217,7 +218,18 @@ TEST_CASE("a platen run keeps snapshots at its peak and its end, and broken perc
   CHECK(read_doubles(f, "/series/broken_itz_tensile")[top] == itz_tensile_peak);
   CHECK(read_doubles(f, "/series/broken_percent_itz_tensile")[top] ==
         Approx(100.0 * itz_tensile_peak / itz_bonds).epsilon(1e-12));
-  // The end snapshot is the final state.
+  // The end snapshot is the final state; the initial one is before any loading (no broken bond).
   CHECK(read_doubles(f, "/snapshots/end/position") == read_doubles(f, "/particles/position"));
+  for (auto b : read_ints(f, "/snapshots/initial/bond_failure")) CHECK(b == 0);
+  // Snapshots at given strains (crack maps): the first sample at or past each strain.
+  for (double at : {0.0005, 0.001}) {
+    const std::string g = "/snapshots/strain-" + std::string(at == 0.0005 ? "0.0005" : "0.001");
+    INFO(g);
+    const double e = read_number_attribute(f, g.c_str(), "strain");
+    const auto k = static_cast<std::size_t>(std::find(strain.begin(), strain.end(), e) - strain.begin());
+    REQUIRE(k < strain.size());
+    CHECK(e >= at);
+    CHECK(strain[k - 1] < at);
+  }
   H5Fclose(f);
 }
