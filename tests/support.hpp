@@ -52,6 +52,7 @@ std::size_t add_sphere(Simulation<D>& sim, const typename Dim<D>::Vec& x, double
 #include <unistd.h>
 
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -117,6 +118,16 @@ inline CommandResult run_kolsky(const std::string& scene, const std::string& out
   r.out = o.str();
   r.err = e.str();
   return r;
+}
+
+// A 6 mm 2D mortar plate (past its peak to 0.7 of it) run at 1, 100 and 1000 1/s into
+// DIR/rate-<rate>: a quasi-static reference, a dynamic run and a wave-dominated one, in about a second.
+// Returns the scene's path (its stem names the runs).
+inline std::string run_plate_at_three_rates(const std::string& dir, const std::string& stem) {
+  const auto scene = write_scene(platen_scene(2, 6.0, "post_peak_fraction = 0.7\n", 24, 48, 10.0, 0.01), stem);
+  for (const char* rate : {"1", "100", "1000"})
+    REQUIRE(run_kolsky(scene, dir + "/rate-" + rate, 0, {std::string("platen.strain_rate=") + rate}).status == 0);
+  return scene;
 }
 
 inline std::string temp_dir(const std::string& stem) {

@@ -60,10 +60,8 @@ int dif_quiet(const DifCommandOptions& o, std::string* err = nullptr) {
 }  // namespace
 
 TEST_CASE("kolsky dif: the table holds each run's strength over the reference's and the codes at its rate", "[dif]") {
-  const auto scene = test::write_scene(test::platen_scene(2, 6.0, "post_peak_fraction = 0.7\n", 24, 48, 10.0, 0.01), "dif");
   const auto dir = test::temp_dir("dif");
-  for (const char* rate : {"1", "100", "1000"})
-    REQUIRE(test::run_kolsky(scene, dir + "/rate-" + rate, 0, {std::string("platen.strain_rate=") + rate}).status == 0);
+  test::run_plate_at_three_rates(dir, "dif");
   DifCommandOptions o;
   o.inputs = {dir};
   o.output = dir + "/dif";

@@ -26,10 +26,8 @@ std::pair<unsigned, unsigned> png_size(const std::string& path) {
 }  // namespace
 
 TEST_CASE("kolsky report writes the DIF table, fragments and figures of a set of runs", "[report]") {
-  const auto scene = test::write_scene(test::platen_scene(2, 6.0, "post_peak_fraction = 0.7\n", 24, 48, 10.0, 0.01), "report");
   const auto dir = test::temp_dir("report");
-  for (const char* rate : {"1", "100", "1000"})
-    REQUIRE(test::run_kolsky(scene, dir + "/runs/rate-" + rate, 0, {std::string("platen.strain_rate=") + rate}).status == 0);
+  const auto scene = test::run_plate_at_three_rates(dir + "/runs", "report");
   ReportOptions o;
   o.inputs = {dir + "/runs"};
   o.output_dir = dir + "/report";
