@@ -30,6 +30,17 @@ StressStrainMetrics stress_strain_metrics(const std::vector<double>& strain, con
   };
   const auto e_lo = crossing(lower * m.f_c_Pa), e_hi = crossing(upper * m.f_c_Pa);
   if (e_lo && e_hi && *e_hi > *e_lo) m.E_Pa = (upper - lower) * m.f_c_Pa / (*e_hi - *e_lo);
+  for (std::size_t k = peak + 1; k < stress.size(); ++k)
+    m.post_peak_energy_J_m3 += 0.5 * (stress[k] + stress[k - 1]) * (strain[k] - strain[k - 1]);
+  // 70 %: a platen run that stops at half the peak has its last sample a little above 50 %.
+  const double level = 0.7 * m.f_c_Pa;
+  for (std::size_t k = peak + 1; k < stress.size(); ++k)
+    if (stress[k] < level) {
+      const double t = (stress[k - 1] - level) / (stress[k - 1] - stress[k]);
+      const double e_at = strain[k - 1] + t * (strain[k] - strain[k - 1]);
+      if (e_at > m.strain_at_f_c) m.softening_slope_Pa = (level - m.f_c_Pa) / (e_at - m.strain_at_f_c);
+      break;
+    }
   return m;
 }
 

@@ -15,6 +15,11 @@ struct StressStrainMetrics {
   double strain_at_f_c = 0.0;
   std::optional<double> E_Pa;  // absent if the curve never reached 40 % of f_c from below 10 %
   double lower_fraction = 0.1, upper_fraction = 0.4;
+  // After the peak: the energy per unit volume the specimen took from the peak to the end of the
+  // curve (integral of stress over strain, trapezoidal), and the softening slope, the secant from the
+  // peak to the first fall below 70 % of f_c (interpolated; absent if the curve never fell that far).
+  double post_peak_energy_J_m3 = 0.0;
+  std::optional<double> softening_slope_Pa;
 };
 
 StressStrainMetrics stress_strain_metrics(const std::vector<double>& strain, const std::vector<double>& stress_Pa,

@@ -175,6 +175,8 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     file.set_number_attribute("/meta", "strain_at_peak", platen->peak().strain);
     file.set_number_attribute("/meta", "transient_peak_stress_Pa", platen->transient_peak().stress_Pa);
     if (metrics->E_Pa) file.set_number_attribute("/meta", "E_secant_10_40_Pa", *metrics->E_Pa);
+    file.set_number_attribute("/meta", "post_peak_energy_J_m3", metrics->post_peak_energy_J_m3);
+    if (metrics->softening_slope_Pa) file.set_number_attribute("/meta", "softening_slope_Pa", *metrics->softening_slope_Pa);
     file.set_number_attribute("/meta", "density_kg_m3", in.density_kg_m3);
     file.set_number_attribute("/meta", "wave_speed_m_s", in.wave_speed_m_s);
     file.set_number_attribute("/meta", "wave_stress_ratio", in.wave_stress_ratio);
@@ -255,7 +257,9 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
               << " (secant of the rising branch between 10 % and 40 % of f_c)";
     if (metrics->E_Pa && !quasi_static_branch)
       std::cout << " -- apparent: fewer than 2 wave transits before the peak, the branch is a wave transient";
-    std::cout << "\n";
+    std::cout << "\n  after the peak: " << metrics->post_peak_energy_J_m3 / 1e3 << " kJ/m^3 to the end of the curve; softening slope "
+              << (metrics->softening_slope_Pa ? std::to_string(*metrics->softening_slope_Pa / 1e9) + " GPa" : std::string("n/a"))
+              << " (secant from the peak to 70 % of it)\n";
     const auto& in = *inertia;
     std::cout << "  inertia: rho c v / f_c = " << in.wave_stress_ratio << ", " << in.transits_before_peak
               << " wave transits before the peak (c = " << in.wave_speed_m_s << " m/s measured from the load's arrival"

@@ -117,7 +117,14 @@ TEST_CASE("stress-strain metrics of a curve with known answers", "[analysis]") {
   CHECK(m.strain_at_f_c == Approx(e_peak));
   REQUIRE(m.E_Pa);
   CHECK(*m.E_Pa == Approx(E).epsilon(1e-9));
-  // A curve that never rises from below 10 % has no secant modulus.
+  // Softening at -E/2 reaches 0.7 f_c at e_peak + 0.6 f_c / E: the secant is exactly -E/2; from the
+  // peak to the end (2 e_peak, stress f_c / 2) the area is a trapezoid, 0.75 f_c e_peak.
+  REQUIRE(m.softening_slope_Pa);
+  CHECK(*m.softening_slope_Pa == Approx(-0.5 * E).epsilon(1e-9));
+  CHECK(m.post_peak_energy_J_m3 == Approx(0.75 * fc * e_peak).epsilon(1e-9));
+  // A curve that never rises from below 10 % has no secant modulus, and one that never softens below
+  // 70 % of f_c no softening slope.
+  CHECK_FALSE(stress_strain_metrics({0.0, 1e-3, 2e-3}, {0.0, fc, 0.8 * fc}).softening_slope_Pa);
   const auto flat = stress_strain_metrics({0.0, 1e-3}, {fc, fc});
   CHECK_FALSE(flat.E_Pa);
 }
