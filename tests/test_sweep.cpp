@@ -1,6 +1,6 @@
 // Sweeps (issue 5): the plan a sweep file makes (product of the vary tables, explicit cases, groups),
-// its errors, and a real sweep of three small runs: its tables hold the runs' own numbers, a second
-// call reruns nothing, and `mpirun -np 2` gives the same tables from two ranks.
+// its errors, and a real sweep of the small concrete under both loadings: its tables hold the runs'
+// own numbers, a second call reruns nothing, and `mpirun -np 2` gives the same tables from two ranks.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -84,18 +84,22 @@ TEST_CASE("a sweep file makes the product of its vary tables plus its explicit c
 }
 
 TEST_CASE("kolsky sweep runs its cases, writes tables of their own numbers, and resumes without rerunning", "[sweep]") {
+  // The small concrete under the platen at 10, 100 and 1000 1/s and in the SHPB: both loadings, one
+  // DIF reference (the 10 1/s platen run), the report's figures at the end.
   const auto dir = test::temp_dir("sweep");
-  const auto scene = write_file(dir, "plate.toml", test::platen_scene(2, 6.0, "post_peak_fraction = 0.7\n", 24, 48, 10.0, 0.01));
+  const std::string cases_dir = std::string(KOLSKY_SOURCE_DIR) + "/cases";
   const auto path = write_file(dir, "rates.toml",
-                               "[sweep]\nbase = \"plate.toml\"\noutput = \"" + dir + "/out\"\nparallel_runs = 2\n"
-                               "[vary.rate]\nkey = \"platen.strain_rate\"\nvalues = [\"1 1/s\", \"100 1/s\", \"1000 1/s\"]\n"
-                               "[cases.broken]\nset = [\"platen.strain_rate=10 1/s\", \"damping.alpha=0.05\"]\n");
+                               "[sweep]\nbase = \"" + cases_dir + "/compression/small-2d.toml\"\noutput = \"" + dir +
+                                   "/out\"\nparallel_runs = 2\n"
+                                   "[vary.rate]\nkey = \"platen.strain_rate\"\nvalues = [\"10 1/s\", \"100 1/s\"]\n"
+                                   "[cases.platen-1000]\nset = [\"platen.strain_rate=1000 1/s\", \"stop.strain=0.08\"]\n"
+                                   "[cases.shpb]\nscene = \"" + cases_dir + "/shpb/small-2d.toml\"\n");
   SweepOptions o;
   o.sweep_path = path;
   std::string text;
   REQUIRE(sweep_quiet(o, &text) == 0);
   INFO(text);
-  const std::vector<std::string> cases = {"rate-1_1_s", "rate-100_1_s", "rate-1000_1_s", "broken"};
+  const std::vector<std::string> cases = {"rate-10_1_s", "rate-100_1_s", "platen-1000", "shpb"};
   std::vector<std::string> names;
   std::vector<double> strength, dif;
   {  // closed again before the sweep rewrites its tables below
@@ -105,13 +109,22 @@ TEST_CASE("kolsky sweep runs its cases, writes tables of their own numbers, and 
     dif = sweep.doubles("/cases/dif");
   }
   REQUIRE(names == cases);
-  const double ref = RunFileReader(dir + "/out/cases/rate-1_1_s/run.h5").number("/meta", "peak_stress_Pa");
-  for (std::size_t k = 0; k < cases.size(); ++k) {
-    const RunFileReader run(dir + "/out/cases/" + cases[k] + "/run.h5");
+  auto strength_of = [&](const std::string& c) {
+    const RunFileReader run(dir + "/out/cases/" + c + "/run.h5");
     CHECK(run.text("/meta", "status") == "completed");
-    CHECK(strength[k] == run.number("/meta", "peak_stress_Pa"));
-    CHECK(dif[k] == run.number("/meta", "peak_stress_Pa") / ref);  // the slowest platen run is the reference
+    return c == "shpb" ? run.number("/meta", "shpb_peak_stress_Pa") : run.number("/meta", "peak_stress_Pa");
+  };
+  const double ref = strength_of("rate-10_1_s");  // the slowest platen run is the reference
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    INFO(cases[k]);
+    CHECK(strength[k] == strength_of(cases[k]));
+    CHECK(dif[k] == strength_of(cases[k]) / ref);
   }
+  for (const char* fig : {"dif.png", "stress_strain.png"}) CHECK(std::filesystem::exists(dir + "/out/report/" + fig));
+  int shpb_figures = 0;  // the SHPB run's gauge signals and R(t)
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/out/report"))
+    shpb_figures += e.path().filename().string().rfind("shpb_", 0) == 0 && e.path().extension() == ".png";
+  CHECK(shpb_figures == 1);
   CHECK(std::filesystem::exists(dir + "/out/sweep.csv"));
   CHECK(std::filesystem::exists(dir + "/out/dif.csv"));
   // Resume: nothing is rerun (the files stay as they were).
