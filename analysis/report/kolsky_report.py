@@ -182,10 +182,13 @@ def crack_map(r, out_dir, name, written, snapshot="end"):
                   else f["meta"].attrs["dimension"])
     keep = np.ones(len(pos), bool)
     title_extra = ""
-    if dim == 3:  # a slab through the middle, two largest radii thick
-        zc = 0.5 * (pos[:, 2].min() + pos[:, 2].max())
-        keep = np.abs(pos[:, 2] - zc) < 2 * radius.max()
-        title_extra = " (slab through the middle)"
+    if dim == 3:
+        # A slab through the middle of y, two largest radii thick, seen in the x-z plane: it holds the
+        # loading axis (z, the 3D default of platen and bars), across which compression cracks run.
+        yc = 0.5 * (pos[:, 1].min() + pos[:, 1].max())
+        keep = np.abs(pos[:, 1] - yc) < 2 * radius.max()
+        pos = pos[:, [0, 2, 1]]  # draw x across, z up
+        title_extra = " (x-z slab through the middle)"
     fig, ax = plt.subplots(figsize=(6, 6))
     agg = clump >= 0  # aggregate spheres a shade darker than mortar, so the mesostructure shows
     ax.scatter(1e3 * pos[keep & ~agg, 0], 1e3 * pos[keep & ~agg, 1], s=1, color="0.87", zorder=1)
@@ -207,7 +210,7 @@ def crack_map(r, out_dir, name, written, snapshot="end"):
                                          label=f"{iface_name}: {sel.sum()} broken", zorder=2))
     ax.set_aspect("equal")
     ax.set_xlabel("x [mm]")
-    ax.set_ylabel("y [mm]")
+    ax.set_ylabel("z [mm]" if dim == 3 else "y [mm]")
     ax.set_title(f"Cracks (broken bonds) at the {snapshot}{title_extra}, {r['label']}", fontsize=9)
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=3, frameon=False)
     save(fig, out_dir, f"cracks_{snapshot}_{name}", written)
