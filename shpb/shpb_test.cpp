@@ -169,7 +169,9 @@ void ShpbTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& run
 
   sim.pipeline.add({"shpb_bars",
                     "striker, incident and transmitted bars (" + std::to_string(substeps_) + " bar step(s) of " +
-                        num(dt_b) + " s per DEM step, cells of " + num(dx * 1e3) + " mm); faces move with the bar ends",
+                        num(dt_b) + " s per DEM step, cells of " + num(dx * 1e3) + " mm" +
+                        (shaper_ ? "; a pulse shaper between striker and incident bar" : "") +
+                        "); faces move with the bar ends",
                     Hook::after_forces, [this](std::int64_t) {
                       const auto t = std::chrono::steady_clock::now();
                       // Advance the bars to the end of this DEM step with its face forces.

@@ -2,6 +2,7 @@
 // shear stiffness, walls, damping or gravity has no stage for them.
 #include <catch2/catch.hpp>
 
+#include "scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -70,4 +71,47 @@ TEST_CASE("bonds, walls, damping and gravity each add their stage", "[pipeline]"
   for (const auto& s : sim.pipeline.stages())
     if (s.every == 1) CHECK(s.calls == 10);
   CHECK_THAT(sim.pipeline.timing_table(1.0), Catch::Contains("cundall_damping"));
+}
+
+namespace {
+
+std::vector<std::string> stage_names(const std::string& scene, const std::vector<std::string>& overrides = {}) {
+  SceneRun<2> run(parse_scene(std::string(KOLSKY_SOURCE_DIR) + "/cases/" + scene, overrides));
+  std::vector<std::string> names;
+  for (const auto& s : run.sim.pipeline.stages()) names.push_back(s.name + ": " + s.reason);
+  return names;
+}
+
+bool has_stage(const std::vector<std::string>& names, const std::string& stage, const std::string& text = "") {
+  for (const auto& n : names)
+    if (n.rfind(stage + ": ", 0) == 0 && n.find(text) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("concrete scenes: rigid clumps, platen, bars and the pulse shaper each add their stage only when asked for",
+          "[pipeline][concrete]") {
+  const auto breakable = stage_names("compression/small-2d.toml");
+  const auto rigid = stage_names("compression/small-2d.toml", {"concrete.aggregates=rigid"});
+  const auto shpb = stage_names("shpb/small-2d.toml");
+  const auto shaped = stage_names("shpb/small-2d.toml", {"shpb.pulse_shaper.diameter=36 mm", "shpb.pulse_shaper.thickness=1 mm"});
+  INFO("breakable: " << breakable.size() << " stages, rigid " << rigid.size() << ", SHPB " << shpb.size());
+  for (const char* clump_stage : {"rigid_clump_forces", "rigid_clump_integrate"}) {
+    CHECK_FALSE(has_stage(breakable, clump_stage));
+    CHECK(has_stage(rigid, clump_stage));
+    CHECK_FALSE(has_stage(shpb, clump_stage));
+  }
+  // Platen loading has its monitor and curve, the bar has none of them; the bars only in an SHPB scene.
+  for (const char* platen_stage : {"platen_monitor", "platen_curve"}) {
+    CHECK(has_stage(breakable, platen_stage));
+    CHECK_FALSE(has_stage(shpb, platen_stage));
+  }
+  CHECK_FALSE(has_stage(breakable, "shpb_bars"));
+  CHECK(has_stage(shpb, "shpb_bars"));
+  CHECK_FALSE(has_stage(shpb, "shpb_bars", "pulse shaper"));
+  CHECK(has_stage(shaped, "shpb_bars", "pulse shaper"));
+  // No ramp asked for, no ramp stage.
+  CHECK_FALSE(has_stage(breakable, "platen_ramp"));
+  CHECK(has_stage(stage_names("compression/small-2d.toml", {"platen.ramp_time=10 us"}), "platen_ramp"));
 }
