@@ -229,3 +229,10 @@ TEST_CASE("SHPB at a high striker speed fragments the concrete and stays stable"
   const double e0 = b.striker_energy_J();
   CHECK(std::abs(e0 - b.bar_energy_J() - sim.ledger.work_walls_J) < 1e-3 * e0);
 }
+
+TEST_CASE("no damping (alpha_d = 0) at 1000 1/s stays stable: finite, ledger within 2 %, speed bounded",
+          "[stability][concrete]") {
+  // Without Cundall damping nothing takes energy out but friction and breakage: an unstable step
+  // would show as energy created, which the ledger and the speed bounds catch (issue 6).
+  check_at_1000("damping.alpha=0");
+}
