@@ -31,6 +31,7 @@ std::string value_of(const std::vector<std::string>& overrides, const std::strin
 }  // namespace
 
 SweepPlan read_sweep_plan(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": cannot open the sweep file");
   SceneReader r(path);
   SweepPlan p;
   p.path = path;

@@ -308,13 +308,21 @@ int sweep_command(const SweepOptions& o) {
     if (ranks.rank == 0) {
       unfinished = write_tables(plan);
       if (plan.report) {
-        ReportOptions ro;
-        ro.inputs = {plan.output_dir + "/cases"};
-        ro.output_dir = plan.output_dir + "/report";
-        ro.f_cm = plan.f_cm;
-        std::cout << "report of all cases (DIF against the slowest completed platen run): " << ro.output_dir << "\n"
-                  << std::flush;
-        if (report_command(ro) != 0) std::cout << "the report was not completed (see above); the tables are written\n";
+        // One report per group (each with its own DIF reference), or one for all cases.
+        std::map<std::string, std::vector<std::string>> by_group;
+        for (const auto& c : plan.cases)
+          if (fs::exists(plan.output_dir + "/cases/" + c.name + "/run.h5"))
+            by_group[c.group].push_back(plan.output_dir + "/cases/" + c.name + "/run.h5");
+        for (const auto& [group, files] : by_group) {
+          ReportOptions ro;
+          ro.inputs = files;
+          ro.output_dir = plan.output_dir + "/report" + (group.empty() ? "" : "/" + group);
+          ro.f_cm = plan.f_cm;
+          std::cout << "report" << (group.empty() ? " of all cases" : " of group " + group)
+                    << " (DIF against its slowest completed platen run): " << ro.output_dir << "\n"
+                    << std::flush;
+          if (report_command(ro) != 0) std::cout << "the report was not completed (see above); the tables are written\n";
+        }
       }
     }
     finish_ranks(ranks);

@@ -77,6 +77,7 @@ TEST_CASE("a sweep file makes the product of its vary tables plus its explicit c
     CHECK_THROWS_WITH(read_sweep_plan(bad), Catch::Contains(expected));
   };
   fails("[vary.rate]\nkey = \"platen.strain_rate\"\nvalues = [\"1 1/s\"]\n", "sweep.base");
+  CHECK_THROWS_WITH(read_sweep_plan(dir + "/missing.toml"), Catch::Contains("missing.toml: cannot open the sweep file"));
   fails("[sweep]\nbase = \"b.toml\"\n", "[vary.NAME] tables or [cases.NAME] tables");
   fails("[sweep]\nbase = \"b.toml\"\nparalel_runs = 2\n[cases.a]\nset = [\"a=1\"]\n", "paralel_runs");
   fails("[sweep]\nbase = \"b.toml\"\n[vary.r]\nkey = \"x\"\nvalues = []\n", "vary.r.values");
