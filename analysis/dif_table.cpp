@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "csv_field.hpp"
 #include "dif_codes.hpp"
 #include "run_file.hpp"
 
@@ -47,12 +48,6 @@ DifTable make_dif_table(const std::vector<RunSummary>& runs, const RunSummary& r
 
 namespace {
 
-std::string csv_text(std::string s) {  // a field that may hold commas or quotes
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 std::string opt(const std::optional<double>& v) {
   if (!v) return "";
   char b[32];
@@ -82,11 +77,11 @@ void write_dif_csv(const DifTable& t, const std::string& path) {
   f.precision(6);
   for (const auto& r : t.rows) {
     const auto& s = r.run;
-    f << csv_text(s.label) << "," << s.loading << "," << csv_text(s.status) << "," << s.rate_per_s << ","
+    f << csv_field(s.label) << "," << s.loading << "," << csv_field(s.status) << "," << s.rate_per_s << ","
       << s.strength_Pa / 1e6 << "," << r.dif << "," << r.mc1990 << "," << r.mc2010 << "," << r.ratio_mc1990 << ","
       << r.ratio_mc2010 << "," << r.extrapolated << "," << r.outside_band << "," << s.apparent() << ","
       << opt(s.transits_before_peak) << "," << opt(s.wave_stress_ratio) << "," << opt(s.R_at_peak) << ","
-      << opt(s.strain_at_peak) << "," << (s.E_Pa ? opt(*s.E_Pa / 1e9) : "") << "," << csv_text(s.path) << "\n";
+      << opt(s.strain_at_peak) << "," << (s.E_Pa ? opt(*s.E_Pa / 1e9) : "") << "," << csv_field(s.path) << "\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path);
 }

@@ -78,21 +78,25 @@ std::vector<Fragment> collect(const FragmentInput& in, UnionFind& uf, const std:
   const bool two_d = in.dimension == 2;
   for (auto& f : out) {
     // Solid measure: disc areas in 2D, sphere volumes in 3D; its first and second moments.
+    auto weight = [&](std::int32_t i) {
+      const double r = in.radius_m[i];
+      return two_d ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
+    };
+    auto centre = [&](std::int32_t i) {
+      return Eigen::Vector3d(in.position_m[3 * i], in.position_m[3 * i + 1], in.position_m[3 * i + 2]);
+    };
     double total = 0.0;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (auto i : f.members) {
-      const double r = in.radius_m[i];
-      const double w = two_d ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
-      total += w;
-      c += w * Eigen::Vector3d(in.position_m[3 * i], in.position_m[3 * i + 1], in.position_m[3 * i + 2]);
+      total += weight(i);
+      c += weight(i) * centre(i);
     }
     c /= total;
     f.size_m = two_d ? std::sqrt(4.0 * total / M_PI) : std::cbrt(6.0 * total / M_PI);
     Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
     for (auto i : f.members) {
-      const double r = in.radius_m[i];
-      const double w = two_d ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
-      const Eigen::Vector3d d = Eigen::Vector3d(in.position_m[3 * i], in.position_m[3 * i + 1], in.position_m[3 * i + 2]) - c;
+      const double r = in.radius_m[i], w = weight(i);
+      const Eigen::Vector3d d = centre(i) - c;
       const double own = two_d ? r * r / 4.0 : r * r / 5.0;  // a disc's and a ball's second moment per axis
       S += w * (d * d.transpose() + own * Eigen::Matrix3d::Identity());
     }

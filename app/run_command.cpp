@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "csv_field.hpp"  // join_overrides: a run names the variant it was
 #include "interrupt.hpp"
 #include "run_file.hpp"
 #include "scene_run.hpp"
@@ -32,13 +33,6 @@ void print_broken_fractions(const Simulation<D>& sim) {
     std::cout << " " << table[k].name << " " << t + s << " (" << t << " + " << s << ")";
   }
   std::cout << "\n";
-}
-
-// The --set overrides as one line, "KEY=VALUE; KEY=VALUE", so a run names the variant it was.
-std::string join_overrides(const std::vector<std::string>& overrides) {
-  std::string s;
-  for (const auto& o : overrides) s += (s.empty() ? "" : "; ") + o;
-  return s;
 }
 
 template <int D>

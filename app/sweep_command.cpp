@@ -21,6 +21,7 @@
 #include <mpi.h>
 #endif
 
+#include "csv_field.hpp"
 #include "dif_table.hpp"
 #include "interrupt.hpp"
 #include "report_command.hpp"
@@ -170,11 +171,7 @@ int write_tables(const SweepPlan& plan) {
   csv << "case,group,scene,overrides,status,loading,rate_per_s,strength_MPa,dif,mc1990,mc2010,apparent,indicators,"
          "wall_seconds,reference\n";
   csv.precision(6);
-  auto q = [](const std::string& s) {
-    std::string o = "\"";
-    for (char ch : s) o += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-    return o + "\"";
-  };
+  const auto q = csv_field;
   RunFile h5;
   h5.create_tables(plan.output_dir + "/sweep.h5", "sweep");
   h5.set_text_attribute("/meta", "sweep_file", plan.path);
@@ -183,8 +180,7 @@ int write_tables(const SweepPlan& plan) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   int unfinished = 0;
   for (const auto& r : rows) {
-    std::string ov;
-    for (const auto& o : r.c->overrides) ov += (ov.empty() ? "" : "; ") + o;
+    const std::string ov = join_overrides(r.c->overrides);
     const bool has = r.s.has_value();
     unfinished += !(has && r.s->completed());
     csv << q(r.c->name) << "," << q(r.c->group) << "," << q(r.c->scene) << "," << q(ov) << "," << q(r.status) << ","

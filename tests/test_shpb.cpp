@@ -27,8 +27,8 @@ namespace {
 // difference 13 % of the peak at 10 MHz against 0.8 % at full rate; the transmitted face, smoothed by
 // the specimen, 0.26 % at either rate).
 std::string shpb_scene(double striker_m_s, double stop_us, const std::string& striker_length = "0.1 m",
-                       const std::string& gauge = "0.3 m") {
-  std::string t = test::platen_scene(2, 10.0, "", 24, 48, 10.0, 0.01);
+                       const std::string& gauge = "0.3 m", double T_MPa = 24, double C_MPa = 48) {
+  std::string t = test::platen_scene(2, 10.0, "", T_MPa, C_MPa, 10.0, 0.01);
   // Replace the platen by the bars.
   t.replace(t.find("[platen]"), t.find("[stop]") - t.find("[platen]"),
             "[shpb]\nbar_diameter = \"10 mm\"\nincident_length = \"2 m\"\ntransmitted_length = \"2 m\"\n"
@@ -37,6 +37,12 @@ std::string shpb_scene(double striker_m_s, double stop_us, const std::string& st
                 std::to_string(striker_m_s) + "\n[damping]\nalpha = 0.05\n");
   t.replace(t.find("[stop]\nstrain"), std::string::npos, "[stop]\ntime = \"" + std::to_string(stop_us) + " us\"\n");
   return t;
+}
+
+// The same plate with bonds that cannot break (T = C = 100 GPa): a linear elastic specimen.
+std::string elastic_shpb_scene(double striker_m_s, double stop_us, const std::string& striker_length,
+                               const std::string& gauge) {
+  return shpb_scene(striker_m_s, stop_us, striker_length, gauge, 1e5, 1e5);
 }
 
 double interpolate(const std::vector<double>& t, const std::vector<double>& y, double at) {
@@ -135,9 +141,7 @@ TEST_CASE("SHPB on an elastic, unbreakable specimen: modulus, equilibrium, 1- an
 
   // A long pulse (0.5 m striker: 193 us, many transits of the 10 mm plate), gauges 1 m from the faces
   // so that the incident and reflected pulses stay apart there.
-  std::string text = shpb_scene(1.0, 420.0, "0.5 m", "1 m");
-  text.replace(text.find("C = \"48.000000 MPa\""), 19, "C = \"100000 MPa\"");
-  text.replace(text.find("T = \"24.000000 MPa\""), 19, "T = \"100000 MPa\"");
+  const std::string text = elastic_shpb_scene(1.0, 420.0, "0.5 m", "1 m");
   const auto parsed = parse_scene(test::write_scene(text, "elastic_shpb"));
   SceneRun<2> run(parsed);
   run.runner.progress = false;
@@ -297,9 +301,7 @@ TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieve
   // elastic test above), designed for 300 1/s with 'strength' E x 0.004: the run's plateau rate is
   // within 20 % of the target (measured 339 1/s, +13 %: the mean over the plateau sits above the
   // rate at the peak, which the estimate aims at).
-  std::string text = shpb_scene(1.0, 300.0, "0.3 m", "1 m");
-  text.replace(text.find("C = \"48.000000 MPa\""), 19, "C = \"100000 MPa\"");
-  text.replace(text.find("T = \"24.000000 MPa\""), 19, "T = \"100000 MPa\"");
+  const std::string text = elastic_shpb_scene(1.0, 300.0, "0.3 m", "1 m");
   const auto path = test::write_scene(text, "design");
   const auto parsed = parse_scene(path);
   SceneRun<2> probe(parsed);
@@ -324,11 +326,9 @@ TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieve
 
 TEST_CASE("emulated gauge dispersion is undone by the reduction's Pochhammer-Chree correction", "[shpb][dispersion]") {
   // 50 mm bars (dispersion matters at the pulse's rise), the 10 mm elastic plate, gauges 1 m away.
-  std::string text = shpb_scene(2.0, 420.0, "0.5 m", "1 m");
+  std::string text = elastic_shpb_scene(2.0, 420.0, "0.5 m", "1 m");
   text.replace(text.find("bar_diameter = \"10 mm\""), 22, "bar_diameter = \"50 mm\"\nemulate_dispersion = true");
   text.replace(text.find("sample_rate = 1e9"), 17, "sample_rate = 1e8");
-  text.replace(text.find("C = \"48.000000 MPa\""), 19, "C = \"100000 MPa\"");
-  text.replace(text.find("T = \"24.000000 MPa\""), 19, "T = \"100000 MPa\"");
   const auto parsed = parse_scene(test::write_scene(text, "dispersive"));
   SceneRun<2> run(parsed);
   run.runner.progress = false;
