@@ -55,18 +55,24 @@ template <int D, bool Bonds, bool Shear>
   const double d2 = dx.squaredNorm();
   const double r_sum = k.r_a + k.r_b;
   const bool is_bond = Bonds && bonded;
-  const double kn = p.E_c_Pa * 2.0 * k.r_a * k.r_b / r_sum;  // eq. 3
-  const double ks = p.nu_c * kn;                             // eq. 3
+  auto normal_stiffness = [&] { return p.E_c_Pa * 2.0 * k.r_a * k.r_b / r_sum; };  // eq. 3
 
   const double u_ref = is_bond ? 0.0 : std::max(u0, 0.0);  // frictional reference
   if (!is_bond && d2 >= (r_sum - u_ref) * (r_sum - u_ref)) {
     // A frictional contact that separates is deleted; what its shear spring held is lost to friction.
+    // Most pairs of the list are such neighbours with no spring: no stiffness, no division for them.
     if constexpr (Shear) {
-      if (ks > 0.0) ev.friction_J += 0.5 * S::norm2(fs) / ks;
-      fs = S::zero_shear();
+      const double fs2 = S::norm2(fs);
+      if (fs2 > 0.0) {
+        const double ks = p.nu_c * normal_stiffness();
+        if (ks > 0.0) ev.friction_J += 0.5 * fs2 / ks;
+        fs = S::zero_shear();
+      }
     }
     return false;
   }
+  const double kn = normal_stiffness();
+  const double ks = p.nu_c * kn;  // eq. 3
   // 1/d2 and sqrt(d2) are independent, so the divider and the square-root unit work side by side
   // instead of one after the other (this is on the critical path of every pair).
   const double inv_d2 = 1.0 / d2;
