@@ -1,19 +1,12 @@
 #include "sweep_command.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
-#include <limits>
 #include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <thread>
 
 #ifdef KOLSKY_WITH_MPI
 #define OMPI_SKIP_MPICXX 1  // the C interface only: no C++ bindings to link
@@ -21,6 +14,7 @@
 #include <mpi.h>
 #endif
 
+#include "case_pool.hpp"
 #include "csv_field.hpp"
 #include "dif_table.hpp"
 #include "interrupt.hpp"
@@ -30,8 +24,6 @@
 #include "run_summary.hpp"
 #include "scene_run.hpp"
 #include "sweep_plan.hpp"
-
-extern char** environ;
 
 namespace kolsky {
 
@@ -73,46 +65,6 @@ void finish_ranks(const Ranks& r) {
 #else
   (void)r;
 #endif
-}
-
-std::string self_path() {
-  std::error_code ec;
-  const auto p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the kolsky program (/proc/self/exe)");
-  return p.string();
-}
-
-bool completed(const std::string& dir) {
-  const std::string h5 = dir + "/run.h5";
-  if (!fs::exists(h5)) return false;
-  try {
-    return RunFileReader(h5).text_or("/meta", "status", "") == "completed";
-  } catch (const InputError&) {
-    return false;  // unreadable: run it again
-  }
-}
-
-// Starts `kolsky run` for a case with its output and log in `dir`; returns the child's pid.
-pid_t spawn_case(const std::string& self, const SweepCase& c, const std::string& dir, int threads) {
-  fs::create_directories(dir);
-  std::vector<std::string> args = {self, "run", c.scene, "-o", dir, "-q", "--threads", std::to_string(threads)};
-  for (const auto& o : c.overrides) {
-    args.push_back("--set");
-    args.push_back(o);
-  }
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  const std::string log = dir + "/log.txt";
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int err = posix_spawn(&pid, self.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (err != 0) throw std::runtime_error("cannot start " + self + " for case " + c.name);
-  return pid;
 }
 
 // The sweep's tables: one row per case with its summary and, per group, its DIF against the group's
@@ -254,7 +206,6 @@ int sweep_command(const SweepOptions& o) {
     }
     ranks = start_ranks();
     install_interrupt_handlers();
-    const std::string self = o.program.empty() ? self_path() : o.program;
     fs::create_directories(plan.output_dir);
     std::vector<const SweepCase*> mine;
     for (std::size_t k = 0; k < plan.cases.size(); ++k)
@@ -264,41 +215,13 @@ int sweep_command(const SweepOptions& o) {
                 << plan.parallel_runs << " run(s) at once x " << plan.threads_per_run << " thread(s); output "
                 << plan.output_dir << "\n"
                 << std::flush;
-    std::map<pid_t, const SweepCase*> running;
-    std::size_t next = 0;
-    auto reap = [&](bool block) {
-      int status = 0;
-      const pid_t pid = waitpid(-1, &status, block ? 0 : WNOHANG);
-      if (pid <= 0) return false;
-      const auto it = running.find(pid);
-      if (it == running.end()) return true;
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      std::cout << "[rank " << ranks.rank << "] " << it->second->name << ": "
-                << (code == 0 ? "completed" : code == 3 ? "stopped (see its log.txt)" : "failed, exit " + std::to_string(code))
-                << "\n"
-                << std::flush;
-      running.erase(it);
-      return true;
-    };
-    while (next < mine.size() || !running.empty()) {
-      if (interrupt_signal().load()) {
-        for (const auto& [pid, c] : running) kill(pid, SIGTERM);  // each run writes what it has
-        while (!running.empty()) reap(true);
-        break;
-      }
-      if (next < mine.size() && static_cast<int>(running.size()) < plan.parallel_runs) {
-        const SweepCase* c = mine[next++];
-        const std::string dir = plan.output_dir + "/cases/" + c->name;
-        if (completed(dir)) {
-          std::cout << "[rank " << ranks.rank << "] " << c->name << ": done already\n";
-          continue;
-        }
-        std::cout << "[rank " << ranks.rank << "] " << c->name << ": running\n" << std::flush;
-        running[spawn_case(self, *c, dir, plan.threads_per_run)] = c;
-        continue;
-      }
-      if (!reap(false)) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
+    PoolOptions pool;
+    pool.cases_dir = plan.output_dir + "/cases";
+    pool.parallel = plan.parallel_runs;
+    pool.threads_per_run = plan.threads_per_run;
+    pool.program = o.program;
+    pool.tag = "[rank " + std::to_string(ranks.rank) + "] ";
+    run_case_pool(mine, pool);
     barrier(ranks);
     int unfinished = 0;
     if (ranks.rank == 0) {
