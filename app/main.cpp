@@ -6,6 +6,7 @@
 #include "dif_command.hpp"
 #include "fragments_command.hpp"
 #include "report_command.hpp"
+#include "study_command.hpp"
 #include "sweep_command.hpp"
 #include "export_command.hpp"
 #include "mesostructure_command.hpp"
@@ -82,6 +83,25 @@ int main(int argc, char** argv) {
   scmd->add_option("--threads-per-run", sweep.threads_per_run, "OpenMP threads of each run; default: the sweep file's")
       ->check(CLI::Range(1, 1024));
 
+  kolsky::StudyOptions study;
+  auto* ycmd = app.add_subcommand("study", "studies of a case: `kolsky study accuracy SCENE` (what accuracy costs in time)");
+  ycmd->require_subcommand(1);
+  auto* acmd = ycmd->add_subcommand("accuracy", "run a scene over ladders of numerical settings: wall time and steps against the "
+                                                "error of f_c, strain at f_c, E, DIF, broken bonds, fragment x50, SHPB rate");
+  acmd->add_option("scene", study.scene_path, "a platen or SHPB scene")->required();
+  acmd->add_option("--knobs", study.knobs, "default knobs to run: dt, resolution, damping, skin, bars, mass_scaling, samples, noise "
+                                           "(default: all that apply, unless --vary is given)")
+      ->delimiter(',');
+  acmd->add_option("--vary", study.vary, "KEY=v1,v2,... a ladder of one scene key, or resolution=factors on the radii (repeatable)")
+      ->allow_extra_args(false);
+  acmd->add_option("--rates", study.rates, "platen strain rates in 1/s, comma separated (default: the scene's); DIF against the first")
+      ->delimiter(',');
+  acmd->add_option("--set", study.overrides, "KEY=VALUE over the scene's value for every run (repeatable)")->allow_extra_args(false);
+  acmd->add_option("-o,--output", study.output_dir, "output directory (default: out/study-<scene name>)");
+  acmd->add_option("--parallel", study.parallel_runs, "runs at once (default 1)")->check(CLI::Range(1, 256));
+  acmd->add_option("--threads-per-run", study.threads_per_run, "OpenMP threads of each run (default 1)")->check(CLI::Range(1, 1024));
+  acmd->add_flag("!--no-figures", study.figures, "tables only");
+
   kolsky::ExportOptions exp;
   auto* ecmd = app.add_subcommand("export", "a run's snapshots as ParaView files (.vtu spheres and bonds, .pvd series)");
   ecmd->add_option("run", exp.run, "run.h5 of a finished run")->required();
@@ -102,5 +122,6 @@ int main(int argc, char** argv) {
   if (pcmd->parsed()) return kolsky::report_command(report);
   if (scmd->parsed()) return kolsky::sweep_command(sweep);
   if (ecmd->parsed()) return kolsky::export_command(exp);
+  if (acmd->parsed()) return kolsky::study_command(study);
   return 0;
 }

@@ -43,16 +43,15 @@ std::string run_name(std::size_t k, const RunSummary& r) {
   return std::to_string(k) + "-" + stem + "-" + r.loading + "-" + rate;
 }
 
-// The Python that has Debian's matplotlib and h5py: the system's, not a virtual environment's.
-std::string find_python() {
+}  // namespace
+
+std::string find_figure_python() {
   for (const char* p : {"/usr/bin/python3", "python3"}) {
     const std::string probe = std::string(p) + " -c 'import matplotlib, h5py' > /dev/null 2>&1";
     if (std::system(probe.c_str()) == 0) return p;
   }
   return "";
 }
-
-}  // namespace
 
 int report_command(const ReportOptions& o) {
   namespace fs = std::filesystem;
@@ -118,7 +117,7 @@ int report_command(const ReportOptions& o) {
     m.close();
     if (!m) throw std::runtime_error("cannot write the report manifest in " + o.output_dir);
 
-    const std::string python = find_python();
+    const std::string python = find_figure_python();
     if (python.empty()) {
       std::cerr << "kolsky report: the figures need Debian's python3-matplotlib and python3-h5py (apt-get install "
                    "python3-matplotlib python3-h5py); the tables are in " << o.output_dir << "\n";

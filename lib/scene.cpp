@@ -318,6 +318,13 @@ EngineScene read_engine_scene(SceneReader& r) {
   s.damping_alpha = r.quantity("damping.alpha", Unit::none, {0.0, 0.99}, 0.0);
   // The compression study's rule dt = 1e-8 s / rate (time_step.rule = "paper") is completed by the
   // loading section, which knows the rate; the default is the stable step with a safety factor.
+  // A step chosen with --set replaces the file's choice (rule, fixed or safety factor), so that a
+  // study or a sweep can try the paper's rule on a scene that sets a safety factor.
+  const char* step_choices[] = {"time_step.rule", "time_step.fixed", "time_step.safety_factor"};
+  for (const char* given : step_choices)
+    if (r.overridden(given))
+      for (const char* other : step_choices)
+        if (!r.overridden(other)) r.drop(other);
   s.time_step_rule = r.text_value("time_step.rule", {"stable", "paper"}, std::string("stable"));
   if (s.time_step_rule == "paper") {
     for (const char* k : {"time_step.fixed", "time_step.safety_factor"})

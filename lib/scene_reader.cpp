@@ -139,6 +139,17 @@ void SceneReader::apply_override(const std::string& o) {
 
 SceneReader::~SceneReader() { delete root_; }
 
+void SceneReader::drop(const std::string& key) {
+  const auto dot = key.rfind('.');
+  toml::table* t = root_;
+  if (dot != std::string::npos) {
+    auto* parent = root_->at_path(key.substr(0, dot)).as_table();
+    if (!parent) return;
+    t = parent;
+  }
+  t->erase(key.substr(dot == std::string::npos ? 0 : dot + 1));
+}
+
 const toml::node* SceneReader::find(const std::string& key) const {
   return root_->at_path(key).node();
 }

@@ -63,6 +63,9 @@ class SceneReader {
   void accept(const std::string& key) { known_.insert(key); }
   // Raises for the first key that no getter asked for.
   void finish();
+  // Whether a --set gave this key, and removing a key the file gave (a --set choice replacing it).
+  bool overridden(const std::string& key) const { return overridden_.count(key) > 0; }
+  void drop(const std::string& key);
 
   // An error about `key` with its line (or the enclosing table's line when the key is missing).
   [[noreturn]] void fail(const std::string& key, const std::string& expected, const std::string& found) const;
