@@ -72,6 +72,7 @@ StudyRun read_study_run(const std::string& path) {
     r.strain_at_peak = s.strain_at_peak;
     r.E_Pa = s.E_Pa;
     if (s.loading == "shpb") r.plateau_rate_per_s = s.rate_per_s;
+    r.wave_dominated = s.loading == "platen" && s.apparent();
   } catch (const InputError&) {
     // A run stopped before its loading finished has no strength: the row says so by its status.
   }
@@ -79,6 +80,67 @@ StudyRun read_study_run(const std::string& path) {
   if (std::find(snaps.begin(), snaps.end(), "end") != snaps.end())
     r.x50_m = mass_median_size(find_fragments(read_fragment_input(path, "end")));
   return r;
+}
+
+namespace {
+
+struct MeanVar {
+  double mean = 0.0, var = 0.0;
+  std::size_t n = 0;
+};
+
+MeanVar mean_var(const std::vector<StudyRun>& runs, std::optional<double> StudyRun::*field) {
+  MeanVar m;
+  for (const auto& r : runs)
+    if (r.*field && std::isfinite(*(r.*field))) {
+      m.mean += *(r.*field);
+      ++m.n;
+    }
+  if (m.n == 0) return m;
+  m.mean /= static_cast<double>(m.n);
+  for (const auto& r : runs)
+    if (r.*field && std::isfinite(*(r.*field))) m.var += (*(r.*field) - m.mean) * (*(r.*field) - m.mean);
+  if (m.n > 1) m.var /= static_cast<double>(m.n - 1);
+  return m;
+}
+
+}  // namespace
+
+StudyRun mean_of(const std::vector<StudyRun>& runs) {
+  StudyRun m;
+  if (runs.empty()) {
+    m.status = "not run";
+    return m;
+  }
+  m.status = "completed";
+  for (const auto& r : runs)
+    if (r.status != "completed") {
+      m.status = r.status;
+      break;
+    }
+  for (const auto& r : runs) {
+    m.wall_seconds += r.wall_seconds / static_cast<double>(runs.size());
+    m.steps += r.steps / static_cast<double>(runs.size());
+    m.wave_dominated = m.wave_dominated || r.wave_dominated;
+  }
+  m.seeds = static_cast<int>(runs.size());
+  for (auto field : {&StudyRun::strength_Pa, &StudyRun::strain_at_peak, &StudyRun::E_Pa, &StudyRun::broken_fraction,
+                     &StudyRun::x50_m, &StudyRun::plateau_rate_per_s, &StudyRun::balance_error, &StudyRun::dif}) {
+    const auto mv = mean_var(runs, field);
+    if (mv.n > 0) m.*field = mv.mean;
+  }
+  return m;
+}
+
+StudyError compare_means(const std::vector<StudyRun>& runs, const std::vector<StudyRun>& reference,
+                         std::optional<double> StudyRun::*field) {
+  StudyError e;
+  const auto a = mean_var(runs, field), b = mean_var(reference, field);
+  if (a.n == 0 || b.n == 0 || b.mean == 0.0) return e;
+  e.error = std::abs(a.mean - b.mean) / std::abs(b.mean);
+  if (a.n > 1 && b.n > 1)
+    e.standard_error = std::sqrt(a.var / static_cast<double>(a.n) + b.var / static_cast<double>(b.n)) / std::abs(b.mean);
+  return e;
 }
 
 }  // namespace kolsky

@@ -14,7 +14,21 @@ struct StudyRun {
   double steps = 0.0;
   std::optional<double> strength_Pa, strain_at_peak, E_Pa, broken_fraction, x50_m, plateau_rate_per_s;
   std::optional<double> balance_error, dif;
+  bool wave_dominated = false;  // platen: N_tr < 2 or rho c v / f_c > 0.5 (E then is the impact, not a modulus)
+  int seeds = 1;                // runs averaged into this one
 };
+
+// The mean over runs of the same settings with other seeds: each quantity over the runs that have it,
+// wall time and steps per run; completed only if every run completed (else the first other status).
+StudyRun mean_of(const std::vector<StudyRun>& runs);
+
+// Error of a mean against the reference's mean, relative, with its standard error (from the spread
+// over the seeds of both; absent with one seed).
+struct StudyError {
+  std::optional<double> error, standard_error;
+};
+StudyError compare_means(const std::vector<StudyRun>& runs, const std::vector<StudyRun>& reference,
+                         std::optional<double> StudyRun::*field);
 
 // The relative error |a - b| / |b| where both exist (and b != 0).
 std::optional<double> relative_error(const std::optional<double>& a, const std::optional<double>& b);

@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   acmd->add_option("--rates", study.rates, "platen strain rates in 1/s, comma separated (default: the scene's); DIF against the first")
       ->delimiter(',');
+  acmd->add_option("--seeds", study.seeds, "runs per setting with the scene's seed and the next ones (other packings and "
+                                           "mesostructures): errors of the means +- their standard error (default 1)")
+      ->check(CLI::Range(1, 100));
   acmd->add_option("--set", study.overrides, "KEY=VALUE over the scene's value for every run (repeatable)")->allow_extra_args(false);
   acmd->add_option("-o,--output", study.output_dir, "output directory (default: out/study-<scene name>)");
   acmd->add_option("--parallel", study.parallel_runs, "runs at once (default 1)")->check(CLI::Range(1, 256));

@@ -61,12 +61,13 @@ StudyFacts read_facts(const ParsedScene& p) {
 constexpr const char* kJudged[] = {"f_c", "strain_at_f_c", "E", "dif", "plateau_rate"};
 
 struct Row {
-  std::string rate;  // label of the rate ("scene" when the scene's own)
+  std::string rate;  // label of the rate ("shpb" for an SHPB scene)
   const Knob* knob = nullptr;
   const KnobValue* value = nullptr;
-  std::size_t case_index = 0;
-  StudyRun run;
-  std::map<std::string, std::optional<double>> error;  // by quantity name
+  std::vector<std::size_t> case_index;  // one per seed
+  std::vector<StudyRun> runs;           // one per seed
+  StudyRun run;                         // their mean
+  std::map<std::string, std::optional<double>> error, standard_error;  // by quantity name
 };
 
 std::string fmt(const std::optional<double>& v, double scale = 1.0) {
@@ -77,7 +78,9 @@ std::string fmt(const std::optional<double>& v, double scale = 1.0) {
 }
 
 // The cheapest value of a knob whose errors on f_c, strain at f_c, E, DIF and the plateau rate each
-// stay within max(1 %, the noise floor of that quantity): what the study recommends.
+// stay within max(1 %, the noise floor of that quantity, twice its standard error over the seeds):
+// what the study recommends. E is not judged where the reference is wave dominated (the secant is
+// then the impact, not a modulus).
 std::string recommend(const std::vector<const Row*>& rows, const std::map<std::string, double>& noise) {
   const Row* ref = nullptr;
   for (const auto* r : rows)
@@ -92,8 +95,10 @@ std::string recommend(const std::vector<const Row*>& rows, const std::map<std::s
     if (r->run.status != "completed") continue;
     bool ok = true;
     for (const char* q : kJudged) {
+      if (std::string(q) == "E" && ref->run.wave_dominated) continue;
       const auto it = r->error.find(q);
-      if (it != r->error.end() && it->second && *it->second > tolerance(q)) ok = false;
+      const auto se = r->standard_error.at(q).value_or(0.0);
+      if (it != r->error.end() && it->second && *it->second > std::max(tolerance(q), 2.0 * se)) ok = false;
     }
     if (ok && r->run.wall_seconds < best->run.wall_seconds) best = r;
   }
@@ -120,16 +125,25 @@ int study_command(const StudyOptions& o) {
     if (facts.loading.empty()) throw InputError(o.scene_path + ": the study needs a [platen] or [shpb] scene");
     if (!o.rates.empty() && facts.loading != "platen")
       throw InputError("--rates: " + o.scene_path + " is an SHPB scene; its rate is the striker's (vary shpb.striker.velocity)");
-    facts.stable_dt_s = base.engine.dimension == 2 ? base_time_step<2>(base) : base_time_step<3>(base);
-
-    // The knobs, and every case they need (one per distinct set of overrides, per rate).
+    // The knobs, and every case they need (one per distinct set of overrides, per rate). Names and
+    // ladders are checked before the specimen is built for the base step (which the dt knob needs).
     std::vector<Knob> knobs;
+    try {
+      default_knobs(facts, o.knobs);
+      for (const auto& v : o.vary) knob_from_vary(v, facts);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    facts.stable_dt_s = base.engine.dimension == 2 ? base_time_step<2>(base) : base_time_step<3>(base);
     try {
       if (!o.knobs.empty() || o.vary.empty()) knobs = default_knobs(facts, o.knobs);
       for (const auto& v : o.vary) knobs.push_back(knob_from_vary(v, facts));
     } catch (const std::invalid_argument& e) {
       throw InputError(e.what());
     }
+    // With several seeds the standard error is the yardstick; the round-off floor only if asked for.
+    if (o.seeds > 1 && std::find(o.knobs.begin(), o.knobs.end(), "noise") == o.knobs.end())
+      knobs.erase(std::remove_if(knobs.begin(), knobs.end(), [](const Knob& k) { return k.name == "noise"; }), knobs.end());
     std::vector<std::pair<std::string, std::string>> rates;  // (label, override or "")
     if (o.rates.empty()) {
       char b[32];
@@ -147,52 +161,59 @@ int study_command(const StudyOptions& o) {
     std::vector<SweepCase> cases;
     std::map<std::string, std::size_t> by_overrides;
     std::vector<Row> rows;
+    const int seeds = std::max(1, o.seeds);
+    auto overrides_of = [&](const std::string& rate_override, const KnobValue& v, int seed) {
+      std::vector<std::string> ov = o.overrides;
+      if (!rate_override.empty()) ov.push_back(rate_override);
+      ov.insert(ov.end(), v.overrides.begin(), v.overrides.end());
+      if (seed > 0) ov.push_back("seed=" + std::to_string(base.engine.seed + static_cast<std::uint64_t>(seed)));
+      return ov;
+    };
     for (const auto& [rate, rate_override] : rates)
       for (auto& k : knobs)
         for (auto it = k.values.begin(); it != k.values.end();) {
-          std::vector<std::string> ov = o.overrides;
-          if (!rate_override.empty()) ov.push_back(rate_override);
-          ov.insert(ov.end(), it->overrides.begin(), it->overrides.end());
-          const std::string key = join_overrides(ov);
-          auto found = by_overrides.find(key);
-          if (found == by_overrides.end()) {
+          bool refused = false;
+          for (int seed = 0; seed < seeds && !refused; ++seed) {
+            const auto ov = overrides_of(rate_override, *it, seed);
+            const std::string key = join_overrides(ov);
+            if (by_overrides.count(key)) continue;
             try {
               parse_scene(o.scene_path, ov);
             } catch (const InputError& e) {
               // A ladder value the scene cannot take (e.g. spheres too big for the box) is left out.
-              k.note += (k.note.empty() ? "" : "; ") + std::string("value ") + it->label + " refused: " + e.what();
               if (it->reference) throw InputError("the reference " + k.name + " = " + it->label + " is refused: " + e.what());
-              it = k.values.erase(it);
-              continue;
+              k.note += (k.note.empty() ? "" : "; ") + std::string("value ") + it->label + " refused: " + e.what();
+              refused = true;
+              break;
             }
             SweepCase c;
-            c.name = file_safe("r" + rate + "__" + (it->overrides.empty() ? std::string("base") : k.name + "-" + it->label));
+            c.name = file_safe("r" + rate + "__" + (it->overrides.empty() ? std::string("base") : k.name + "-" + it->label) +
+                               (seed > 0 ? "__seed+" + std::to_string(seed) : ""));
             c.scene = o.scene_path;
             c.overrides = ov;
-            found = by_overrides.emplace(key, cases.size()).first;
+            by_overrides.emplace(key, cases.size());
             cases.push_back(c);
           }
-          ++it;
+          if (refused) it = k.values.erase(it);
+          else ++it;
         }
     // Rows after all erasures, so that the pointers into the knobs stay valid.
     for (const auto& [rate, rate_override] : rates)
       for (const auto& k : knobs)
         for (const auto& v : k.values) {
-          std::vector<std::string> ov = o.overrides;
-          if (!rate_override.empty()) ov.push_back(rate_override);
-          ov.insert(ov.end(), v.overrides.begin(), v.overrides.end());
           Row r;
           r.rate = rate;
           r.knob = &k;
           r.value = &v;
-          r.case_index = by_overrides.at(join_overrides(ov));
+          for (int seed = 0; seed < seeds; ++seed)
+            r.case_index.push_back(by_overrides.at(join_overrides(overrides_of(rate_override, v, seed))));
           rows.push_back(r);
         }
 
     install_interrupt_handlers();
     fs::create_directories(out);
     std::cout << "study accuracy " << o.scene_path << ": " << knobs.size() << " knobs x " << rates.size() << " rate(s), "
-              << cases.size() << " runs, " << o.parallel_runs << " at once x " << o.threads_per_run << " thread(s); output "
+              << seeds << " seed(s), " << cases.size() << " runs, " << o.parallel_runs << " at once x " << o.threads_per_run << " thread(s); output "
               << out << "\n"
               << std::flush;
     std::vector<const SweepCase*> todo;
@@ -217,36 +238,43 @@ int study_command(const StudyOptions& o) {
         }
       }
     }
-    for (auto& r : rows) r.run = results[r.case_index];
+    for (auto& r : rows)
+      for (auto c : r.case_index) r.runs.push_back(results[c]);
+    // DIF per seed against the first (slowest) rate's run with the same knob value and seed.
     if (rates.size() > 1)
       for (auto& r : rows)
         for (const auto& s : rows)
-          if (s.rate == rates.front().first && s.knob == r.knob && s.value == r.value && r.run.strength_Pa &&
-              s.run.strength_Pa && s.run.status == "completed" && &r != &s)
-            r.run.dif = *r.run.strength_Pa / *s.run.strength_Pa;
+          if (s.rate == rates.front().first && r.rate != s.rate && s.knob == r.knob && s.value == r.value)
+            for (std::size_t k = 0; k < r.runs.size(); ++k)
+              if (r.runs[k].strength_Pa && s.runs[k].strength_Pa && s.runs[k].status == "completed")
+                r.runs[k].dif = *r.runs[k].strength_Pa / *s.runs[k].strength_Pa;
+    for (auto& r : rows) r.run = mean_of(r.runs);
     for (auto& r : rows) {
       const Row* ref = nullptr;
       for (const auto& s : rows)
         if (s.rate == r.rate && s.knob == r.knob && s.value->reference) ref = &s;
-      for (const auto& q : study_quantities())
-        r.error[q.name] = ref && r.run.status == "completed" && ref->run.status == "completed"
-                              ? relative_error(r.run.*q.field, ref->run.*q.field)
-                              : std::nullopt;
+      const bool both = ref && r.run.status == "completed" && ref->run.status == "completed";
+      for (const auto& q : study_quantities()) {
+        const auto e = both ? compare_means(r.runs, ref->runs, q.field) : StudyError{};
+        r.error[q.name] = e.error;
+        r.standard_error[q.name] = e.standard_error;
+      }
     }
 
     // Tables.
     std::ofstream csv(out + "/study.csv");
-    csv << "rate_per_s,knob,value,reference,case,status,wall_seconds,steps,balance_error";
+    csv << "rate_per_s,knob,value,reference,case,seeds,status,wall_seconds,steps,balance_error,wave_dominated";
     for (const auto& q : study_quantities())
-      csv << "," << q.name << (q.unit[0] ? std::string("_") + q.unit : "") << ",error_" << q.name;
+      csv << "," << q.name << (q.unit[0] ? std::string("_") + q.unit : "") << ",error_" << q.name << ",se_" << q.name;
     csv << ",overrides\n";
     int unfinished = 0;
     for (const auto& r : rows) {
       unfinished += r.run.status != "completed";
       csv << r.rate << "," << csv_field(r.knob->name) << "," << csv_field(r.value->label) << "," << r.value->reference << ","
-          << cases[r.case_index].name << "," << csv_field(r.run.status) << "," << r.run.wall_seconds << "," << r.run.steps
-          << "," << fmt(r.run.balance_error);
-      for (const auto& q : study_quantities()) csv << "," << fmt(r.run.*q.field, q.scale) << "," << fmt(r.error.at(q.name));
+          << cases[r.case_index.front()].name << "," << r.run.seeds << "," << csv_field(r.run.status) << ","
+          << r.run.wall_seconds << "," << r.run.steps << "," << fmt(r.run.balance_error) << "," << r.run.wave_dominated;
+      for (const auto& q : study_quantities())
+        csv << "," << fmt(r.run.*q.field, q.scale) << "," << fmt(r.error.at(q.name)) << "," << fmt(r.standard_error.at(q.name));
       csv << "," << csv_field(join_overrides(r.value->overrides)) << "\n";
     }
     csv.close();
@@ -256,10 +284,11 @@ int study_command(const StudyOptions& o) {
       h5.create_tables(out + "/study.h5", "accuracy study");
       h5.set_text_attribute("/meta", "scene", o.scene_path);
       h5.set_text_attribute("/meta", "overrides", join_overrides(o.overrides));
+      h5.set_number_attribute("/meta", "seeds", seeds);
       const double nan = std::numeric_limits<double>::quiet_NaN();
       std::vector<std::string> rate, knob, value, status;
       std::vector<double> ref, wall, steps, balance;
-      std::map<std::string, std::vector<double>> val, err;
+      std::map<std::string, std::vector<double>> val, err, se;
       for (const auto& r : rows) {
         rate.push_back(r.rate);
         knob.push_back(r.knob->name);
@@ -272,6 +301,7 @@ int study_command(const StudyOptions& o) {
         for (const auto& q : study_quantities()) {
           val[q.name].push_back((r.run.*q.field).value_or(nan));
           err[q.name].push_back(r.error.at(q.name).value_or(nan));
+          se[q.name].push_back(r.standard_error.at(q.name).value_or(nan));
         }
       }
       h5.write_strings("/rows/rate", rate);
@@ -285,6 +315,7 @@ int study_command(const StudyOptions& o) {
       for (const auto& q : study_quantities()) {
         h5.write_doubles(std::string("/rows/") + q.name, val[q.name], 1, "SI");
         h5.write_doubles(std::string("/rows/error_") + q.name, err[q.name], 1, "");
+        h5.write_doubles(std::string("/rows/se_") + q.name, se[q.name], 1, "");
       }
       h5.close();
     }
@@ -293,9 +324,10 @@ int study_command(const StudyOptions& o) {
     std::ofstream rec(out + "/recommendations.txt");
     for (const auto& [rate, unused] : rates) {
       (void)unused;
-      std::printf("\nrate %s%s\n%-13s %-8s %9s %10s %9s %9s %9s %9s %9s %9s\n", rate.c_str(),
-                  facts.loading == "platen" ? " 1/s" : "", "knob", "value", "wall[s]", "steps", "f_c[MPa]", "err f_c",
-                  "err eps", "err E", "err DIF", facts.loading == "shpb" ? "err rate" : "err brk");
+      std::printf("\nrate %s%s (errors in %%%s)\n%-13s %-8s %9s %10s %9s %11s %11s %11s %11s %11s\n", rate.c_str(),
+                  facts.loading == "platen" ? " 1/s" : "", seeds > 1 ? ", +- the standard error over the seeds" : "", "knob",
+                  "value", "wall[s]", "steps", "f_c[MPa]", "f_c", "eps at f_c", "E", "DIF",
+                  facts.loading == "shpb" ? "rate" : "broken");
       // The noise floor of each quantity: the largest difference of the perturbed runs from the base.
       std::map<std::string, double> noise;
       for (const auto& r : rows)
@@ -309,9 +341,14 @@ int study_command(const StudyOptions& o) {
         for (const auto* r : mine) {
           auto pct = [&](const char* q) {
             const auto e = r->error.at(q);
-            return e ? fmt(*e * 100.0) + "%" : std::string(r->value->reference ? "ref" : "-");
+            if (!e) return std::string(r->value->reference ? "ref" : "-");
+            char b[48];
+            const auto se = r->standard_error.at(q);
+            if (se && !r->value->reference) std::snprintf(b, sizeof b, "%.2g+-%.1g", *e * 100.0, *se * 100.0);
+            else std::snprintf(b, sizeof b, "%.3g", *e * 100.0);
+            return std::string(b);
           };
-          std::printf("%-13s %-8s %9.3g %10.0f %9s %9s %9s %9s %9s %9s%s\n", k.name.c_str(), r->value->label.c_str(),
+          std::printf("%-13s %-8s %9.3g %10.0f %9s %11s %11s %11s %11s %11s%s\n", k.name.c_str(), r->value->label.c_str(),
                       r->run.wall_seconds, r->run.steps, fmt(r->run.strength_Pa, 1e-6).c_str(), pct("f_c").c_str(),
                       pct("strain_at_f_c").c_str(), pct("E").c_str(), pct("dif").c_str(),
                       pct(facts.loading == "shpb" ? "plateau_rate" : "broken_fraction").c_str(),
@@ -338,6 +375,7 @@ int study_command(const StudyOptions& o) {
     std::printf("\ntables: %s/study.csv, %s/study.h5; recommendations: %s/recommendations.txt\n", out.c_str(), out.c_str(),
                 out.c_str());
 
+    std::fflush(stdout);
     if (o.figures) {
       const std::string python = find_figure_python();
       if (python.empty()) {

@@ -15,6 +15,7 @@ struct StudyOptions {
   std::vector<std::string> knobs;      // --knobs: default knobs to run (all that apply when empty and no --vary)
   std::vector<std::string> rates;      // --rates: platen strain rates (default: the scene's)
   std::string output_dir;              // default out/study-<scene name>
+  int seeds = 1;                       // runs per setting with seeds base, base+1, ...: errors of means, +- their standard error
   int parallel_runs = 1, threads_per_run = 1;
   bool figures = true;
   std::string program;  // the kolsky binary that runs each case; default: this program

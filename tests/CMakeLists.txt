@@ -27,6 +27,7 @@ add_executable(kolsky_tests
   test_report.cpp
   test_sweep.cpp
   test_vtk_export.cpp
+  test_study.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_app kolsky_shpb Catch2::Catch2 PNG::PNG)

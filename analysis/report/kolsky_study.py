@@ -2,7 +2,7 @@
 """Figures of `kolsky study accuracy` (issue 6): reads the study's study.csv and writes, per rate,
 study-<rate>.png and .svg beside it: the error of f_c, strain at f_c, E (SHPB: plateau rate) and
 broken bonds against wall time, log-log, one line per knob from coarse to fine, each point labelled
-with its value; the noise floor (the base run against steps 1-3 ppm longer) as a grey band.
+with its value and, with several seeds, its standard error as a bar; the noise floor (the base run against steps 1-3 ppm longer) as a grey band.
 
 Usage: kolsky_study.py STUDY.csv [TITLE]. Needs Debian's python3-matplotlib.
 """
@@ -56,13 +56,16 @@ def main():
         knobs = [k for k in dict.fromkeys(r["knob"] for r in mine) if k != "noise"]
         for ax, (q, label) in zip(axes.flat, panels):
             for n, knob in enumerate(knobs):
-                pts = [(number(r["wall_seconds"]), number(r["error_" + q]), r["value"]) for r in mine
-                       if r["knob"] == knob and r["reference"] == "0" and r["status"] == "completed"]
-                pts = [(t, max(100.0 * e, FLOOR), v) for t, e, v in pts if t and e is not None]
+                pts = [(number(r["wall_seconds"]), number(r["error_" + q]), r["value"], number(r.get("se_" + q)))
+                       for r in mine if r["knob"] == knob and r["reference"] == "0" and r["status"] == "completed"]
+                pts = [(t, max(100.0 * e, FLOOR), v, 100.0 * (se or 0.0)) for t, e, v, se in pts if t and e is not None]
                 if not pts:
                     continue
-                line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], marker=MARKERS[n % len(MARKERS)], label=knob)
-                for t, e, v in pts:
+                ys = [p[1] for p in pts]
+                lower = [min(p[3], p[1] - FLOOR) for p in pts]  # a bar never below the floor of the log axis
+                line = ax.errorbar([p[0] for p in pts], ys, yerr=[lower, [p[3] for p in pts]],
+                                   marker=MARKERS[n % len(MARKERS)], label=knob, capsize=2)[0]
+                for t, e, v, _ in pts:
                     ax.annotate(v, (t, e), textcoords="offset points", xytext=(3, 3), fontsize=7, color=line.get_color())
             if noise.get(q) is not None:
                 ax.axhspan(FLOOR, max(100.0 * noise[q], FLOOR), color="0.85", zorder=0, label="noise floor (dt 1-3 ppm longer)")
