@@ -130,9 +130,27 @@ std::vector<Knob> default_knobs(const StudyFacts& f, const std::vector<std::stri
       k.push_back({"skin", "neighbour skin / mean radius", {}, "imported particles: mean radius unknown before the run"});
     }
   }
-  if (wanted("bars") && f.loading == "shpb")
-    k.push_back(numeric_knob("bars", "largest bar cell, m", "shpb.max_cell", {4e-3, 2e-3, 1e-3, 0.5e-3}, f.bar_max_cell_m,
-                             true, metres));
+  if (wanted("bars") && f.loading == "shpb") {
+    // The bars step n times per DEM step with cells c_0 dt / n. At n = 1 (Courant number 1) the
+    // leapfrog bar is the exact solution of the 1D wave equation; more steps per DEM step only add
+    // numerical dispersion, so n = 1 is the reference and the ladder measures what finer costs.
+    Knob b{"bars", "bar steps per DEM step n (cells c_0 dt / n; n = 1 is exact)", {}, ""};
+    const double courant_cell = f.bar_wave_speed_m_s * f.stable_dt_s;
+    if (courant_cell <= 0.0) {
+      b.note = "bar wave speed or step unknown";
+    } else {
+      const int base_n = static_cast<int>(std::max(1.0, std::ceil(courant_cell / f.bar_max_cell_m)));
+      std::vector<int> ns = {4, 2, 1};
+      if (std::find(ns.begin(), ns.end(), base_n) == ns.end()) ns.push_back(base_n);
+      std::sort(ns.rbegin(), ns.rend());
+      for (int n : ns)
+        b.values.push_back({std::to_string(n),
+                            n == base_n ? std::vector<std::string>{}
+                                        : std::vector<std::string>{"shpb.max_cell=" + metres(courant_cell / n * (1.0 + 1e-6))},
+                            n == 1});
+    }
+    k.push_back(b);
+  }
   if (wanted("mass_scaling") && f.loading == "platen") {
     Knob m{"mass_scaling", "mass scaling factor", {}, ""};
     const std::vector<double> factors = {1000.0, 100.0, 10.0, 1.0};

@@ -29,6 +29,7 @@ struct StudyFacts {
   bool sample_every_given = false;
   long samples = 2000;
   double bar_max_cell_m = 1e-3;      // SHPB runs
+  double bar_wave_speed_m_s = 0.0;
 };
 
 struct KnobValue {
@@ -50,8 +51,8 @@ struct Knob {
 std::vector<Knob> default_knobs(const StudyFacts& facts, const std::vector<std::string>& only = {});
 
 // A knob from `--vary KEY=v1,v2,...`. KEY is a scene key or "resolution" (factors on the sphere radii).
-// The finest value is known for the keys of the default knobs (smallest step, skin, damping, bar
-// cell, radius factor and mass factor; most samples); for any other key it is the first value.
+// The finest value is known for the keys of the default knobs (smallest step, skin, damping, radius
+// factor and mass factor; most samples); for any other key it is the first value.
 Knob knob_from_vary(const std::string& spec, const StudyFacts& facts);
 
 // "KEY=a,b" -> ("KEY", {"a", "b"}); values may be quoted. Throws std::invalid_argument.

@@ -138,8 +138,20 @@ StudyError compare_means(const std::vector<StudyRun>& runs, const std::vector<St
   const auto a = mean_var(runs, field), b = mean_var(reference, field);
   if (a.n == 0 || b.n == 0 || b.mean == 0.0) return e;
   e.error = std::abs(a.mean - b.mean) / std::abs(b.mean);
-  if (a.n > 1 && b.n > 1)
-    e.standard_error = std::sqrt(a.var / static_cast<double>(a.n) + b.var / static_cast<double>(b.n)) / std::abs(b.mean);
+  // Paired by seed (run k of both is the same specimen): the spread of the differences is the
+  // uncertainty of the setting's effect; the specimens' own scatter cancels.
+  std::vector<double> d;
+  for (std::size_t k = 0; k < runs.size() && k < reference.size(); ++k) {
+    const auto& x = runs[k].*field;
+    const auto& y = reference[k].*field;
+    if (!x || !y || !std::isfinite(*x) || !std::isfinite(*y)) return e;  // unpaired: no standard error
+    d.push_back((*x - *y) / std::abs(b.mean));
+  }
+  if (d.size() < 2 || d.size() != runs.size() || d.size() != reference.size()) return e;
+  double mean = 0.0, var = 0.0;
+  for (double v : d) mean += v / static_cast<double>(d.size());
+  for (double v : d) var += (v - mean) * (v - mean) / static_cast<double>(d.size() - 1);
+  e.standard_error = std::sqrt(var / static_cast<double>(d.size()));
   return e;
 }
 

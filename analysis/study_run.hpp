@@ -22,8 +22,9 @@ struct StudyRun {
 // wall time and steps per run; completed only if every run completed (else the first other status).
 StudyRun mean_of(const std::vector<StudyRun>& runs);
 
-// Error of a mean against the reference's mean, relative, with its standard error (from the spread
-// over the seeds of both; absent with one seed).
+// Error of a mean against the reference's mean, relative, with its standard error: runs k of both
+// lists are the same seed, so the uncertainty is that of the paired differences (the scatter between
+// specimens cancels); absent with one seed.
 struct StudyError {
   std::optional<double> error, standard_error;
 };

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "calibrate_command.hpp"
 #include "design_command.hpp"
 #include "dif_command.hpp"
 #include "fragments_command.hpp"
@@ -105,6 +106,18 @@ int main(int argc, char** argv) {
   acmd->add_option("--threads-per-run", study.threads_per_run, "OpenMP threads of each run (default 1)")->check(CLI::Range(1, 1024));
   acmd->add_flag("!--no-figures", study.figures, "tables only");
 
+  kolsky::CalibrateOptions cal;
+  auto* ccmd = app.add_subcommand("calibrate", "scale a platen scene's contact moduli and bond strengths (phase ratios kept) "
+                                               "until it gives a target E and f_c");
+  ccmd->add_option("scene", cal.scene_path, "a platen scene at a quasi-static rate")->required();
+  ccmd->add_option("--E", cal.E, "target Young's modulus (secant 10-40 % of f_c), e.g. \"30 GPa\"")->required();
+  ccmd->add_option("--f-c", cal.f_c, "target compressive strength, e.g. \"40 MPa\"")->required();
+  ccmd->add_option("--tolerance", cal.tolerance, "relative, on both (default 0.02)");
+  ccmd->add_option("--max-iterations", cal.max_iterations, "runs at most (default 8)")->check(CLI::Range(1, 100));
+  ccmd->add_option("--set", cal.overrides, "KEY=VALUE over the scene's value for every run (repeatable)")->allow_extra_args(false);
+  ccmd->add_option("-o,--output", cal.output_dir, "output directory (default: out/calibrate-<scene name>)");
+  ccmd->add_option("--threads", cal.threads, "OpenMP threads of each run (default 1)")->check(CLI::Range(1, 1024));
+
   kolsky::ExportOptions exp;
   auto* ecmd = app.add_subcommand("export", "a run's snapshots as ParaView files (.vtu spheres and bonds, .pvd series)");
   ecmd->add_option("run", exp.run, "run.h5 of a finished run")->required();
@@ -126,5 +139,6 @@ int main(int argc, char** argv) {
   if (scmd->parsed()) return kolsky::sweep_command(sweep);
   if (ecmd->parsed()) return kolsky::export_command(exp);
   if (acmd->parsed()) return kolsky::study_command(study);
+  if (ccmd->parsed()) return kolsky::calibrate_command(cal);
   return 0;
 }

@@ -53,7 +53,10 @@ StudyFacts read_facts(const ParsedScene& p) {
   if (p.platen) f.platen_rate_per_s = p.platen->strain_rate_per_s;
   f.sample_every_given = e.sample_every.has_value();
   f.samples = static_cast<long>(e.samples);
-  if (p.shpb) f.bar_max_cell_m = p.shpb->max_cell_m;
+  if (p.shpb) {
+    f.bar_max_cell_m = p.shpb->max_cell_m;
+    f.bar_wave_speed_m_s = p.shpb->bar.wave_speed();
+  }
   return f;
 }
 
@@ -341,7 +344,12 @@ int study_command(const StudyOptions& o) {
         for (const auto* r : mine) {
           auto pct = [&](const char* q) {
             const auto e = r->error.at(q);
-            if (!e) return std::string(r->value->reference ? "ref" : "-");
+            if (!e) {
+              bool has = false;
+              for (const auto& sq : study_quantities())
+                if (std::string(sq.name) == q) has = (r->run.*sq.field).has_value();
+              return std::string(r->value->reference && has ? "ref" : "-");
+            }
             char b[48];
             const auto se = r->standard_error.at(q);
             if (se && !r->value->reference) std::snprintf(b, sizeof b, "%.2g+-%.1g", *e * 100.0, *se * 100.0);

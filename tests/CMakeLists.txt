@@ -28,6 +28,7 @@ add_executable(kolsky_tests
   test_sweep.cpp
   test_vtk_export.cpp
   test_study.cpp
+  test_calibrate.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_app kolsky_shpb Catch2::Catch2 PNG::PNG)

@@ -185,15 +185,21 @@ void check_hard_case(const HardCase& h, const HardCase& half) {
 
 namespace {
 
-// The small concrete at 1000 1/s with `variant`, at the default step and at half of it.
-void check_at_1000(const std::string& variant) {
-  const std::vector<std::string> set = {"platen.strain_rate=\"1000 1/s\"", variant, "stop.strain=0.08"};
+// The small concrete at `rate` with `variants`, at the step of `safety` and at half of it.
+HardCase check_hard(const std::vector<std::string>& variants, const char* rate = "1000 1/s", double safety = 0.5,
+                    const char* strain = "0.08") {
+  std::vector<std::string> set = {std::string("platen.strain_rate=\"") + rate + "\"", std::string("stop.strain=") + strain,
+                                  "time_step.safety_factor=" + std::to_string(safety)};
+  set.insert(set.end(), variants.begin(), variants.end());
   auto half = set;
-  half.push_back("time_step.safety_factor=0.25");
+  half.push_back("time_step.safety_factor=" + std::to_string(safety / 2.0));  // the later --set wins
   const auto h = run_hard_case(set);
   check_hard_case(h, run_hard_case(half));
   CHECK(h.broken > 0);
+  return h;
 }
+
+void check_at_1000(const std::string& variant) { check_hard({variant}); }
 
 }  // namespace
 
@@ -235,4 +241,32 @@ TEST_CASE("no damping (alpha_d = 0) at 1000 1/s stays stable: finite, ledger wit
   // Without Cundall damping nothing takes energy out but friction and breakage: an unstable step
   // would show as energy created, which the ledger and the speed bounds catch (issue 6).
   check_at_1000("damping.alpha=0");
+}
+
+TEST_CASE("safety factor 0.9 on the concrete at 1000 1/s stays stable: finite, ledger within 2 %, speed bounded",
+          "[stability][concrete]") {
+  // 0.9 of the stability limit of the stiffest spheres, while the cracks change the network every step.
+  check_hard({}, "1000 1/s", 0.9);
+}
+
+TEST_CASE("steel platens on the concrete (27x the ITZ stiffness) at 1000 1/s stay stable", "[stability][concrete]") {
+  // E_c 210 GPa against the ITZ's 7.84 GPa (and the aggregate's 22.4): the stiffest contacts are the
+  // platen's, so they set the step; the run is checked as the others.
+  check_at_1000("platen.E_c=\"210 GPa\"");
+}
+
+TEST_CASE("a specimen generated with large initial overlaps stays stable under load", "[stability][concrete]") {
+  // The densest packing the generator takes (0.86 in 2D) leaves overlaps of ~0.13 radius that no bond
+  // holds at U_0: those contacts push apart from the first step. A 30 mm specimen keeps it short.
+  const auto h = check_hard({"particles.generate.packing_fraction=0.86", "particles.generate.size=[\"30 mm\", \"30 mm\"]"},
+                            "100 1/s", 0.5, "0.01");
+  CHECK(h.f_c > 0.0);
+}
+
+TEST_CASE("a fully fragmented specimen stays stable: bonds 1000x weaker, compressed to 5 % at 100 1/s",
+          "[stability][concrete]") {
+  // Every bond breaks in the first strains; the rest is a granular flow of single spheres and small
+  // fragments under the platens, which the ledger, the speed bounds and the half step must still hold.
+  const auto h = check_hard({"concrete.mortar.C=\"0.048 MPa\"", "concrete.mortar.T=\"0.024 MPa\""}, "100 1/s", 0.5, "0.05");
+  CHECK(static_cast<double>(h.broken) > 0.9 * 6826);  // of the 6,826 bonds of small-2d
 }

@@ -85,7 +85,8 @@ TEST_CASE("the study's ladders run coarse to fine with the finest as the referen
   // At 100 1/s the paper's 1e-10 s is ~430 x; at 1 1/s (1e-8 s) it is 4.3 x and joins the ladder by its step.
   auto slow = platen_facts();
   slow.platen_rate_per_s = 1.0;
-  const auto& dt_slow = knob(default_knobs(slow, {"dt"}), "dt");
+  const auto slow_knobs = default_knobs(slow, {"dt"});
+  const auto& dt_slow = knob(slow_knobs, "dt");
   REQUIRE(dt_slow.values.size() == 5);
   CHECK(dt_slow.values[3].label == "paper");  // 1e-8 / 8.6e-8 = s 0.116: between 0.2 and 0.1
   CHECK(dt_slow.values[3].overrides == std::vector<std::string>{"time_step.rule=paper"});
@@ -105,8 +106,15 @@ TEST_CASE("the study's ladders run coarse to fine with the finest as the referen
 
   auto shpb = platen_facts();
   shpb.loading = "shpb";
+  shpb.bar_wave_speed_m_s = 5172.0;  // steel; c_0 dt = 0.22 mm, so the default 1 mm cell is n = 1
   const auto sk = default_knobs(shpb);
-  CHECK(knob(sk, "bars").values.back().label == "0.0005");
+  const auto& bars = knob(sk, "bars");
+  REQUIRE(bars.values.size() == 3);  // n = 4, 2, 1: Courant 1 is exact and the reference
+  CHECK(bars.values.back().label == "1");
+  CHECK(bars.values.back().reference);
+  CHECK(bars.values.back().overrides.empty());
+  REQUIRE(bars.values.front().overrides.size() == 1);
+  CHECK_THAT(bars.values.front().overrides[0], Catch::StartsWith("shpb.max_cell=5.5599"));  // c_0 dt / 4
   for (const auto& k : sk) CHECK(k.name != "mass_scaling");
 
   // --vary: known keys ordered coarse to fine; an unknown key keeps the given order, first = reference.

@@ -1,0 +1,112 @@
+// Calibration (issue 6): the update rule, the overrides it writes, and a real calibration of a small
+// mortar plate to E and f_c both 25 % higher. The test's independent number is the similarity of the
+// bonded model: scaling every contact modulus and every bond strength by k multiplies every force by
+// k at the same displacements (eqs. 1-6), so E and f_c grow by k and the strains stay; the factors it
+// lands on must both be 1.25, up to inertia (the same masses under k times the forces) and the
+// specimen's round-off noise.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "calibrate_command.hpp"
+#include "calibration.hpp"
+#include "run_summary.hpp"
+#include "support.hpp"
+
+using namespace kolsky;
+
+TEST_CASE("calibration steps multiply each factor by target / measured, and write the interfaces' overrides",
+          "[calibrate]") {
+  CalibrationTarget t;
+  t.E_Pa = 30e9;
+  t.f_c_Pa = 40e6;
+  t.tolerance = 0.02;
+  CalibrationStep s;
+  s.stiffness_factor = 2.0;
+  s.strength_factor = 0.5;
+  s.E_Pa = 20e9;
+  s.f_c_Pa = 50e6;
+  CHECK_FALSE(s.converged(t));
+  const auto n = next_step(s, t);
+  CHECK(n.stiffness_factor == Approx(3.0));
+  CHECK(n.strength_factor == Approx(0.4));
+  s.E_Pa = 30.5e9;
+  s.f_c_Pa = 39.5e6;
+  CHECK(s.converged(t));
+  s.f_c_Pa.reset();
+  CHECK_THROWS_WITH(next_step(s, t), Catch::Contains("no E or no f_c"));
+
+  InterfaceTable table;
+  table.add_interface({"mortar", 11.2e9, 0.2, 0.32, 48e6, 24e6});
+  table.add_interface({"aggregate", 22.4e9, 0.2, 0.32, 96e6, 48e6});
+  CalibrationStep f;
+  f.stiffness_factor = 2.0;
+  f.strength_factor = 0.5;
+  // With [concrete] only the mortar is set: the aggregate and the ITZ are factors of it.
+  CHECK(calibration_overrides(table, true, f) ==
+        std::vector<std::string>{"concrete.mortar.E_c=2.24e+10 Pa", "concrete.mortar.C=24000000 Pa",
+                                 "concrete.mortar.T=12000000 Pa"});
+  const auto all = calibration_overrides(table, false, f);
+  REQUIRE(all.size() == 6);
+  CHECK(all[3] == "interfaces.aggregate.E_c=4.48e+10 Pa");
+  CHECK(all[5] == "interfaces.aggregate.T=24000000 Pa");
+}
+
+TEST_CASE("calibrating a mortar plate to E and f_c 25 % higher lands on factors 1.25 and 1.25", "[calibrate]") {
+  // 10 mm plate at 10 1/s: ~36 wave transits before the peak, a quasi-static test.
+  const auto scene = test::write_scene(test::platen_scene(2, 10.0, "post_peak_fraction = 0.7\n", 24, 48, 10.0, 0.01), "cal");
+  const auto dir = test::temp_dir("calibrate");
+  REQUIRE(test::run_kolsky(scene, dir + "/plain").status == 0);
+  const auto plain = read_run_summary(dir + "/plain/run.h5");
+  REQUIRE(plain.E_Pa);
+  REQUIRE_FALSE(plain.apparent());
+
+  CalibrateOptions o;
+  o.scene_path = scene;
+  char E[32], f[32];
+  std::snprintf(E, sizeof E, "%.9g Pa", 1.25 * *plain.E_Pa);
+  std::snprintf(f, sizeof f, "%.9g Pa", 1.25 * plain.strength_Pa);
+  o.E = E;
+  o.f_c = f;
+  o.tolerance = 0.03;  // above the plate's round-off noise (~2 % on f_c); below it no calibration converges
+  o.output_dir = dir + "/cal";
+  o.program = KOLSKY_BINARY;
+  std::ostringstream out;
+  auto* old = std::cout.rdbuf(out.rdbuf());
+  const int status = calibrate_command(o);
+  std::cout.rdbuf(old);
+  INFO(out.str());
+  REQUIRE(status == 0);
+  // The iterations and the factors they ended on.
+  std::ifstream csv(o.output_dir + "/calibration.csv");
+  std::string line, last;
+  int rows = 0;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    last = line;
+    ++rows;
+  }
+  CHECK(rows >= 2);  // the first run is the plain scene, 20 % low on both
+  CHECK(rows <= 3);  // proportional relations: Newton converges in one step, two with the noise
+  std::stringstream fields(last);
+  std::string iteration, stiffness, strength;
+  std::getline(fields, iteration, ',');
+  std::getline(fields, stiffness, ',');
+  std::getline(fields, strength, ',');
+  // Within 4 %: the calibration's own tolerance (3 %) on E and f_c, plus the noise of a brittle peak.
+  CHECK(std::stod(stiffness) == Approx(1.25).epsilon(0.04));
+  CHECK(std::stod(strength) == Approx(1.25).epsilon(0.04));
+  std::ifstream res(o.output_dir + "/calibrated.txt");
+  std::stringstream r;
+  r << res.rdbuf();
+  CHECK(r.str().find("interfaces.mortar.E_c=") != std::string::npos);
+
+  // A scene without a platen, and a target that is not a pressure: exit status 2.
+  o.E = "30 mm";
+  CHECK(calibrate_command(o) == 2);
+  o.E = "30 GPa";
+  o.scene_path = std::string(KOLSKY_SOURCE_DIR) + "/cases/shpb/small-2d.toml";
+  CHECK(calibrate_command(o) == 2);
+}
