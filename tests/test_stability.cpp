@@ -147,8 +147,9 @@ HardCase run_hard_case(const std::vector<std::string>& overrides) {
   return h;
 }
 
-// `h` at the scene's step, `half` at half of it.
-void check_hard_case(const HardCase& h, const HardCase& half) {
+// `h` at the scene's step, `half` at half of it. `loaded` says the platen drives the motion (so its
+// speed bounds the bulk of it); false where the specimen's own stored energy does.
+void check_hard_case(const HardCase& h, const HardCase& half, bool loaded = true) {
   for (const auto* c : {&h, &half}) {
     CHECK(c->completed);
     CHECK(c->finite);
@@ -167,7 +168,7 @@ void check_hard_case(const HardCase& h, const HardCase& half) {
   INFO("fastest sphere " << h.max_speed << " m/s (" << half.max_speed << " at half the step), platen " << h.platen_speed
                          << " m/s, at " << h.where.transpose() << " m, t " << h.when << " s");
   CHECK(h.max_speed > 0.5 * h.platen_speed);  // the probe saw the loading at all
-  CHECK(h.p99_speed < 2.5 * h.platen_speed);
+  if (loaded) CHECK(h.p99_speed < 2.5 * h.platen_speed);
   // Halving the step: the motion as a whole (99th percentile of the speeds) agrees within 5 %; the
   // single fastest sphere and the top of the oscillating, wave-dominated stress at 1000 1/s are
   // extreme values of a fragmenting specimen and move more (measured up to 9 % and 16 %). An unstable
@@ -187,14 +188,14 @@ namespace {
 
 // The small concrete at `rate` with `variants`, at the step of `safety` and at half of it.
 HardCase check_hard(const std::vector<std::string>& variants, const char* rate = "1000 1/s", double safety = 0.5,
-                    const char* strain = "0.08") {
+                    const char* strain = "0.08", bool loaded = true) {
   std::vector<std::string> set = {std::string("platen.strain_rate=\"") + rate + "\"", std::string("stop.strain=") + strain,
                                   "time_step.safety_factor=" + std::to_string(safety)};
   set.insert(set.end(), variants.begin(), variants.end());
   auto half = set;
   half.push_back("time_step.safety_factor=" + std::to_string(safety / 2.0));  // the later --set wins
   const auto h = run_hard_case(set);
-  check_hard_case(h, run_hard_case(half));
+  check_hard_case(h, run_hard_case(half), loaded);
   CHECK(h.broken > 0);
   return h;
 }
@@ -258,8 +259,12 @@ TEST_CASE("steel platens on the concrete (27x the ITZ stiffness) at 1000 1/s sta
 TEST_CASE("a specimen generated with large initial overlaps stays stable under load", "[stability][concrete]") {
   // The densest packing the generator takes (0.86 in 2D) leaves overlaps of ~0.13 radius that no bond
   // holds at U_0: those contacts push apart from the first step. A 30 mm specimen keeps it short.
+  // The motion then comes from that stored energy, not the platen (99th percentile of the speeds
+  // 14 m/s against a 3 m/s platen), so the bound is the energy itself: no sphere holds more kinetic
+  // energy than the work done plus the energy stored at the start (the ledger's input), the ledger
+  // closes, and half the step gives the same motion.
   const auto h = check_hard({"particles.generate.packing_fraction=0.86", "particles.generate.size=[\"30 mm\", \"30 mm\"]"},
-                            "100 1/s", 0.5, "0.01");
+                            "100 1/s", 0.5, "0.01", false);
   CHECK(h.f_c > 0.0);
 }
 
