@@ -21,6 +21,7 @@ for dim, colour in (("2", "tab:blue"), ("3", "tab:red")):
                  if r["dim"] == dim and r["threads"] == "1")
     if pts:
         mem.plot([p[0] for p in pts], [p[1] for p in pts], "-o", color=colour, label=f"{dim}D")
+mem.axhline(400, color="0.5", ls=":", label="target 400")
 for ax in (cost, mem):
     ax.set_xscale("log")
     ax.set_xlabel("spheres")
@@ -30,7 +31,6 @@ cost.set_ylabel("ns per particle-step (flat = cost linear in N)")
 cost.set_ylim(bottom=0)
 mem.set_ylabel("engine bytes per particle")
 mem.set_ylim(bottom=0)
-mem.axhline(400, color="0.5", ls=":", label="target 400")
 fig.suptitle("Bonded platen benchmark, 1 1/s, this 2-core machine (bench/scaling.sh)")
 fig.tight_layout()
 fig.savefig(sys.argv[2], dpi=130)

@@ -145,7 +145,9 @@ MesostructureSpec read_mesostructure(SceneReader& r, const EngineScene& s) {
   }
   spec.min_gap_m = r.quantity(m + "min_gap", Unit::length, {0.0, 1.0}, s.particles.r_max_m);
   spec.pore_fraction = r.quantity(m + "pore_fraction", Unit::none, {0.0, 0.3}, 0.0);
-  if (spec.pore_fraction > 0.0) {
+  // The pore sizes are read (and checked) also at pore_fraction = 0, so that --set
+  // mesostructure.pore_fraction=0 switches a scene's pores off without editing it.
+  if (spec.pore_fraction > 0.0 || r.has(m + "pore_d_min") || r.has(m + "pore_d_max")) {
     spec.pore_d_min_m = r.quantity(m + "pore_d_min", Unit::length, positive);
     spec.pore_d_max_m = r.quantity(m + "pore_d_max", Unit::length, positive, spec.pore_d_min_m);
     if (spec.pore_d_max_m < spec.pore_d_min_m)

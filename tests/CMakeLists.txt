@@ -41,3 +41,7 @@ add_dependencies(kolsky_tests kolsky)
 # not pass empty.
 catch_discover_tests(kolsky_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} EXTRA_ARGS --warn NoTests
                      PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+# ctest labels from the Catch tags (tests/label_tests.cmake), read after the discovery above.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/label_tests_include.cmake
+     CONTENT "set(KOLSKY_TESTS \"$<TARGET_FILE:kolsky_tests>\")\ninclude(\"${CMAKE_CURRENT_SOURCE_DIR}/label_tests.cmake\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/label_tests_include.cmake)

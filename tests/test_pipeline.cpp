@@ -2,6 +2,7 @@
 // shear stiffness, walls, damping or gravity has no stage for them.
 #include <catch2/catch.hpp>
 
+#include "run_file_reader.hpp"
 #include "scene_run.hpp"
 #include "support.hpp"
 
@@ -114,4 +115,45 @@ TEST_CASE("concrete scenes: rigid clumps, platen, bars and the pulse shaper each
   // No ramp asked for, no ramp stage.
   CHECK_FALSE(has_stage(breakable, "platen_ramp"));
   CHECK(has_stage(stage_names("compression/small-2d.toml", {"platen.ramp_time=10 us"}), "platen_ramp"));
+}
+
+TEST_CASE("pores and mass scaling add no stage, and a stage that is not in the pipeline costs no time", "[pipeline][concrete]") {
+  // Pores are holes in the packing and mass scaling rescales the masses once: neither is a step stage,
+  // so the pipelines of the small concrete with and without them are the same, stage for stage.
+  // (Names only: the reasons quote numbers such as the skin, which follow the spheres.)
+  auto names = [](std::vector<std::string> v) {
+    for (auto& n : v) n = n.substr(0, n.find(": "));
+    return v;
+  };
+  const auto base = names(stage_names("compression/small-2d.toml"));
+  CHECK(names(stage_names("compression/small-2d.toml", {"mesostructure.pore_fraction=0"})) == base);
+  CHECK(names(stage_names("compression/small-2d.toml", {"mass_scaling.factor=10", "mass_scaling.reference_stress=5 MPa",
+                                                        "mass_scaling.allow_above_limit=true"})) == base);
+  // The per-stage timers of a short run: every stage of the pipeline ran and was timed, and a scene
+  // without friction, bonds, damping or walls has no such timer at all (it cannot pay for them).
+  SceneRun<2> run(parse_scene(std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml",
+                              {"damping.alpha=0", "stop.steps=20"}));
+  run.runner.progress = false;
+  run.runner.run();
+  for (const auto& s : run.sim.pipeline.stages()) {
+    INFO(s.name);
+    CHECK(s.calls > 0);
+    CHECK(s.calls <= 20);
+  }
+  CHECK_FALSE(run.sim.pipeline.has("cundall_damping"));
+  CHECK_THAT(run.sim.pipeline.timing_table(1.0), !Catch::Contains("cundall_damping"));
+}
+
+TEST_CASE("outputs nobody asked for are not written: strain snapshots and dispersed gauges only on request", "[pipeline][output]") {
+  const auto dir = test::temp_dir("unasked");
+  const std::string small = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml";
+  REQUIRE(test::run_kolsky(small, dir + "/plain", 0, {"stop.strain=0.002"}).status == 0);
+  REQUIRE(test::run_kolsky(small, dir + "/asked", 0, {"stop.strain=0.002", "platen.snapshot_strains=[0.001]"}).status == 0);
+  const auto plain = RunFileReader(dir + "/plain/run.h5").children("/snapshots");
+  const auto asked = RunFileReader(dir + "/asked/run.h5").children("/snapshots");
+  CHECK(plain == std::vector<std::string>{"end", "initial", "peak"});
+  CHECK(asked.size() == plain.size() + 1);
+  const std::string bar = std::string(KOLSKY_SOURCE_DIR) + "/cases/shpb/small-2d.toml";
+  REQUIRE(test::run_kolsky(bar, dir + "/bar", 0, {"stop.time=\"40 us\""}).status == 0);
+  CHECK_FALSE(RunFileReader(dir + "/bar/run.h5").has_dataset("/shpb/gauges_nondispersive/incident_strain"));
 }

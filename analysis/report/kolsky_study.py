@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Figures of `kolsky study accuracy` (issue 6): reads the study's study.csv and writes, per rate,
-study-<rate>.png and .svg beside it: the error of f_c, strain at f_c, E (SHPB: plateau rate) and
-broken bonds against wall time, log-log, one line per knob from coarse to fine, each point labelled
-with its value and, with several seeds, its standard error as a bar; the noise floor (the base run against steps 1-3 ppm longer) as a grey band.
+study-<rate>.png and .svg beside it: the error of f_c, strain at f_c, E and broken bonds (SHPB: the
+dynamic strength, plateau rate, broken bonds and fragment x50) against wall time, log-log, one line per knob from coarse to fine, each point labelled
+with its value, hollow where the error is within twice its standard error over the seeds; the noise floor (the base run against steps 1-3 ppm longer) as a grey band.
 
 Usage: kolsky_study.py STUDY.csv [TITLE]. Needs Debian's python3-matplotlib.
 """
@@ -42,9 +42,12 @@ def main():
     for rate in rates:
         mine = [r for r in rows if r["rate_per_s"] == rate]
         shpb = any(number(r.get("error_plateau_rate")) is not None for r in mine) or rate == "shpb"
-        panels = [("f_c", "f_c"), ("strain_at_f_c", "strain at f_c"),
-                  ("plateau_rate" if shpb else "E", "plateau strain rate" if shpb else "E (secant 10-40 %)"),
-                  ("broken_fraction", "broken bonds at the end")]
+        if shpb:
+            panels = [("f_c", "dynamic strength (1-wave peak)"), ("plateau_rate", "plateau strain rate"),
+                      ("broken_fraction", "broken bonds at the end"), ("x50", "fragment size x50 at the end")]
+        else:
+            panels = [("f_c", "f_c"), ("strain_at_f_c", "strain at f_c"), ("E", "E (secant 10-40 %)"),
+                      ("broken_fraction", "broken bonds at the end")]
         fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
         noise = {}  # the largest difference of the perturbed runs from the base, per quantity
         for r in mine:
@@ -54,31 +57,46 @@ def main():
                     if e is not None:
                         noise[q] = max(noise.get(q, 0.0), e)
         knobs = [k for k in dict.fromkeys(r["knob"] for r in mine) if k != "noise"]
+        # E is the secant 10-40 % of f_c: a modulus only where the run is not wave dominated.
+        wave = any(r["reference"] == "1" and r.get("wave_dominated") == "1" for r in mine)
         for ax, (q, label) in zip(axes.flat, panels):
+            if q == "E" and wave:
+                ax.text(0.5, 0.5, "E not judged: the reference runs are wave dominated\n"
+                        "(the 10-40 % secant is the impact, not a modulus)", ha="center", va="center",
+                        transform=ax.transAxes, fontsize=9)
+                ax.set_axis_off()
+                continue
             for n, knob in enumerate(knobs):
                 pts = [(number(r["wall_seconds"]), number(r["error_" + q]), r["value"], number(r.get("se_" + q)))
                        for r in mine if r["knob"] == knob and r["reference"] == "0" and r["status"] == "completed"]
-                pts = [(t, max(100.0 * e, FLOOR), v, 100.0 * (se or 0.0)) for t, e, v, se in pts if t and e is not None]
+                pts = [(t, 100.0 * e, v, None if se is None else 100.0 * se) for t, e, v, se in pts if t and e is not None]
                 if not pts:
                     continue
-                ys = [p[1] for p in pts]
-                lower = [min(p[3], p[1] - FLOOR) for p in pts]  # a bar never below the floor of the log axis
-                line = ax.errorbar([p[0] for p in pts], ys, yerr=[lower, [p[3] for p in pts]],
-                                   marker=MARKERS[n % len(MARKERS)], label=knob, capsize=2)[0]
+                marker = MARKERS[n % len(MARKERS)]
+                line, = ax.plot([p[0] for p in pts], [max(p[1], FLOOR) for p in pts], "-", marker=marker, label=knob,
+                                markersize=6)
+                colour = line.get_color()
+                # Hollow: the error is within twice its standard error over the seeds (not told from zero).
+                for t, e, v, se in pts:
+                    if se is not None and e <= 2.0 * se:
+                        ax.plot([t], [max(e, FLOOR)], marker=marker, markersize=6, markerfacecolor="white", color=colour)
                 for t, e, v, _ in pts:
-                    ax.annotate(v, (t, e), textcoords="offset points", xytext=(3, 3), fontsize=7, color=line.get_color())
+                    if e > FLOOR:
+                        ax.annotate(v, (t, e), textcoords="offset points", xytext=(3, 3), fontsize=7, color=colour)
             if noise.get(q) is not None:
                 ax.axhspan(FLOOR, max(100.0 * noise[q], FLOOR), color="0.85", zorder=0, label="noise floor (dt 1-3 ppm longer)")
             ax.set_xscale("log")
             ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
-            ax.xaxis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+            ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
             ax.set_yscale("log")
             ax.set_xlabel("wall time per run [s] (this machine)")
             ax.set_ylabel(f"|error| of {label} [%]")
             ax.grid(True, which="both", alpha=0.3)
         axes.flat[0].legend(fontsize=8)
         where = "SHPB" if rate == "shpb" else f"platen {rate} 1/s"
-        fig.suptitle(f"What accuracy costs: {title} ({where}); error against each knob's finest value")
+        fig.suptitle(f"What accuracy costs: {title} ({where}); error against each knob's finest value\n"
+                     f"hollow: within 2 standard errors over the seeds; on the floor ({FLOOR:g} %): identical results",
+                     fontsize=10)
         fig.tight_layout()
         stem = os.path.join(out_dir, f"study-{rate}")
         for ext in ("png", "svg"):
