@@ -24,6 +24,9 @@ DifTable make_dif_table(const std::vector<RunSummary>& runs, const RunSummary& r
   DifTable t{o, ref, {}};
   const double ref90 = mc1990_compression_dif(ref.rate_per_s, o.f_cm_Pa), ref10 = mc2010_compression_dif(ref.rate_per_s);
   for (const auto& r : runs) {
+    if (r.test == "brazilian" || ref.test == "brazilian")
+      throw std::invalid_argument("DIF table: " + (r.test == "brazilian" ? r.path : ref.path) +
+                                  " is a Brazilian (tension) test; the table compares compressive strengths");
     DifRow row;
     row.run = r;
     row.dif = r.strength_Pa / ref.strength_Pa;

@@ -10,6 +10,7 @@ namespace kolsky {
 
 bool RunSummary::apparent() const {
   if (loading == "shpb") return !R_at_peak || *R_at_peak > 0.05;
+  if (test == "brazilian" && !split_through_centre.value_or(false)) return true;
   return !transits_before_peak || *transits_before_peak < 2.0 || !wave_stress_ratio || *wave_stress_ratio > 0.5;
 }
 
@@ -20,6 +21,7 @@ std::string RunSummary::indicators() const {
     o << "R at peak " << (R_at_peak ? *R_at_peak : -1.0);
   } else {
     o << "N_tr " << transits_before_peak.value_or(0.0) << ", rho c v/f_c " << wave_stress_ratio.value_or(0.0);
+    if (test == "brazilian") o << (split_through_centre.value_or(false) ? ", split through the centre" : ", NOT split through the centre");
   }
   if (apparent()) o << (loading == "shpb" ? " (not in equilibrium)" : " (wave dominated)");
   return o.str();
@@ -38,6 +40,12 @@ RunSummary read_run_summary(const std::string& path) {
   if (s.loading == "platen") {
     s.rate_per_s = f.number("/meta", "platen_strain_rate_per_s");
     s.strength_Pa = f.number("/meta", "peak_stress_Pa");
+    s.test = f.text_or("/meta", "test", "compression");
+    if (s.test == "brazilian") {
+      s.strength_Pa = f.number("/meta", "splitting_tensile_strength_Pa");  // f_t = k 2 P / (pi D t)
+      s.label += " (Brazilian)";
+      if (const auto v = f.number_if("/meta", "brazilian_split_through_centre")) s.split_through_centre = *v > 0.0;
+    }
     s.strain_at_peak = f.number_if("/meta", "strain_at_peak");
     s.E_Pa = f.number_if("/meta", "E_secant_10_40_Pa");
     s.transits_before_peak = f.number_if("/meta", "transits_before_peak");

@@ -12,15 +12,18 @@ namespace kolsky {
 struct RunSummary {
   std::string path, label;  // label: the scene's name and its --set overrides
   std::string loading;      // "platen" or "shpb"
+  std::string test = "compression";  // platen: "compression" or "brazilian" (strength_Pa is then f_t)
   std::string status;       // "completed" or "aborted: ..."
   double rate_per_s = 0.0, strength_Pa = 0.0;
   std::optional<double> strain_at_peak, E_Pa;
   std::optional<double> transits_before_peak, wave_stress_ratio;  // platen
   std::optional<double> R_at_peak;                                // SHPB
+  std::optional<bool> split_through_centre;                       // Brazilian
   double wall_seconds = 0.0;
   bool completed() const { return status == "completed"; }
-  // Wave dominated (platen: N_tr < 2 or rho c v / f_c > 0.5, REFERENCES.md 6.2) or out of
-  // equilibrium (SHPB: R > 0.05): the strength is apparent, not a material property.
+  // Wave dominated (platen: N_tr < 2 or rho c v / f_c > 0.5, REFERENCES.md 6.2), out of
+  // equilibrium (SHPB: R > 0.05), or a Brazilian disc that did not split through its centre: the
+  // strength is apparent, not a material property.
   bool apparent() const;
   std::string indicators() const;  // in words, for tables
 };

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "brazilian_check.hpp"
 #include "csv_field.hpp"  // join_overrides: a run names the variant it was
 #include "interrupt.hpp"
 #include "run_file.hpp"
@@ -160,12 +161,29 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
   std::optional<StressStrainMetrics> metrics;
   std::optional<InertiaIndicators> inertia;
+  std::optional<SplitCheck> split;  // a Brazilian test: did the disc split through its centre?
+  if (platen && parsed.platen->test == "brazilian" && platen->peak_snapshot()) {
+    const int load = parsed.platen->axis, cyl = rep.cylinder_axis;
+    const int across = D == 2 ? 1 - load : 3 - load - cyl;
+    std::vector<double> centre(3, 0.0);
+    for (int k = 0; k < D; ++k) centre[k] = 0.5 * (rep.box_min[k] + rep.box_max[k]);
+    split = check_split(*platen->peak_snapshot(), sim.bonds, sim.particles.id, centre, rep.cylinder_radius_m, load, across);
+  }
   if (platen) {
     metrics = stress_strain_metrics(platen->curve_strain(), platen->curve_stress_Pa(), 0.1, 0.4,
                                     platen->curve_arrival_index());
     inertia = platen->inertia();
     const auto& in = *inertia;
     file.set_number_attribute("/meta", "peak_stress_Pa", platen->peak().stress_Pa);
+    file.set_text_attribute("/meta", "test", parsed.platen->test);
+    if (parsed.platen->test == "brazilian") {
+      file.set_number_attribute("/meta", "splitting_tensile_strength_Pa", platen->splitting_tensile_strength_Pa());
+      if (split) {
+        file.set_number_attribute("/meta", "brazilian_bonds_broken_at_peak", static_cast<double>(split->broken));
+        file.set_number_attribute("/meta", "brazilian_bonds_in_band", static_cast<double>(split->in_band));
+        file.set_number_attribute("/meta", "brazilian_split_through_centre", split->valid() ? 1.0 : 0.0);
+      }
+    }
     file.set_number_attribute("/meta", "strain_at_peak", platen->peak().strain);
     file.set_number_attribute("/meta", "transient_peak_stress_Pa", platen->transient_peak().stress_Pa);
     if (metrics->E_Pa) file.set_number_attribute("/meta", "E_secant_10_40_Pa", *metrics->E_Pa);
@@ -242,6 +260,15 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
     std::cout << (res.aborted() ? "  highest stress before the stop (not a confirmed f_c) = " : "  peak stress f_c = ")
               << platen->peak().stress_Pa / 1e6 << " MPa at strain " << platen->peak().strain
               << " (alpha_d = " << sim.damping_alpha << ")\n";
+    if (parsed.platen->test == "brazilian")
+      std::cout << "  Brazilian test: splitting tensile strength f_t = k 2 P / (pi D t) = "
+                << platen->splitting_tensile_strength_Pa() / 1e6 << " MPa (the peak stress above is P / (D t)); "
+                << (split && split->valid()
+                        ? "the disc split through its centre"
+                        : "NOT a splitting failure: the bonds broken by the peak are not along the loaded diameter "
+                          "(a contact failure under a platen; soften the platens, platen.E_c, or widen the flats)")
+                << " (" << (split ? split->in_band : 0) << " of " << (split ? split->broken : 0)
+                << " bonds broken by the peak within R/4 of the loaded diameter)\n";
     const auto& tp = platen->transient_peak();
     if (platen->arrival_time_s() && tp.stress_Pa > 0.5 * platen->peak().stress_Pa)
       std::cout << "  impact transient before the load reached the bottom platen: mean stress " << tp.stress_Pa / 1e6

@@ -24,6 +24,19 @@ ParsedScene parse_scene(const std::string& path, const std::vector<std::string>&
     if (!p) reader.fail("time_step.rule", "a [platen] loading (the paper's step is 1e-8 s / strain rate)", "\"paper\"");
     e.time_step.fixed_s = 1e-8 / p->strain_rate_per_s;
   }
+  if (p && p->test == "brazilian") {
+    // The Brazilian formula needs a disc (2D) or a cylinder loaded across its axis (3D).
+    const auto& shape = e.particles.shape;
+    const bool disc = e.particles.kind == "generate" && shape.kind == SpecimenShape::Kind::cylinder && shape.axis != p->axis;
+    if (disc && shape.flat_half_angle_rad > 0.0 && shape.flat_axis != p->axis)
+      reader.fail("particles.generate.flats_axis", "the platen axis (the flats are where the platens press)",
+                  std::string(1, static_cast<char>('x' + shape.flat_axis)));
+    if (!disc)
+      reader.fail("platen.test", std::string("a ") + (e.dimension == 2 ? "disc (particles.generate.shape = \"disc\")" :
+                                              "cylinder across the loading axis (particles.generate.shape = \"cylinder\", "
+                                              "cylinder_axis not the platen axis)") + " for a Brazilian test",
+                  "a " + shape.name());
+  }
   if (e.mass_scale != 1.0) {
     if (!p) reader.fail("mass_scaling.factor", "a [platen] loading (the inertial number needs its strain rate)", "no platen");
     if (!p->mass_scaling_reference_stress_Pa)

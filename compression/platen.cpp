@@ -15,6 +15,7 @@ std::optional<PlatenSpec> read_platen_scene(SceneReader& r, int dimension) {
   s.mu_deg = r.quantity("platen.mu_c", Unit::angle_deg, {0.0, 89.9}, 0.0);
   s.nu_c = r.quantity("platen.nu_c", Unit::none, {0.0, 10.0}, 0.2);
   s.ramp_time_s = r.quantity("platen.ramp_time", Unit::time, {0.0, 1e6}, 0.0);
+  s.test = r.text_value("platen.test", {"compression", "brazilian"}, std::string("compression"));
   if (r.has("platen.snapshot_strains")) {
     s.snapshot_strains = r.vector("platen.snapshot_strains", Unit::none, SceneReader::kAnyLength, {0.0, 1.0, true});
     if (!std::is_sorted(s.snapshot_strains.begin(), s.snapshot_strains.end()))
@@ -41,6 +42,19 @@ PlatenTest<D>::PlatenTest(const PlatenSpec& spec, const SpecimenReport& sp) : sp
   // Walls are placed on the specimen's extreme surfaces.
   box_lo_ = sp.box_min[spec.axis];
   box_hi_ = sp.box_max[spec.axis];
+  if (sp.cylinder_axis >= 0) {
+    disc_diameter_m_ = 2.0 * sp.cylinder_radius_m;
+    disc_thickness_m_ = D == 2 ? sp.depth_m : sp.box_max[sp.cylinder_axis] - sp.box_min[sp.cylinder_axis];
+    flat_half_angle_rad_ = sp.flat_half_angle_rad;
+  }
+}
+
+template <int D>
+double PlatenTest<D>::splitting_tensile_strength_Pa() const {
+  if (!(disc_diameter_m_ > 0.0 && disc_thickness_m_ > 0.0)) return 0.0;
+  const double a = flat_half_angle_rad_;
+  const double k = a > 0.0 ? (std::sin(2.0 * a) - a) / a : 1.0;
+  return k * 2.0 * peak().stress_Pa * area_m2_ / (M_PI * disc_diameter_m_ * disc_thickness_m_);
 }
 
 template <int D>

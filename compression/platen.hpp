@@ -21,6 +21,9 @@ namespace kolsky {
 
 struct PlatenSpec {
   double strain_rate_per_s = 0.0;
+  // "compression" (uniaxial, stress = force / section) or "brazilian": a disc (2D) or a cylinder
+  // across its axis (3D) split between the platens, f_t = 2 P / (pi D t) at the peak force P.
+  std::string test = "compression";
   std::optional<double> E_c_Pa;  // default: the stiffest interface of the scene
   double mu_deg = 0.0;
   double nu_c = 0.2;
@@ -69,6 +72,11 @@ class PlatenTest {
 
   double height_m() const { return height_m_; }
   double area_m2() const { return area_m2_; }
+  // Brazilian test: the splitting tensile strength k 2 P / (pi D t) of the peak force P (D the disc's
+  // diameter, t its thickness: the depth in 2D, the cylinder's length in 3D), k = (sin 2a - a) / a
+  // for a load spread over flats of 2a (Hondros' solution at the centre; 1 for a point load, 0.96
+  // at 2a = 20 deg).
+  double splitting_tensile_strength_Pa() const;
   double platen_speed_m_s() const { return spec_.strain_rate_per_s * height_m_; }
   double strain() const;
   double stress_top_Pa() const;
@@ -97,6 +105,7 @@ class PlatenTest {
  private:
   PlatenSpec spec_;
   double height_m_ = 0.0, area_m2_ = 0.0;
+  double disc_diameter_m_ = 0.0, disc_thickness_m_ = 0.0, flat_half_angle_rad_ = 0.0;
   Simulation<D>* sim_ = nullptr;
   std::size_t bottom_ = 0, top_ = 0;
   double box_lo_ = 0.0, box_hi_ = 0.0;

@@ -263,9 +263,22 @@ EngineScene read_engine_scene(SceneReader& r) {
     ps.packing_fraction = r.quantity(g + "packing_fraction", Unit::none, {0.1, D == 2 ? 0.86 : 0.64}, 0.0);
     // Outline: a box (2D: rectangle) or, in 3D, a cylinder whose diameter is the box across its axis.
     ps.shape.box_m = ps.box_m;
-    const std::string shape = r.text_value(g + "shape", D == 2 ? std::vector<std::string>{"box"}
+    const std::string shape = r.text_value(g + "shape", D == 2 ? std::vector<std::string>{"box", "disc"}
                                                                : std::vector<std::string>{"box", "cylinder"},
                                            std::string("box"));
+    if (shape == "disc") {  // 2D: a cylinder along z, the disc of a Brazilian test
+      ps.shape.kind = SpecimenShape::Kind::cylinder;
+      ps.shape.axis = 2;
+      if (std::abs(ps.box_m[0] - ps.box_m[1]) > 1e-9 * ps.box_m[0])
+        r.fail(g + "size", "equal sizes (they are the disc's diameter)", num(ps.box_m[0] * 1e3) + " and " + num(ps.box_m[1] * 1e3) + " mm");
+    }
+    // A flattened Brazilian disc (ISRM: loading over an arc rather than at a point, which crushes).
+    ps.shape.flat_half_angle_rad = 0.5 * r.quantity(g + "flats", Unit::angle_deg, {0.0, 30.0}, 0.0) * M_PI / 180.0;
+    ps.shape.flat_axis = r.text_value(g + "flats_axis", D == 2 ? std::vector<std::string>{"x", "y"}
+                                                               : std::vector<std::string>{"x", "y", "z"},
+                                      std::string(D == 2 ? "y" : "z"))[0] - 'x';
+    if (shape == "box" && ps.shape.flat_half_angle_rad > 0.0)
+      r.fail(g + "flats", "flats only on a disc or a cylinder (shape = \"disc\" or \"cylinder\")", "a box");
     if (shape == "cylinder") {
       ps.shape.kind = SpecimenShape::Kind::cylinder;
       ps.shape.axis = r.text_value(g + "cylinder_axis", {"x", "y", "z"}, std::string("z"))[0] - 'x';
@@ -274,6 +287,9 @@ EngineScene read_engine_scene(SceneReader& r) {
         r.fail(g + "size", "equal sizes across the cylinder's axis (they are its diameter)",
                num(ps.box_m[a] * 1e3) + " and " + num(ps.box_m[b] * 1e3) + " mm");
     }
+    if (ps.shape.flat_half_angle_rad > 0.0 && ps.shape.flat_axis == ps.shape.axis)
+      r.fail(g + "flats_axis", "an axis across the disc (the flats are where the platens press)",
+             std::string(1, static_cast<char>('x' + ps.shape.axis)) + ", the cylinder's own axis");
     ps.phase = r.text_value(g + "phase", {});
     if (s.interfaces.phase_index(ps.phase) < 0) r.fail(g + "phase", "a phase defined under [materials]", "\"" + ps.phase + "\"");
   } else {

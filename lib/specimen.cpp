@@ -33,6 +33,11 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
   if (shape == "cylinder")
     o << "\n  cylinder of radius " << cylinder_radius_m * 1e3 << " mm along " << static_cast<char>('x' + cylinder_axis)
       << ", carved from the box packing (" << carved << " spheres outside it removed)";
+  if (shape == "disc")
+    o << "\n  disc of radius " << cylinder_radius_m * 1e3 << " mm"
+      << (flat_half_angle_rad > 0.0 ? " with flats of 2 alpha = " + std::to_string(2.0 * flat_half_angle_rad * 180.0 / M_PI) + " deg"
+                                    : std::string())
+      << ", carved from the box packing (" << carved << " spheres outside it removed)";
   if (rigid)
     o << "\n  rigid clumps: " << rigid_clumps << " bodies of " << rigid_members << " spheres; "
       << bonds_inside_rigid_clumps << " bonds inside them dropped (coordination counts the bonds left)";
@@ -195,8 +200,9 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
       rep.carved = P.size() - kept.size();
       P = P.select(kept);
       std::iota(P.id.begin(), P.id.end(), 0);
-      rep.shape = "cylinder";
+      rep.shape = src.shape.name();
       rep.cylinder_axis = src.shape.axis;
+      rep.flat_half_angle_rad = src.shape.flat_half_angle_rad;
       // The radius the spheres reach (the outline's, less the gap the carving leaves).
       const int a = (src.shape.axis + 1) % 3, b = (src.shape.axis + 2) % 3;
       for (std::size_t i = 0; i < P.size(); ++i) {

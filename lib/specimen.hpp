@@ -28,6 +28,7 @@ struct SpecimenReport {
   std::string shape = "box";             // the outline (box or cylinder)
   int cylinder_axis = -1;                // a cylinder's axis, -1 for a box
   double cylinder_radius_m = 0.0;        // a cylinder's radius (its outline's, spheres inside it)
+  double flat_half_angle_rad = 0.0;      // a flattened disc's flats: each subtends 2 alpha
   std::size_t carved = 0;                // spheres of the box packing left outside the outline
   // Cross-section normal to an axis that loading uses (2D: width x depth).
   double cross_section_m2(int axis) const;

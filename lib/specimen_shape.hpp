@@ -1,6 +1,7 @@
 #pragma once
-// The outline of a specimen (issue 3: rectangle in 2D, box and cylinder in 3D; discs and notched
-// beams come later, so a shape is a kind plus what it needs). The packing is generated in the
+// The outline of a specimen (issue 3: rectangle in 2D, box and cylinder in 3D; issue 6: the disc of a
+// 2D Brazilian test, a cylinder along z in 2D; notched beams come later, so a shape is a kind plus
+// what it needs). The packing is generated in the
 // shape's bounding box from the origin and carved: a sphere stays if it lies wholly inside.
 #include <cmath>
 #include <string>
@@ -13,8 +14,12 @@ struct SpecimenShape {
   Kind kind = Kind::box;
   std::vector<double> box_m;  // bounding box from the origin
   int axis = 2;               // cylinder axis (its diameter is the box's extent across it)
+  // Flats of a flattened Brazilian disc: two faces normal to `flat_axis`, each subtending 2 alpha at
+  // the centre (0: none), cut at R cos(alpha) from the centre so that the platens spread the load.
+  double flat_half_angle_rad = 0.0;
+  int flat_axis = 1;
 
-  std::string name() const { return kind == Kind::box ? "box" : "cylinder"; }
+  std::string name() const { return kind == Kind::box ? "box" : box_m.size() == 2 ? "disc" : "cylinder"; }
   double radius_m() const { return 0.5 * box_m[(axis + 1) % 3]; }
   // Whether a point lies at least `inset_m` inside (a sphere of radius r lies wholly inside: contains(x, r)).
   template <class Vec>
@@ -24,13 +29,17 @@ struct SpecimenShape {
     if (kind == Kind::box) return true;
     const int a = (axis + 1) % 3, b = (axis + 2) % 3;
     const double dx = x[a] - 0.5 * box_m[a], dy = x[b] - 0.5 * box_m[b], R = radius_m() - inset_m;
+    if (flat_half_angle_rad > 0.0 &&
+        std::abs(x[flat_axis] - 0.5 * box_m[flat_axis]) > radius_m() * std::cos(flat_half_angle_rad) - inset_m)
+      return false;
     return dx * dx + dy * dy <= R * R;
   }
-  // Area (2D) or volume (3D).
+  // Area (2D) or volume (3D); a flattened disc's flats are small (2 alpha <= 30 deg: < 1.2 %) and
+  // not subtracted.
   double measure() const {
     double m = 1.0;
     for (double s : box_m) m *= s;
-    return kind == Kind::box ? m : M_PI * radius_m() * radius_m() * box_m[axis];
+    return kind == Kind::box ? m : M_PI * radius_m() * radius_m() * (box_m.size() == 3 ? box_m[axis] : 1.0);
   }
   // Cross-section normal to `load_axis` (3D; a 2D caller multiplies its width by the depth).
   double cross_section(int load_axis) const {

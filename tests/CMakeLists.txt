@@ -29,6 +29,7 @@ add_executable(kolsky_tests
   test_vtk_export.cpp
   test_study.cpp
   test_calibrate.cpp
+  test_brazilian.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_app kolsky_shpb Catch2::Catch2 PNG::PNG)

@@ -1,0 +1,73 @@
+// The Brazilian (splitting) test (issue 6): the flattened disc carved from the packing, the splitting
+// tensile strength k 2 P / (pi D t) of the peak force, and the check that tells a split through the
+// centre from a contact failure under a platen.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <stdexcept>
+
+#include "dif_table.hpp"
+#include "run_file_reader.hpp"
+#include "run_summary.hpp"
+#include "scene_run.hpp"
+#include "support.hpp"
+
+using namespace kolsky;
+
+namespace {
+
+const std::string kDisc = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/brazilian-2d.toml";
+
+}  // namespace
+
+TEST_CASE("a flattened disc keeps only spheres inside the circle and between the flats", "[brazilian]") {
+  SceneRun<2> run(parse_scene(kDisc));
+  const auto& P = run.sim.particles;
+  const double R = 10e-3, c = 10e-3, alpha = 10.0 * M_PI / 180.0;  // 20 mm disc, flats of 2 alpha = 20 deg
+  double reach = 0.0, top = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double dx = P.position[i].x() - c, dy = P.position[i].y() - c;
+    reach = std::max(reach, std::hypot(dx, dy) + P.radius[i]);
+    top = std::max(top, std::abs(dy) + P.radius[i]);
+  }
+  CHECK(reach <= R * (1 + 1e-12));
+  CHECK(top <= R * std::cos(alpha) * (1 + 1e-12));  // the flats at R cos(alpha)
+  CHECK(top > R * std::cos(alpha) - 2 * 0.25e-3);   // and the platens meet them (within a sphere)
+  CHECK(run.specimen.shape == "disc");
+  CHECK(run.specimen.cylinder_radius_m == Approx(R).epsilon(0.01));
+}
+
+TEST_CASE("a disc between soft bearing strips splits through its centre, and f_t = k 2 P / (pi D t)", "[brazilian]") {
+  const auto dir = test::temp_dir("brazilian");
+  REQUIRE(test::run_kolsky(kDisc, dir + "/soft").status == 0);
+  const RunFileReader f(dir + "/soft/run.h5");
+  // The peak stress is P / (D t) over the loaded width D, so f_t / stress = k 2 / pi with
+  // k = (sin 2a - a) / a = 0.9598 at 2a = 20 deg; the width of the spheres is D to within their gap
+  // to the outline (1 %).
+  const double a = 10.0 * M_PI / 180.0, k = (std::sin(2 * a) - a) / a;
+  CHECK(f.number("/meta", "splitting_tensile_strength_Pa") / f.number("/meta", "peak_stress_Pa") ==
+        Approx(k * 2.0 / M_PI).epsilon(0.01));
+  CHECK(f.number("/meta", "brazilian_split_through_centre") == 1.0);
+  const auto s = read_run_summary(dir + "/soft/run.h5");
+  CHECK(s.test == "brazilian");
+  CHECK(s.strength_Pa == f.number("/meta", "splitting_tensile_strength_Pa"));
+  CHECK_FALSE(s.apparent());
+
+  // Platens as stiff as the mortar: the disc fails under a platen first, and the run says so.
+  REQUIRE(test::run_kolsky(kDisc, dir + "/stiff", 0, {"platen.E_c=11.2 GPa"}).status == 0);
+  const auto stiff = read_run_summary(dir + "/stiff/run.h5");
+  CHECK(stiff.split_through_centre == std::optional<bool>(false));
+  CHECK(stiff.apparent());
+  CHECK_THAT(stiff.indicators(), Catch::Contains("NOT split through the centre"));
+  // A DIF table compares compressive strengths: a Brazilian run is refused.
+  CHECK_THROWS_WITH(make_dif_table({s}, s, DifOptions{}), Catch::Contains("Brazilian"));
+}
+
+TEST_CASE("a Brazilian test on a box or with flats off the platen axis is refused", "[brazilian][input]") {
+  const auto dir = test::temp_dir("brazilian-bad");
+  auto r = test::run_kolsky(kDisc, dir + "/box", 0, {"particles.generate.shape=box", "particles.generate.flats=0"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("platen.test") && Catch::Contains("disc"));
+  r = test::run_kolsky(kDisc, dir + "/flats", 0, {"particles.generate.flats_axis=x"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("flats_axis"));
+}
