@@ -1,5 +1,6 @@
 #include "calibrate_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,7 +21,8 @@ int calibrate_command(const CalibrateOptions& o) {
   namespace fs = std::filesystem;
   try {
     const ParsedScene base = parse_scene(o.scene_path, o.overrides);
-    if (!base.platen) throw InputError(o.scene_path + ": calibration needs a [platen] scene (a quasi-static compression test)");
+    if (!base.platen || base.platen->test != "compression")
+      throw InputError(o.scene_path + ": calibration needs a [platen] compression scene (a quasi-static compression test)");
     CalibrationTarget target;
     const auto E = parse_quantity(o.E, Unit::pressure), f = parse_quantity(o.f_c, Unit::pressure);
     if (!E || *E <= 0.0) throw InputError("--E: expected a modulus > 0 such as \"3.5 GPa\", found \"" + o.E + "\"");
@@ -30,81 +32,119 @@ int calibrate_command(const CalibrateOptions& o) {
     target.f_c_Pa = *f;
     target.tolerance = o.tolerance;
     target.max_iterations = o.max_iterations;
+    if (!o.f_t.empty() || !o.tension_scene.empty()) {
+      const auto t = parse_quantity(o.f_t, Unit::pressure);
+      if (!t || *t <= 0.0) throw InputError("--f-t: expected a strength > 0 such as \"1 MPa\", found \"" + o.f_t + "\"");
+      if (o.tension_scene.empty()) throw InputError("--f-t needs --tension-scene: a Brazilian scene of the same material");
+      const ParsedScene tension = parse_scene(o.tension_scene, o.overrides);
+      if (!tension.platen || tension.platen->test != "brazilian")
+        throw InputError(o.tension_scene + ": --tension-scene needs a Brazilian test (platen.test = \"brazilian\")");
+      // The factors go to interfaces by name: the tension scene must have the same ones.
+      for (const auto& ip : base.engine.interfaces.interfaces()) {
+        bool found = false;
+        for (const auto& jp : tension.engine.interfaces.interfaces()) found = found || jp.name == ip.name;
+        if (!found) throw InputError(o.tension_scene + ": no interface \"" + ip.name + "\" (the compression scene's)");
+      }
+      if (tension.engine.concrete.given != base.engine.concrete.given)
+        throw InputError(o.tension_scene + ": both scenes must use [concrete] or both [interfaces]");
+      target.f_t_Pa = *t;
+    }
     const bool concrete = base.engine.concrete.given;
     const std::string out = o.output_dir.empty() ? "out/calibrate-" + fs::path(o.scene_path).stem().string() : o.output_dir;
     fs::create_directories(out);
     install_interrupt_handlers();
 
     std::ofstream csv(out + "/calibration.csv");
-    csv << "iteration,stiffness_factor,strength_factor,E_Pa,f_c_Pa,E_error,f_c_error,wave_dominated,status\n";
-    std::printf("calibrate %s: target E %.4g GPa, f_c %.4g MPa within %.3g %%; scaling %s\n", o.scene_path.c_str(),
-                target.E_Pa / 1e9, target.f_c_Pa / 1e6, 100.0 * target.tolerance,
-                concrete ? "the mortar's E_c, C, T (aggregate and ITZ follow by their factors)"
-                         : "every interface's E_c, C, T");
-    std::printf("%4s %12s %12s %10s %10s %9s %9s\n", "iter", "E_c factor", "C,T factor", "E[GPa]", "f_c[MPa]", "E err", "f_c err");
+    csv << "iteration,stiffness_factor,strength_factor,tension_ratio,E_Pa,f_c_Pa,f_t_Pa,E_error,f_c_error,f_t_error,"
+           "apparent,status\n";
+    std::printf("calibrate %s: target E %.4g GPa, f_c %.4g MPa", o.scene_path.c_str(), target.E_Pa / 1e9, target.f_c_Pa / 1e6);
+    if (target.f_t_Pa) std::printf(", f_t %.4g MPa (%s)", *target.f_t_Pa / 1e6, o.tension_scene.c_str());
+    std::printf(" within %.3g %%; scaling %s\n", 100.0 * target.tolerance,
+                concrete ? "the mortar's E_c, C, T (aggregate and ITZ follow by their factors)" : "every interface's E_c, C, T");
+    std::printf("%4s %11s %11s %9s %9s %9s %9s %8s %8s %8s\n", "iter", "E_c factor", "C factor", "T/C x", "E[GPa]", "f_c[MPa]",
+                "f_t[MPa]", "E err", "f_c err", "f_t err");
     std::fflush(stdout);
-    CalibrationStep step, best;
-    double best_error = INFINITY;
-    std::vector<double> f_errors;
-    int status = 3;
-    for (int it = 0; it < target.max_iterations && !interrupt_signal().load(); ++it) {
+    // One run of a scene with the step's factors, in OUT/<name>; its summary.
+    auto run_one = [&](const std::string& scene, const std::string& name, const CalibrationStep& step) {
       SweepCase c;
-      c.name = "iteration-" + std::to_string(it);
-      c.scene = o.scene_path;
+      c.name = name;
+      c.scene = scene;
       c.overrides = o.overrides;
       for (const auto& s : calibration_overrides(base.engine.interfaces, concrete, step)) c.overrides.push_back(s);
       PoolOptions pool;
       pool.cases_dir = out;
       pool.threads_per_run = o.threads;
       pool.program = o.program;
-      pool.tag = "  ";
       std::ostringstream quiet;  // the pool's running/completed lines: the table says it
       auto* old = std::cout.rdbuf(quiet.rdbuf());
       run_case_pool({&c}, pool);
       std::cout.rdbuf(old);
       const std::string h5 = case_dir(out, c) + "/run.h5";
-      if (!fs::exists(h5)) throw std::runtime_error("iteration " + std::to_string(it) + " wrote no run.h5: see " + case_dir(out, c) + "/log.txt");
-      const RunSummary s = read_run_summary(h5);
+      if (!fs::exists(h5)) throw std::runtime_error(name + " wrote no run.h5: see " + case_dir(out, c) + "/log.txt");
+      return read_run_summary(h5);
+    };
+    std::vector<CalibrationStep> done;
+    CalibrationStep step;
+    int status = 3;
+    for (int it = 0; it < target.max_iterations && !interrupt_signal().load(); ++it) {
+      const RunSummary s = run_one(o.scene_path, "iteration-" + std::to_string(it), step);
       step.E_Pa = s.E_Pa;
       step.f_c_Pa = s.strength_Pa;
-      const double eE = step.E_Pa ? *step.E_Pa / target.E_Pa - 1.0 : NAN, ef = *step.f_c_Pa / target.f_c_Pa - 1.0;
-      std::printf("%4d %12.6g %12.6g %10.5g %10.5g %8.3g%% %8.3g%%%s\n", it, step.stiffness_factor, step.strength_factor,
-                  step.E_Pa.value_or(NAN) / 1e9, *step.f_c_Pa / 1e6, 100.0 * eE, 100.0 * ef,
-                  s.apparent() ? "  (wave dominated: not a quasi-static test; lower the rate)" : "");
-      std::fflush(stdout);
-      csv << it << "," << step.stiffness_factor << "," << step.strength_factor << "," << step.E_Pa.value_or(NAN) << ","
-          << *step.f_c_Pa << "," << eE << "," << ef << "," << s.apparent() << "," << csv_field(s.status) << "\n";
-      const double worst = std::max(std::abs(eE), std::abs(ef));
-      if (std::isfinite(worst) && worst < best_error) {
-        best_error = worst;
-        best = step;
+      std::optional<RunSummary> t;
+      if (target.f_t_Pa) {
+        t = run_one(o.tension_scene, "iteration-" + std::to_string(it) + "-tension", step);
+        step.f_t_Pa = t->strength_Pa;
       }
-      f_errors.push_back(ef);
-      if (!s.completed()) {
-        std::printf("iteration %d stopped (%s): calibration ends here\n", it, s.status.c_str());
+      const double eE = step.E_Pa ? *step.E_Pa / target.E_Pa - 1.0 : NAN, ef = *step.f_c_Pa / target.f_c_Pa - 1.0;
+      const double et = target.f_t_Pa ? *step.f_t_Pa / *target.f_t_Pa - 1.0 : NAN;
+      const bool apparent = s.apparent() || (t && t->apparent());
+      std::printf("%4d %11.6g %11.6g %9.4g %9.5g %9.5g %9.5g %7.3g%% %7.3g%% %7.3g%%%s\n", it, step.stiffness_factor,
+                  step.strength_factor, step.tension_ratio, step.E_Pa.value_or(NAN) / 1e9, *step.f_c_Pa / 1e6,
+                  step.f_t_Pa.value_or(NAN) / 1e6, 100.0 * eE, 100.0 * ef, 100.0 * et,
+                  s.apparent()   ? "  (compression wave dominated: not quasi-static; lower the rate)"
+                  : t && t->apparent() ? "  (tension: not a split through the centre, see its log)"
+                                       : "");
+      std::fflush(stdout);
+      csv << it << "," << step.stiffness_factor << "," << step.strength_factor << "," << step.tension_ratio << ","
+          << step.E_Pa.value_or(NAN) << "," << *step.f_c_Pa << "," << step.f_t_Pa.value_or(NAN) << "," << eE << "," << ef
+          << "," << et << "," << apparent << "," << csv_field(s.status) << "\n";
+      done.push_back(step);
+      if (!s.completed() || (t && !t->completed())) {
+        std::printf("iteration %d stopped (%s): calibration ends here\n", it, (s.completed() ? t->status : s.status).c_str());
+        break;
+      }
+      if (t && t->apparent()) {
+        std::printf("the Brazilian disc did not split through its centre: its f_t is not a tensile strength, calibration "
+                    "ends here (soften its platens, platen.E_c, or widen the flats)\n");
         break;
       }
       if (step.converged(target)) {
         status = 0;
         break;
       }
-      if (it + 1 < target.max_iterations) step = next_step(step, target);
+      if (it + 1 < target.max_iterations) step = next_step(done, target);
     }
     csv.close();
-    if (status != 0 && f_errors.size() >= 4) {
-      // Errors that keep changing sign at the size of the tolerance are the specimen's round-off noise
-      // (a peak is a near-tie between cracks): no step of the factors can remove them.
-      double spread = 0.0;
-      for (std::size_t k = f_errors.size() - 3; k < f_errors.size(); ++k) spread = std::max(spread, std::abs(f_errors[k]));
-      std::printf("the last iterations scatter by up to %.3g %% around the target f_c: that is the specimen's noise "
-                  "(measure it: kolsky study accuracy SCENE --knobs noise); a tolerance below it cannot be met. Keeping "
-                  "the closest iteration.\n", 100.0 * spread);
+    // Not converged: keep the closest iteration, and name the scatter when it is the specimen's noise.
+    if (status != 0 && !done.empty()) {
+      const auto best = std::min_element(done.begin(), done.end(), [&](const CalibrationStep& a, const CalibrationStep& b) {
+        return a.worst_error(target) < b.worst_error(target);
+      });
+      if (done.size() >= 4)
+        std::printf("the last iterations stay %.3g %% or more from a target: if they change sign from one iteration to "
+                    "the next, that is the specimen's noise (measure it: kolsky study accuracy SCENE --knobs noise) and a "
+                    "tolerance below it cannot be met. Keeping the closest iteration.\n",
+                    100.0 * std::min_element(done.end() - 3, done.end(), [&](const auto& a, const auto& b) {
+                              return a.worst_error(target) < b.worst_error(target);
+                            })->worst_error(target));
+      step = *best;
     }
-    if (status != 0 && std::isfinite(best_error)) step = best;
     std::ofstream res(out + "/calibrated.txt");
     const auto sets = calibration_overrides(base.engine.interfaces, concrete, step);
     res << "# " << (status == 0 ? "calibrated" : "NOT converged; the closest iteration's") << " parameters for " << o.scene_path
-        << " (E " << step.E_Pa.value_or(NAN) << " Pa, f_c " << step.f_c_Pa.value_or(NAN) << " Pa)\n";
+        << " (E " << step.E_Pa.value_or(NAN) << " Pa, f_c " << step.f_c_Pa.value_or(NAN) << " Pa";
+    if (target.f_t_Pa) res << ", f_t " << step.f_t_Pa.value_or(NAN) << " Pa from " << o.tension_scene;
+    res << ")\n";
     std::string cmd = "kolsky run " + o.scene_path;
     for (const auto& s : o.overrides) cmd += " --set '" + s + "'";
     for (const auto& s : sets) {

@@ -1,8 +1,9 @@
 #pragma once
-// `kolsky calibrate SCENE --E 3.5GPa --f-c 5MPa`: scales the scene's contact moduli and bond strengths
-// (analysis/calibration.hpp) until its platen run gives the target E and f_c, each iteration a
-// `kolsky run` in OUT/iteration-<k>, reported as it finishes and tabled in OUT/calibration.csv;
-// the result is the --set lines in OUT/calibrated.txt.
+// `kolsky calibrate SCENE --E 3.5GPa --f-c 5MPa [--f-t 1MPa --tension-scene DISC.toml]`: scales the
+// scene's contact moduli and bond strengths (analysis/calibration.hpp) until its platen run gives the
+// target E and f_c (and the Brazilian scene the target f_t), each iteration a `kolsky run` of each in
+// OUT/iteration-<k>[-tension], reported as it finishes and tabled in OUT/calibration.csv; the result
+// is the --set lines in OUT/calibrated.txt.
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@ struct CalibrateOptions {
   std::string scene_path;
   std::vector<std::string> overrides;  // --set, for every run
   std::string E, f_c;                  // targets, e.g. "3.5 GPa", "5 MPa"
+  std::string f_t;                     // optional splitting tensile strength target, e.g. "1 MPa"
+  std::string tension_scene;           // the Brazilian scene that measures f_t (same interfaces)
   double tolerance = 0.02;
   int max_iterations = 8;
   std::string output_dir;  // default out/calibrate-<scene name>

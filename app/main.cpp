@@ -108,11 +108,13 @@ int main(int argc, char** argv) {
 
   kolsky::CalibrateOptions cal;
   auto* ccmd = app.add_subcommand("calibrate", "scale a platen scene's contact moduli and bond strengths (phase ratios kept) "
-                                               "until it gives a target E and f_c");
+                                               "until it gives a target E and f_c (and, with a Brazilian scene, f_t)");
   ccmd->add_option("scene", cal.scene_path, "a platen scene at a quasi-static rate")->required();
   ccmd->add_option("--E", cal.E, "target Young's modulus (secant 10-40 % of f_c), e.g. \"30 GPa\"")->required();
   ccmd->add_option("--f-c", cal.f_c, "target compressive strength, e.g. \"40 MPa\"")->required();
-  ccmd->add_option("--tolerance", cal.tolerance, "relative, on both (default 0.02)");
+  ccmd->add_option("--f-t", cal.f_t, "target splitting tensile strength, e.g. \"4 MPa\" (with --tension-scene)");
+  ccmd->add_option("--tension-scene", cal.tension_scene, "a Brazilian scene of the same material (platen.test = \"brazilian\")");
+  ccmd->add_option("--tolerance", cal.tolerance, "relative, on each target (default 0.02)");
   ccmd->add_option("--max-iterations", cal.max_iterations, "runs at most (default 8)")->check(CLI::Range(1, 100));
   ccmd->add_option("--set", cal.overrides, "KEY=VALUE over the scene's value for every run (repeatable)")->allow_extra_args(false);
   ccmd->add_option("-o,--output", cal.output_dir, "output directory (default: out/calibrate-<scene name>)");

@@ -29,14 +29,32 @@ TEST_CASE("calibration steps multiply each factor by target / measured, and writ
   s.E_Pa = 20e9;
   s.f_c_Pa = 50e6;
   CHECK_FALSE(s.converged(t));
-  const auto n = next_step(s, t);
+  const auto n = next_step({s}, t);
   CHECK(n.stiffness_factor == Approx(3.0));
   CHECK(n.strength_factor == Approx(0.4));
+  CHECK(n.tension_ratio == 1.0);  // no tension target: T follows C
   s.E_Pa = 30.5e9;
   s.f_c_Pa = 39.5e6;
   CHECK(s.converged(t));
   s.f_c_Pa.reset();
-  CHECK_THROWS_WITH(next_step(s, t), Catch::Contains("no E or no f_c"));
+  CHECK_THROWS_WITH(next_step({s}, t), Catch::Contains("no E or no f_c"));
+
+  // With a tension target the ratio T / C moves f_t / f_c: proportionally at the first step, then by
+  // the secant of the last two (here f_t / f_c grew as ratio^0.5, so the secant's slope is 0.5).
+  t.f_t_Pa = 4e6;  // f_t / f_c = 0.1 wanted
+  CalibrationStep a;
+  a.E_Pa = 30e9;
+  a.f_c_Pa = 40e6;
+  a.f_t_Pa = 2e6;  // 0.05 measured
+  const auto b = next_step({a}, t);
+  CHECK(b.tension_ratio == Approx(2.0));
+  CHECK(b.strength_factor == Approx(1.0));
+  CalibrationStep b_run = b;
+  b_run.E_Pa = 30e9;
+  b_run.f_c_Pa = 40e6;
+  b_run.f_t_Pa = 2e6 * std::sqrt(2.0);
+  const auto c = next_step({a, b_run}, t);
+  CHECK(c.tension_ratio == Approx(4.0));  // ratio^0.5 = 2 needs ratio 4
 
   InterfaceTable table;
   table.add_interface({"mortar", 11.2e9, 0.2, 0.32, 48e6, 24e6});
@@ -52,6 +70,9 @@ TEST_CASE("calibration steps multiply each factor by target / measured, and writ
   REQUIRE(all.size() == 6);
   CHECK(all[3] == "interfaces.aggregate.E_c=4.48e+10 Pa");
   CHECK(all[5] == "interfaces.aggregate.T=24000000 Pa");
+  f.tension_ratio = 1.5;  // T x strength x ratio, C x strength
+  CHECK(calibration_overrides(table, false, f)[2] == "interfaces.mortar.T=18000000 Pa");
+  CHECK(calibration_overrides(table, false, f)[1] == "interfaces.mortar.C=24000000 Pa");
 }
 
 TEST_CASE("calibrating a mortar plate to E and f_c 25 % higher lands on factors 1.25 and 1.25", "[calibrate]") {
@@ -108,5 +129,55 @@ TEST_CASE("calibrating a mortar plate to E and f_c 25 % higher lands on factors 
   CHECK(calibrate_command(o) == 2);
   o.E = "30 GPa";
   o.scene_path = std::string(KOLSKY_SOURCE_DIR) + "/cases/shpb/small-2d.toml";
+  CHECK(calibrate_command(o) == 2);
+}
+
+TEST_CASE("calibrating with a Brazilian disc: E, f_c and f_t all 25 % higher land on 1.25, 1.25 and ratio 1", "[calibrate][brazilian]") {
+  // The plate of the test above and the disc of cases/compression/brazilian-2d.toml share the mortar
+  // interface; by similarity the three targets at 1.25 x the plain values need every factor 1.25 and
+  // no change of T / C.
+  const auto scene = test::write_scene(test::platen_scene(2, 10.0, "post_peak_fraction = 0.7\n", 24, 48, 10.0, 0.01), "cal3");
+  const std::string disc = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/brazilian-2d.toml";
+  const auto dir = test::temp_dir("calibrate-tension");
+  REQUIRE(test::run_kolsky(scene, dir + "/plain").status == 0);
+  REQUIRE(test::run_kolsky(disc, dir + "/disc").status == 0);
+  const auto plain = read_run_summary(dir + "/plain/run.h5"), split = read_run_summary(dir + "/disc/run.h5");
+  REQUIRE(plain.E_Pa);
+  REQUIRE(split.split_through_centre == std::optional<bool>(true));
+  CalibrateOptions o;
+  o.scene_path = scene;
+  o.tension_scene = disc;
+  char E[32], f[32], ft[32];
+  std::snprintf(E, sizeof E, "%.9g Pa", 1.25 * *plain.E_Pa);
+  std::snprintf(f, sizeof f, "%.9g Pa", 1.25 * plain.strength_Pa);
+  std::snprintf(ft, sizeof ft, "%.9g Pa", 1.25 * split.strength_Pa);
+  o.E = E;
+  o.f_c = f;
+  o.f_t = ft;
+  o.tolerance = 0.06;  // the plate's f_c moves by up to 5 % for a 1 % change of the factors (round-off noise)
+  o.output_dir = dir + "/cal";
+  o.program = KOLSKY_BINARY;
+  std::ostringstream out;
+  auto* old = std::cout.rdbuf(out.rdbuf());
+  const int status = calibrate_command(o);
+  std::cout.rdbuf(old);
+  INFO(out.str());
+  REQUIRE(status == 0);
+  std::ifstream csv(o.output_dir + "/calibration.csv");
+  std::string line, last;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) last = line;
+  std::stringstream fields(last);
+  std::vector<std::string> v;
+  for (std::string x; std::getline(fields, x, ',');) v.push_back(x);
+  REQUIRE(v.size() > 4);
+  CHECK(std::stod(v[1]) == Approx(1.25).epsilon(0.04));
+  CHECK(std::stod(v[2]) == Approx(1.25).epsilon(0.04));
+  CHECK(std::stod(v[3]) == Approx(1.0).epsilon(0.04));
+
+  // --f-t without a Brazilian scene, or with a compression scene as the tension scene: exit 2.
+  o.tension_scene.clear();
+  CHECK(calibrate_command(o) == 2);
+  o.tension_scene = scene;
   CHECK(calibrate_command(o) == 2);
 }
