@@ -17,6 +17,39 @@
 
 using namespace kolsky;
 
+namespace {
+
+std::string pascals(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g Pa", v);
+  return b;
+}
+
+// Runs the calibration with stdout captured into `log`; returns its status and the fields of the
+// last row of calibration.csv.
+int calibrate_quiet(CalibrateOptions o, std::string& log, std::vector<std::string>& last_row, int& rows) {
+  o.program = KOLSKY_BINARY;
+  std::ostringstream out;
+  auto* old = std::cout.rdbuf(out.rdbuf());
+  const int status = calibrate_command(o);
+  std::cout.rdbuf(old);
+  log = out.str();
+  std::ifstream csv(o.output_dir + "/calibration.csv");
+  std::string line, last;
+  rows = 0;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    last = line;
+    ++rows;
+  }
+  last_row.clear();
+  std::stringstream fields(last);
+  for (std::string x; std::getline(fields, x, ',');) last_row.push_back(x);
+  return status;
+}
+
+}  // namespace
+
 TEST_CASE("calibration steps multiply each factor by target / measured, and write the interfaces' overrides",
           "[calibrate]") {
   CalibrationTarget t;
@@ -86,39 +119,22 @@ TEST_CASE("calibrating a mortar plate to E and f_c 25 % higher lands on factors 
 
   CalibrateOptions o;
   o.scene_path = scene;
-  char E[32], f[32];
-  std::snprintf(E, sizeof E, "%.9g Pa", 1.25 * *plain.E_Pa);
-  std::snprintf(f, sizeof f, "%.9g Pa", 1.25 * plain.strength_Pa);
-  o.E = E;
-  o.f_c = f;
+  o.E = pascals(1.25 * *plain.E_Pa);
+  o.f_c = pascals(1.25 * plain.strength_Pa);
   o.tolerance = 0.03;  // above the plate's round-off noise (~2 % on f_c); below it no calibration converges
   o.output_dir = dir + "/cal";
-  o.program = KOLSKY_BINARY;
-  std::ostringstream out;
-  auto* old = std::cout.rdbuf(out.rdbuf());
-  const int status = calibrate_command(o);
-  std::cout.rdbuf(old);
-  INFO(out.str());
-  REQUIRE(status == 0);
-  // The iterations and the factors they ended on.
-  std::ifstream csv(o.output_dir + "/calibration.csv");
-  std::string line, last;
+  std::string log;
+  std::vector<std::string> last;
   int rows = 0;
-  std::getline(csv, line);
-  while (std::getline(csv, line)) {
-    last = line;
-    ++rows;
-  }
+  const int status = calibrate_quiet(o, log, last, rows);
+  INFO(log);
+  REQUIRE(status == 0);
   CHECK(rows >= 2);  // the first run is the plain scene, 20 % low on both
   CHECK(rows <= 3);  // proportional relations: Newton converges in one step, two with the noise
-  std::stringstream fields(last);
-  std::string iteration, stiffness, strength;
-  std::getline(fields, iteration, ',');
-  std::getline(fields, stiffness, ',');
-  std::getline(fields, strength, ',');
+  REQUIRE(last.size() > 3);
   // Within 4 %: the calibration's own tolerance (3 %) on E and f_c, plus the noise of a brittle peak.
-  CHECK(std::stod(stiffness) == Approx(1.25).epsilon(0.04));
-  CHECK(std::stod(strength) == Approx(1.25).epsilon(0.04));
+  CHECK(std::stod(last[1]) == Approx(1.25).epsilon(0.04));
+  CHECK(std::stod(last[2]) == Approx(1.25).epsilon(0.04));
   std::ifstream res(o.output_dir + "/calibrated.txt");
   std::stringstream r;
   r << res.rdbuf();
@@ -147,29 +163,17 @@ TEST_CASE("calibrating with a Brazilian disc: E, f_c and f_t all 25 % higher lan
   CalibrateOptions o;
   o.scene_path = scene;
   o.tension_scene = disc;
-  char E[32], f[32], ft[32];
-  std::snprintf(E, sizeof E, "%.9g Pa", 1.25 * *plain.E_Pa);
-  std::snprintf(f, sizeof f, "%.9g Pa", 1.25 * plain.strength_Pa);
-  std::snprintf(ft, sizeof ft, "%.9g Pa", 1.25 * split.strength_Pa);
-  o.E = E;
-  o.f_c = f;
-  o.f_t = ft;
+  o.E = pascals(1.25 * *plain.E_Pa);
+  o.f_c = pascals(1.25 * plain.strength_Pa);
+  o.f_t = pascals(1.25 * split.strength_Pa);
   o.tolerance = 0.06;  // the plate's f_c moves by up to 5 % for a 1 % change of the factors (round-off noise)
   o.output_dir = dir + "/cal";
-  o.program = KOLSKY_BINARY;
-  std::ostringstream out;
-  auto* old = std::cout.rdbuf(out.rdbuf());
-  const int status = calibrate_command(o);
-  std::cout.rdbuf(old);
-  INFO(out.str());
-  REQUIRE(status == 0);
-  std::ifstream csv(o.output_dir + "/calibration.csv");
-  std::string line, last;
-  std::getline(csv, line);
-  while (std::getline(csv, line)) last = line;
-  std::stringstream fields(last);
+  std::string log;
   std::vector<std::string> v;
-  for (std::string x; std::getline(fields, x, ',');) v.push_back(x);
+  int rows = 0;
+  const int status = calibrate_quiet(o, log, v, rows);
+  INFO(log);
+  REQUIRE(status == 0);
   REQUIRE(v.size() > 4);
   CHECK(std::stod(v[1]) == Approx(1.25).epsilon(0.04));
   CHECK(std::stod(v[2]) == Approx(1.25).epsilon(0.04));
