@@ -25,8 +25,8 @@ std::string pascals(double v) {
   return b;
 }
 
-// Runs the calibration with stdout captured into `log`; returns its status and the fields of the
-// last row of calibration.csv.
+// Runs the calibration (its table goes to stdout; `log` holds what went through std::cout); returns
+// its status and the fields of the last row of calibration.csv.
 int calibrate_quiet(CalibrateOptions o, std::string& log, std::vector<std::string>& last_row, int& rows) {
   o.program = KOLSKY_BINARY;
   std::ostringstream out;
@@ -184,4 +184,36 @@ TEST_CASE("calibrating with a Brazilian disc: E, f_c and f_t all 25 % higher lan
   CHECK(calibrate_command(o) == 2);
   o.tension_scene = scene;
   CHECK(calibrate_command(o) == 2);
+}
+
+TEST_CASE("calibrating the small concrete sets the mortar, and aggregate and ITZ follow by their factors", "[calibrate][concrete]") {
+  // cases/compression/small-2d.toml at 10 1/s (12 wave transits before its peak): targets 20 % above
+  // its own E and f_c; with [concrete] only concrete.mortar.* is set, and the specimen's aggregate and
+  // ITZ interfaces scale with it (Table 1's factors), so similarity gives factors 1.2 and 1.2.
+  const std::string scene = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml";
+  const auto dir = test::temp_dir("calibrate-concrete");
+  const std::vector<std::string> set = {"stop.strain=0.006"};
+  REQUIRE(test::run_kolsky(scene, dir + "/plain", 0, set).status == 0);
+  const auto plain = read_run_summary(dir + "/plain/run.h5");
+  REQUIRE(plain.E_Pa);
+  CalibrateOptions o;
+  o.scene_path = scene;
+  o.overrides = set;
+  o.E = pascals(1.2 * *plain.E_Pa);
+  o.f_c = pascals(1.2 * plain.strength_Pa);
+  o.tolerance = 0.05;  // the concrete's f_c noise at this size (study: a few %)
+  o.output_dir = dir + "/cal";
+  std::string log;
+  std::vector<std::string> last;
+  int rows = 0;
+  const int status = calibrate_quiet(o, log, last, rows);
+  INFO(log);
+  REQUIRE(status == 0);
+  REQUIRE(last.size() > 3);
+  CHECK(std::stod(last[1]) == Approx(1.2).epsilon(0.06));
+  CHECK(std::stod(last[2]) == Approx(1.2).epsilon(0.06));
+  std::ifstream res(o.output_dir + "/calibrated.txt");
+  std::stringstream r;
+  r << res.rdbuf();
+  CHECK_THAT(r.str(), Catch::Contains("concrete.mortar.E_c=") && !Catch::Contains("interfaces."));
 }
