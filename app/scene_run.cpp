@@ -25,6 +25,10 @@ ParsedScene parse_scene(const std::string& path, const std::vector<std::string>&
     e.time_step.fixed_s = 1e-8 / p->strain_rate_per_s;
   }
   if (p && p->test == "brazilian") {
+    // 3D (a cylinder across its axis) is not validated yet: a first try lost contact with the platens
+    // before any bond broke, so it is refused rather than reported.
+    if (e.dimension == 3)
+      reader.fail("platen.test", "\"compression\" in 3D (the Brazilian test is validated in 2D, on a disc)", "\"brazilian\"");
     // The Brazilian formula needs a disc (2D) or a cylinder loaded across its axis (3D).
     const auto& shape = e.particles.shape;
     const bool disc = e.particles.kind == "generate" && shape.kind == SpecimenShape::Kind::cylinder && shape.axis != p->axis;

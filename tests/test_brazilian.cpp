@@ -70,4 +70,12 @@ TEST_CASE("a Brazilian test on a box or with flats off the platen axis is refuse
   r = test::run_kolsky(kDisc, dir + "/flats", 0, {"particles.generate.flats_axis=x"});
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("flats_axis"));
+  // 3D is refused until validated (a cylinder across its axis).
+  std::string text = test::platen_scene(3, 8.0, "[platen]\n", 24, 48, 10.0, 0.01);
+  text.replace(text.find("[platen]\n"), 9, "[platen]\ntest = \"brazilian\"\n");
+  text.replace(text.find("phase = \"mortar\"\n"), 17, "phase = \"mortar\"\nshape = \"cylinder\"\ncylinder_axis = \"x\"\n");
+  text = text.substr(0, text.rfind("[platen]\n"));  // the appended, now empty, second [platen]
+  r = test::run_kolsky(test::write_scene(text, "brazilian-3d"), dir + "/3d");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("platen.test") && Catch::Contains("2D"));
 }
