@@ -48,6 +48,19 @@ int calibrate_quiet(CalibrateOptions o, std::string& log, std::vector<std::strin
   return status;
 }
 
+// Runs a calibration that must converge; returns the factors of its last iteration (stiffness,
+// strength, tension ratio).
+std::vector<double> converged_factors(const CalibrateOptions& o, int* iterations = nullptr) {
+  std::string log;
+  std::vector<std::string> last;
+  int rows = 0;
+  const int status = calibrate_quiet(o, log, last, rows);
+  REQUIRE(status == 0);
+  REQUIRE(last.size() > 3);
+  if (iterations) *iterations = rows;
+  return {std::stod(last[1]), std::stod(last[2]), std::stod(last[3])};
+}
+
 }  // namespace
 
 TEST_CASE("calibration steps multiply each factor by target / measured, and write the interfaces' overrides",
@@ -123,18 +136,13 @@ TEST_CASE("calibrating a mortar plate to E and f_c 25 % higher lands on factors 
   o.f_c = pascals(1.25 * plain.strength_Pa);
   o.tolerance = 0.03;  // above the plate's round-off noise (~2 % on f_c); below it no calibration converges
   o.output_dir = dir + "/cal";
-  std::string log;
-  std::vector<std::string> last;
   int rows = 0;
-  const int status = calibrate_quiet(o, log, last, rows);
-  INFO(log);
-  REQUIRE(status == 0);
+  const auto k = converged_factors(o, &rows);
   CHECK(rows >= 2);  // the first run is the plain scene, 20 % low on both
   CHECK(rows <= 3);  // proportional relations: Newton converges in one step, two with the noise
-  REQUIRE(last.size() > 3);
   // Within 4 %: the calibration's own tolerance (3 %) on E and f_c, plus the noise of a brittle peak.
-  CHECK(std::stod(last[1]) == Approx(1.25).epsilon(0.04));
-  CHECK(std::stod(last[2]) == Approx(1.25).epsilon(0.04));
+  CHECK(k[0] == Approx(1.25).epsilon(0.04));
+  CHECK(k[1] == Approx(1.25).epsilon(0.04));
   std::ifstream res(o.output_dir + "/calibrated.txt");
   std::stringstream r;
   r << res.rdbuf();
@@ -168,16 +176,10 @@ TEST_CASE("calibrating with a Brazilian disc: E, f_c and f_t all 25 % higher lan
   o.f_t = pascals(1.25 * split.strength_Pa);
   o.tolerance = 0.06;  // the plate's f_c moves by up to 5 % for a 1 % change of the factors (round-off noise)
   o.output_dir = dir + "/cal";
-  std::string log;
-  std::vector<std::string> v;
-  int rows = 0;
-  const int status = calibrate_quiet(o, log, v, rows);
-  INFO(log);
-  REQUIRE(status == 0);
-  REQUIRE(v.size() > 4);
-  CHECK(std::stod(v[1]) == Approx(1.25).epsilon(0.04));
-  CHECK(std::stod(v[2]) == Approx(1.25).epsilon(0.04));
-  CHECK(std::stod(v[3]) == Approx(1.0).epsilon(0.04));
+  const auto k = converged_factors(o);
+  CHECK(k[0] == Approx(1.25).epsilon(0.04));
+  CHECK(k[1] == Approx(1.25).epsilon(0.04));
+  CHECK(k[2] == Approx(1.0).epsilon(0.04));
 
   // --f-t without a Brazilian scene, or with a compression scene as the tension scene: exit 2.
   o.tension_scene.clear();
@@ -203,15 +205,9 @@ TEST_CASE("calibrating the small concrete sets the mortar, and aggregate and ITZ
   o.f_c = pascals(1.2 * plain.strength_Pa);
   o.tolerance = 0.05;  // the concrete's f_c noise at this size (study: a few %)
   o.output_dir = dir + "/cal";
-  std::string log;
-  std::vector<std::string> last;
-  int rows = 0;
-  const int status = calibrate_quiet(o, log, last, rows);
-  INFO(log);
-  REQUIRE(status == 0);
-  REQUIRE(last.size() > 3);
-  CHECK(std::stod(last[1]) == Approx(1.2).epsilon(0.06));
-  CHECK(std::stod(last[2]) == Approx(1.2).epsilon(0.06));
+  const auto k = converged_factors(o);
+  CHECK(k[0] == Approx(1.2).epsilon(0.06));
+  CHECK(k[1] == Approx(1.2).epsilon(0.06));
   std::ifstream res(o.output_dir + "/calibrated.txt");
   std::stringstream r;
   r << res.rdbuf();
