@@ -16,6 +16,16 @@ struct BondTable {
   std::vector<FailureMode> failure;
 
   std::size_t size() const { return i.size(); }
+  // Bonds are added one by one while the specimen is built; the run keeps them all, so the growth
+  // reserve (up to 2x) is returned once they are complete.
+  void shrink_to_fit() {
+    i.shrink_to_fit();
+    j.shrink_to_fit();
+    interface_type.shrink_to_fit();
+    initial_overlap_m.shrink_to_fit();
+    step_broken.shrink_to_fit();
+    failure.shrink_to_fit();
+  }
 
   void add(std::int32_t a, std::int32_t b, std::uint8_t iface, double u0) {
     i.push_back(a < b ? a : b);

@@ -34,6 +34,7 @@ void Simulation<D>::initialise() {
     skin_m = 0.3 * mean_r;
   }
   broken.assign(InterfaceTable::kMaxInterfaces * 2, 0);
+  bonds.shrink_to_fit();
   if (mass_scale != 1.0) {
     for (std::size_t i = 0; i < n; ++i) {
       particles.mass[i] *= mass_scale;
