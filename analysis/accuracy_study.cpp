@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <stdexcept>
 
 #include "scene_reader.hpp"
@@ -33,7 +34,7 @@ bool same(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::
 // Values of one numeric key: the base value is the base run (no override); the finest is the reference.
 Knob numeric_knob(const std::string& name, const std::string& what, const std::string& key,
                   const std::vector<double>& values, double base, bool finest_smallest,
-                  std::string (*text)(double) = num) {
+                  const std::function<std::string(double)>& text = num) {
   Knob k{name, what, {}, ""};
   const auto v = ladder(values, base, finest_smallest);
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -61,12 +62,8 @@ std::vector<std::string> mass_overrides(double factor) {
 }
 
 Knob dt_knob(const StudyFacts& f) {
-  Knob k;
-  if (f.fixed_step) {
-    k = Knob{"dt", "time-step safety factor", {}, "the scene fixes the step (time_step.fixed or rule = \"paper\")"};
-    return k;
-  }
-  k = numeric_knob("dt", "time-step safety factor s (dt = s x the stability limit)", "time_step.safety_factor",
+  if (f.fixed_step) return {"dt", "time-step safety factor", {}, "the scene fixes the step (time_step.fixed or rule = \"paper\")"};
+  Knob k = numeric_knob("dt", "time-step safety factor s (dt = s x the stability limit)", "time_step.safety_factor",
                    {0.9, 0.5, 0.2, 0.1}, f.safety_factor, true);
   if (f.loading == "platen" && f.platen_rate_per_s > 0.0 && f.stable_dt_s > 0.0) {
     const double paper = 1e-8 / f.platen_rate_per_s;
@@ -119,16 +116,12 @@ std::vector<Knob> default_knobs(const StudyFacts& f, const std::vector<std::stri
                              f.damping_alpha, true));
   if (wanted("skin")) {
     const double mean_r = 0.5 * (f.r_min_m + f.r_max_m);
-    if (mean_r > 0.0) {
-      Knob s{"skin", "neighbour skin / mean radius", {}, ""};
-      const std::vector<double> m = {1.0, 0.6, 0.3, 0.1};  // coarse (rare rebuilds) to fine
-      for (std::size_t i = 0; i < m.size(); ++i)
-        s.values.push_back({num(m[i]), m[i] == 0.3 ? std::vector<std::string>{} : std::vector<std::string>{"neighbours.skin=" + metres(m[i] * mean_r)},
-                            i + 1 == m.size()});
-      k.push_back(s);
-    } else {
+    if (mean_r > 0.0)
+      k.push_back(numeric_knob("skin", "neighbour skin / mean radius", "neighbours.skin", {1.0, 0.6, 0.3, 0.1},
+                               f.skin_m > 0.0 ? f.skin_m / mean_r : 0.3, true,
+                               [mean_r](double m) { return metres(m * mean_r); }));
+    else
       k.push_back({"skin", "neighbour skin / mean radius", {}, "imported particles: mean radius unknown before the run"});
-    }
   }
   if (wanted("bars") && f.loading == "shpb") {
     // The bars step n times per DEM step with cells c_0 dt / n. At n = 1 (Courant number 1) the
@@ -221,7 +214,7 @@ Knob knob_from_vary(const std::string& spec, const StudyFacts& f) {
     bool finest_smallest;
   };
   static const Known known[] = {{"time_step.safety_factor", Unit::none, true}, {"damping.alpha", Unit::none, true},
-                                {"neighbours.skin", Unit::length, true},       {"shpb.max_cell", Unit::length, true},
+                                {"neighbours.skin", Unit::length, true},       {"shpb.max_cell", Unit::length, false},
                                 {"mass_scaling.factor", Unit::none, true},     {"resolution", Unit::none, true},
                                 {"output.samples", Unit::none, false}};
   const Known* k = nullptr;

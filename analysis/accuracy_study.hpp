@@ -28,6 +28,7 @@ struct StudyFacts {
   double platen_rate_per_s = 0.0;    // platen runs
   bool sample_every_given = false;
   long samples = 2000;
+  double skin_m = 0.0;               // neighbours.skin given in the scene (0: the default, 0.3 mean radius)
   double bar_max_cell_m = 1e-3;      // SHPB runs
   double bar_wave_speed_m_s = 0.0;
 };
@@ -51,8 +52,9 @@ struct Knob {
 std::vector<Knob> default_knobs(const StudyFacts& facts, const std::vector<std::string>& only = {});
 
 // A knob from `--vary KEY=v1,v2,...`. KEY is a scene key or "resolution" (factors on the sphere radii).
-// The finest value is known for the keys of the default knobs (smallest step, skin, damping, radius
-// factor and mass factor; most samples); for any other key it is the first value.
+// The reference is known for the keys of the default knobs (smallest step, skin, damping, radius
+// factor and mass factor; most samples; the largest bar cell, which steps the bars at Courant number
+// 1, exactly); for any other key it is the first value.
 Knob knob_from_vary(const std::string& spec, const StudyFacts& facts);
 
 // "KEY=a,b" -> ("KEY", {"a", "b"}); values may be quoted. Throws std::invalid_argument.

@@ -11,6 +11,11 @@ namespace kolsky {
 bool RunSummary::apparent() const {
   if (loading == "shpb") return !R_at_peak || *R_at_peak > 0.05;
   if (test == "brazilian" && !split_through_centre.value_or(false)) return true;
+  return wave_dominated();
+}
+
+bool RunSummary::wave_dominated() const {
+  if (loading != "platen") return false;
   return !transits_before_peak || *transits_before_peak < 2.0 || !wave_stress_ratio || *wave_stress_ratio > 0.5;
 }
 

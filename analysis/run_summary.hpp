@@ -25,6 +25,9 @@ struct RunSummary {
   // equilibrium (SHPB: R > 0.05), or a Brazilian disc that did not split through its centre: the
   // strength is apparent, not a material property.
   bool apparent() const;
+  // Platen: fewer than 2 wave transits before the peak or rho c v / f_c > 0.5 (the E secant is then the
+  // impact, not a modulus).
+  bool wave_dominated() const;
   std::string indicators() const;  // in words, for tables
 };
 

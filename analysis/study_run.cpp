@@ -72,7 +72,7 @@ StudyRun read_study_run(const std::string& path) {
     r.strain_at_peak = s.strain_at_peak;
     r.E_Pa = s.E_Pa;
     if (s.loading == "shpb") r.plateau_rate_per_s = s.rate_per_s;
-    r.wave_dominated = s.loading == "platen" && s.apparent();
+    r.wave_dominated = s.wave_dominated();
   } catch (const InputError&) {
     // A run stopped before its loading finished has no strength: the row says so by its status.
   }

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "csv_field.hpp"
 #include "interrupt.hpp"
 #include "run_file_reader.hpp"
 #include "scene_reader.hpp"
@@ -59,11 +60,13 @@ pid_t spawn_case(const std::string& self, const SweepCase& c, const std::string&
 
 std::string case_dir(const std::string& cases_dir, const SweepCase& c) { return cases_dir + "/" + c.name; }
 
-bool run_completed(const std::string& dir) {
+bool run_completed(const std::string& dir, const SweepCase& c) {
   const std::string h5 = dir + "/run.h5";
   if (!fs::exists(h5)) return false;
   try {
-    return RunFileReader(h5).text_or("/meta", "status", "") == "completed";
+    const RunFileReader f(h5);
+    return f.text_or("/meta", "status", "") == "completed" && f.text_or("/meta", "scene_path", "") == c.scene &&
+           f.text_or("/meta", "overrides", "") == join_overrides(c.overrides);
   } catch (const InputError&) {
     return false;  // unreadable: run it again
   }
@@ -96,7 +99,7 @@ void run_case_pool(const std::vector<const SweepCase*>& cases, const PoolOptions
     if (next < cases.size() && static_cast<int>(running.size()) < o.parallel) {
       const SweepCase* c = cases[next++];
       const std::string dir = case_dir(o.cases_dir, *c);
-      if (run_completed(dir)) {
+      if (run_completed(dir, *c)) {
         std::cout << o.tag << c->name << ": done already\n";
         continue;
       }

@@ -1,8 +1,9 @@
 #pragma once
-// A pool of `kolsky run` processes: each case of a sweep or a study runs as its own process with its
-// output and log in CASES_DIR/<name>, `parallel` at once, skipping cases whose run.h5 says completed
-// (so an interrupted sweep or study resumes where it stopped). Ctrl-C / SIGTERM are passed on to the
-// running cases, which write what they have.
+// A pool of `kolsky run` processes: each case of a sweep, a study or a calibration runs as its own
+// process with its output and log in CASES_DIR/<name>, `parallel` at once, skipping cases whose
+// run.h5 says completed for the same scene and overrides (so an interrupted sweep resumes where it
+// stopped, and a rerun with other --set values or targets into the same directory reruns what
+// changed). Ctrl-C / SIGTERM are passed on to the running cases, which write what they have.
 #include <string>
 #include <vector>
 
@@ -20,8 +21,9 @@ struct PoolOptions {
 // Returns when every case has finished or an interrupt arrived.
 void run_case_pool(const std::vector<const SweepCase*>& cases, const PoolOptions& options);
 
-// The run directory of a case, and whether its run.h5 says completed.
+// The run directory of a case, and whether its run.h5 is a completed run of this case (its scene
+// and its overrides).
 std::string case_dir(const std::string& cases_dir, const SweepCase& c);
-bool run_completed(const std::string& run_dir);
+bool run_completed(const std::string& run_dir, const SweepCase& c);
 
 }  // namespace kolsky

@@ -1,7 +1,6 @@
 #include "study_command.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -46,6 +45,7 @@ StudyFacts read_facts(const ParsedScene& p) {
   if (e.mesostructure) f.min_gap_m = e.mesostructure->min_gap_m;
   f.damping_alpha = e.damping_alpha;
   f.safety_factor = e.time_step.safety_factor;
+  f.skin_m = e.skin_m;
   f.fixed_step = e.time_step.fixed_s.has_value() || e.time_step_rule == "paper";
   if (p.platen) f.platen_rate_per_s = p.platen->strain_rate_per_s;
   f.sample_every_given = e.sample_every.has_value();
@@ -113,30 +113,36 @@ int study_command(const StudyOptions& o) {
     for (const auto& [rate, rate_override] : rates)
       for (auto& k : knobs)
         for (auto it = k.values.begin(); it != k.values.end();) {
-          bool refused = false;
-          for (int seed = 0; seed < seeds && !refused; ++seed) {
-            const auto ov = overrides_of(rate_override, *it, seed);
-            const std::string key = join_overrides(ov);
-            if (by_overrides.count(key)) continue;
+          // Every seed of a value is checked before any of its cases is kept: a ladder value the
+          // scene cannot take (e.g. spheres too big for the box) is left out, with a note.
+          std::vector<std::pair<int, std::vector<std::string>>> fresh;  // (seed, overrides) of new cases
+          std::string refusal;
+          for (int seed = 0; seed < seeds && refusal.empty(); ++seed) {
+            auto ov = overrides_of(rate_override, *it, seed);
+            if (by_overrides.count(join_overrides(ov))) continue;
             try {
               parse_scene(o.scene_path, ov);
+              fresh.emplace_back(seed, std::move(ov));
             } catch (const InputError& e) {
-              // A ladder value the scene cannot take (e.g. spheres too big for the box) is left out.
-              if (it->reference) throw InputError("the reference " + k.name + " = " + it->label + " is refused: " + e.what());
-              k.note += (k.note.empty() ? "" : "; ") + std::string("value ") + it->label + " refused: " + e.what();
-              refused = true;
-              break;
+              refusal = e.what();
             }
+          }
+          if (!refusal.empty()) {
+            if (it->reference) throw InputError("the reference " + k.name + " = " + it->label + " is refused: " + refusal);
+            k.note += (k.note.empty() ? "" : "; ") + std::string("value ") + it->label + " refused: " + refusal;
+            it = k.values.erase(it);
+            continue;
+          }
+          for (auto& [seed, ov] : fresh) {
             SweepCase c;
             c.name = file_safe("r" + rate + "__" + (it->overrides.empty() ? std::string("base") : k.name + "-" + it->label) +
                                (seed > 0 ? "__seed+" + std::to_string(seed) : ""));
             c.scene = o.scene_path;
-            c.overrides = ov;
-            by_overrides.emplace(key, cases.size());
-            cases.push_back(c);
+            c.overrides = std::move(ov);
+            by_overrides.emplace(join_overrides(c.overrides), cases.size());
+            cases.push_back(std::move(c));
           }
-          if (refused) it = k.values.erase(it);
-          else ++it;
+          ++it;
         }
     // Rows after all erasures, so that the pointers into the knobs stay valid.
     for (const auto& [rate, rate_override] : rates)

@@ -176,7 +176,9 @@ TEST_CASE("calibrating with a Brazilian disc: E, f_c and f_t all 25 % higher lan
   o.f_t = pascals(1.25 * split.strength_Pa);
   o.tolerance = 0.06;  // the plate's f_c moves by up to 5 % for a 1 % change of the factors (round-off noise)
   o.output_dir = dir + "/cal";
-  const auto k = converged_factors(o);
+  int rows = 0;
+  const auto k = converged_factors(o, &rows);
+  CHECK(rows <= 3);  // similarity: the first step lands within the tolerance, a second one with the noise
   CHECK(k[0] == Approx(1.25).epsilon(0.04));
   CHECK(k[1] == Approx(1.25).epsilon(0.04));
   CHECK(k[2] == Approx(1.0).epsilon(0.04));
@@ -205,7 +207,9 @@ TEST_CASE("calibrating the small concrete sets the mortar, and aggregate and ITZ
   o.f_c = pascals(1.2 * plain.strength_Pa);
   o.tolerance = 0.05;  // the concrete's f_c noise at this size (study: a few %)
   o.output_dir = dir + "/cal";
-  const auto k = converged_factors(o);
+  int rows = 0;
+  const auto k = converged_factors(o, &rows);
+  CHECK(rows <= 3);  // similarity: the first step (factors exactly 1.2) lands within 5 % (measured 4.5 %)
   CHECK(k[0] == Approx(1.2).epsilon(0.06));
   CHECK(k[1] == Approx(1.2).epsilon(0.06));
   std::ifstream res(o.output_dir + "/calibrated.txt");

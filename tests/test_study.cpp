@@ -185,10 +185,16 @@ TEST_CASE("a study of a small mortar plate: costs follow the engine's rules, the
   for (const char* k : {"dt:", "skin:", "mass_scaling:", "noise floor"}) CHECK(r.str().find(k) != std::string::npos);
   if (!find_figure_python().empty()) CHECK(std::filesystem::exists(o.output_dir + "/study-10.png"));
 
-  // A second call reruns nothing.
+  // A second call reruns nothing; one with another --set for every run reruns everything (the runs in
+  // the directory are of other settings, though their names are the same).
   std::string again;
   REQUIRE(study_quiet(o, &again) == 0);
   CHECK(again.find(": running") == std::string::npos);
+  o.knobs = {"noise"};
+  o.overrides = {"stop.strain=0.0025"};
+  REQUIRE(study_quiet(o, &again) == 0);
+  CHECK(again.find("r10__base: running") != std::string::npos);
+  CHECK(again.find("done already") == std::string::npos);
 }
 
 TEST_CASE("the study refuses what it cannot do, with exit status 2", "[study]") {
