@@ -8,8 +8,35 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # -O3 without -ffast-math: results must be bit-for-bit reproducible and NaN checks must work.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+# The instruction set: "auto" takes x86-64-v3 (AVX2 with fused multiply-add) when the compiler has it
+# and this machine runs it, else x86-64-v2. FMA rounds a*b+c once, so results differ in the last bits
+# between the two; set KOLSKY_ARCH=x86-64-v2 to match runs from older machines bit for bit. Every
+# output's /meta records the choice. Measured: 8-10 % (2D) and 12-15 % (3D) faster (README).
+set(KOLSKY_ARCH "auto" CACHE STRING "instruction set to build for: auto, x86-64-v2, x86-64-v3, native, ...")
+set(KOLSKY_INSTRUCTION_SET "${KOLSKY_ARCH}")
+if(KOLSKY_ARCH STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
+  check_cxx_source_runs([=[
+    #include <immintrin.h>
+    int main() {
+      volatile double a = 1.5, b = 2.0, c = 0.25;
+      __m256d v = _mm256_fmadd_pd(_mm256_set1_pd(a), _mm256_set1_pd(b), _mm256_set1_pd(c));
+      return _mm256_cvtsd_f64(v) == 3.25 ? 0 : 1;
+    }]=] KOLSKY_RUNS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(KOLSKY_RUNS_X86_64_V3)
+    set(KOLSKY_INSTRUCTION_SET "x86-64-v3")
+  else()
+    set(KOLSKY_INSTRUCTION_SET "x86-64-v2")
+  endif()
+endif()
+message(STATUS "kolsky: building for -march=${KOLSKY_INSTRUCTION_SET}")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${KOLSKY_INSTRUCTION_SET} -DNDEBUG")
 add_compile_options(-Wall -Wextra)
+# Changes no value: std::sqrt need not set errno (no argument is negative), so it is one instruction
+# instead of one with a branch to the library for negative arguments.
+add_compile_options(-fno-math-errno)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)

@@ -20,5 +20,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE="${KOLSKY_BUILD_TYPE:-Release}" >/dev/null
+# KOLSKY_ARCH=x86-64-v2 (or native, ...) overrides the instruction set CMake picks (see CMakeLists.txt).
+cmake -S . -B build -DCMAKE_BUILD_TYPE="${KOLSKY_BUILD_TYPE:-Release}" ${KOLSKY_ARCH:+-DKOLSKY_ARCH="$KOLSKY_ARCH"} >/dev/null
 cmake --build build -j"$(nproc)"

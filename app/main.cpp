@@ -17,7 +17,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Kolsky: strain-rate dynamic fracture of concrete with DEM and a split Hopkinson bar emulation"};
-  app.set_version_flag("--version", std::string("kolsky ") + kolsky::kVersion + " (" + kolsky::kGitRevision + ")");
+  app.set_version_flag("--version", std::string("kolsky ") + kolsky::kVersion + " (" + kolsky::kGitRevision + ", -march=" +
+                                        kolsky::kInstructionSet + ")");
   app.require_subcommand(1);
 
   kolsky::RunOptions run;

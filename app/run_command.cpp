@@ -122,7 +122,8 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
   const std::string h5 = (out / "run.h5").string(), csv = (out / "series.csv").string();
   RunFile file;
   file.create(h5,
-              {{"version", kVersion}, {"git_revision", kGitRevision}, {"scene_path", scene.path},
+              {{"version", kVersion}, {"git_revision", kGitRevision}, {"instruction_set", kInstructionSet},
+               {"scene_path", scene.path},
                {"dimension", std::to_string(D)}, {"loading", parsed.shpb ? "shpb" : parsed.platen ? "platen" : "none"},
                {"overrides", join_overrides(opt.overrides)}},
               {{"seed", static_cast<double>(scene.seed)}, {"threads", static_cast<double>(omp_get_max_threads())},

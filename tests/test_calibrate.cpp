@@ -181,7 +181,9 @@ TEST_CASE("calibrating with a Brazilian disc: E, f_c and f_t all 25 % higher lan
   CHECK(rows <= 3);  // similarity: the first step lands within the tolerance, a second one with the noise
   CHECK(k[0] == Approx(1.25).epsilon(0.04));
   CHECK(k[1] == Approx(1.25).epsilon(0.04));
-  CHECK(k[2] == Approx(1.0).epsilon(0.04));
+  // 8 %: this disc's f_t moves by 5-7 % with round-off alone (measured between the x86-64-v2 and the
+  // FMA build), and a second secant step fits T / C to that noise (1.074 measured with FMA).
+  CHECK(k[2] == Approx(1.0).epsilon(0.08));
 
   // --f-t without a Brazilian scene, or with a compression scene as the tension scene: exit 2.
   o.tension_scene.clear();

@@ -2,6 +2,7 @@
 // contact lasts half a period, pi sqrt(m_eff / K_n), and the leapfrog ledger conserves energy.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "support.hpp"
 
@@ -92,11 +93,18 @@ TEMPLATE_TEST_CASE_SIG("two bonded spheres in normal contact conserve energy to 
 
 namespace {
 
-// Two spheres bouncing between two frictionless walls over a fixed simulated time; returns the
-// largest relative change of the energy measured while nothing touches (what the collisions leave
-// behind), and the number of sphere-sphere collisions.
+// Two spheres bouncing between two frictionless walls over a fixed simulated time. Between two
+// moments when nothing touches, the stored energy may change only by what the contacts in between
+// left behind; returns those changes (relative to the first free energy), the largest drift from it,
+// and the number of sphere-sphere collisions.
+struct Bounces {
+  std::vector<double> event_errors;
+  double worst_drift = 0.0;
+  int collisions = 0;
+};
+
 template <int D>
-std::pair<double, int> bounce_between_walls(double safety_factor, double duration_s) {
+Bounces bounce_between_walls(double safety_factor, double duration_s) {
   using Vec = typename Dim<D>::Vec;
   Simulation<D> sim;
   const double r = 1e-3, v = 0.1;
@@ -111,25 +119,35 @@ std::pair<double, int> bounce_between_walls(double safety_factor, double duratio
   }
   sim.time_step.safety_factor = safety_factor;
   sim.initialise();
-  int collisions = 0;
-  bool touching = false;
-  double e0 = -1, worst = 0;
+  Bounces out;
+  bool touching = false, was_free = false;
+  double e0 = -1, e_last_free = -1;
   const int steps = static_cast<int>(duration_s / sim.dt_s);
   worst_energy_drift(sim, steps, [&](const Simulation<D>& s) {
     const auto& x = s.particles.position;
     const bool now = 2 * r > (x[1] - x[0]).norm();
-    collisions += now && !touching;
+    out.collisions += now && !touching;
     touching = now;
     bool free = !now;
     for (const auto& w : s.walls)
       for (int i = 0; i < 2; ++i) free = free && (x[i] - w.point).dot(w.normal) > r;
     if (free) {
-      if (e0 < 0) e0 = s.ledger.stored_J();
-      worst = std::max(worst, std::abs(s.ledger.stored_J() - e0) / e0);
+      const double e = s.ledger.stored_J();
+      if (e0 < 0) e0 = e;
+      if (!was_free && e_last_free > 0) out.event_errors.push_back((e - e_last_free) / e0);
+      e_last_free = e;
+      out.worst_drift = std::max(out.worst_drift, std::abs(e - e0) / e0);
     }
+    was_free = free;
   });
   REQUIRE(sim.ledger.work_walls_J == 0.0);  // fixed walls do no work
-  return {worst, collisions};
+  return out;
+}
+
+double rms(const std::vector<double>& x) {
+  double s = 0.0;
+  for (double e : x) s += e * e;
+  return std::sqrt(s / static_cast<double>(x.size()));
 }
 
 }  // namespace
@@ -137,20 +155,23 @@ std::pair<double, int> bounce_between_walls(double safety_factor, double duratio
 TEMPLATE_TEST_CASE_SIG("repeated collisions: the energy error contacts leave behind vanishes with the step",
                        "[collision][energy]", ((int D), D), 2, 3) {
   // A contact that opens or closes between steps costs the explicit scheme an energy error that
-  // depends on where the steps fall, and over many collisions these errors wander. Measured over
-  // the same ~200 sphere-sphere (and ~400 sphere-wall) collisions: drift 54 % at safety factor 0.4,
-  // 13 % at 0.2, 2.4 % at 0.1, 1.3 % at 0.05, 0.08 % at 0.025 - about (omega dt)^2 on average, but
-  // with random phases. Two halvings of the step must cut it at least 4x (16x expected for dt^2;
-  // measured 10x), and at 0.05 it must be below 5 %.
+  // depends on where the steps fall: about (omega dt)^2 of the energy per event, with a sign and size
+  // set by the phase. Over the ~200 sphere-sphere (and ~400 sphere-wall) collisions of this run the
+  // errors add up like a random walk, so the largest drift of one run is a single random draw (runs
+  // differing only by round-off, e.g. with and without fused multiply-add, measured 13 % and 6 % at
+  // safety factor 0.2). The RMS error per event is an average over hundreds of events instead, and
+  // it is what must follow dt^2: a 4x smaller step must cut it at least 8x (16x expected; measured
+  // 15-17x). At 0.05 the drift must stay below 5 % (measured 1.3-2.8 %).
   const double duration = 0.065;  // s
-  const auto [coarse, n_coarse] = bounce_between_walls<D>(0.2, duration);
-  const auto [fine, n_fine] = bounce_between_walls<D>(0.05, duration);
-  INFO("drift " << coarse << " at safety factor 0.2, " << fine << " at 0.05, " << n_coarse << " collisions");
-  REQUIRE(n_coarse > 150);
-  // The same motion, resolved better: the count follows the mean speed, which the coarse run's energy
-  // drift changes by up to about drift/2 (13 % drift: 224 against 208 collisions measured), plus a
-  // few collisions of phase.
-  CHECK(std::abs(n_fine - n_coarse) <= n_coarse * coarse / 2 + 5);
-  CHECK(fine < coarse / 4);
-  CHECK(fine < 0.05);
+  const Bounces coarse = bounce_between_walls<D>(0.2, duration);
+  const Bounces fine = bounce_between_walls<D>(0.05, duration);
+  const double rms_coarse = rms(coarse.event_errors), rms_fine = rms(fine.event_errors);
+  INFO("RMS energy error per event " << rms_coarse << " at safety factor 0.2 (" << coarse.event_errors.size()
+                                     << " events), " << rms_fine << " at 0.05 (" << fine.event_errors.size()
+                                     << "); drift " << coarse.worst_drift << " and " << fine.worst_drift << "; "
+                                     << coarse.collisions << " and " << fine.collisions << " collisions");
+  REQUIRE(coarse.collisions > 150);
+  REQUIRE(fine.event_errors.size() > 300);
+  CHECK(rms_fine < rms_coarse / 8);
+  CHECK(fine.worst_drift < 0.05);
 }
