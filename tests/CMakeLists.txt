@@ -10,6 +10,7 @@ add_executable(kolsky_tests
   test_scene_errors.cpp
   test_output.cpp
   test_pipeline.cpp
+  test_neighbours.cpp
   test_sphere_csv.cpp
   test_packing.cpp
   test_platen.cpp

@@ -1,0 +1,118 @@
+// The pair list and the wall candidates stay complete between rebuilds (the rule in
+// Simulation::update_neighbours: rebuild once a sphere may have moved half the skin, or a sphere and
+// a wall together a whole skin): checked by brute force over every pair and every wall while a
+// specimen fragments under a fast platen, and while a cloud of spheres drifts into a wall.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <memory>
+#include <sstream>
+
+#include "scene_run.hpp"
+#include "support.hpp"
+
+using namespace kolsky;
+
+namespace {
+
+// Every touching pair is in the pair list, and every sphere touching a wall is one of its candidates;
+// returns the touching pairs and wall contacts found, or fails naming the first one missing.
+template <int D>
+std::size_t check_lists_complete(const Simulation<D>& sim) {
+  const auto& x = sim.particles.position;
+  const auto& r = sim.particles.radius;
+  const auto& P = sim.pairs;
+  std::size_t touching = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = i + 1; j < x.size(); ++j) {
+      if ((x[j] - x[i]).norm() >= r[i] + r[j]) continue;
+      ++touching;
+      const auto b = P.j.begin() + P.row_start[i], e = P.j.begin() + P.row_start[i + 1];
+      if (std::find(b, e, static_cast<std::int32_t>(j)) == e) {
+        std::ostringstream m;
+        m << "spheres " << i << " and " << j << " touch at step " << sim.step << " but are not in the pair list ("
+          << sim.rebuilds << " rebuilds)";
+        FAIL(m.str());
+      }
+    }
+  for (const auto& w : sim.walls)
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if ((x[i] - w.point).dot(w.normal) >= r[i]) continue;
+      ++touching;
+      if (std::find(w.candidates.begin(), w.candidates.end(), static_cast<int>(i)) == w.candidates.end()) {
+        std::ostringstream m;
+        m << "sphere " << i << " touches wall " << w.name << " at step " << sim.step << " but is not a candidate ("
+          << sim.rebuilds << " rebuilds, wall moved " << w.displacement_m.norm() << " m, sphere at " << x[i].transpose() << ")";
+        FAIL(m.str());
+      }
+    }
+  return touching;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("no touching pair or wall contact is missing from the lists while a specimen fragments",
+                       "[neighbours]", ((int D), D), 2, 3) {
+  // Weak bonds (T = 0.5, C = 1 MPa) and 1000 1/s: the top platen drives a wave through the specimen,
+  // bonds break and fragments fly, so spheres meet new neighbours all the time. A brute-force check
+  // every 5 steps must find every touching pair listed.
+  const auto path = test::write_scene(test::platen_scene(D, D == 2 ? 6.0 : 2.6, "", 0.5, 1.0, 1000.0, 0.2), "neighbours");
+  auto run = std::make_unique<SceneRun<D>>(parse_scene(path));
+  auto& sim = run->sim;
+  INFO(run->header());
+  REQUIRE(sim.particles.size() > 250);
+  const std::int64_t rebuilds_at_start = sim.rebuilds;
+  std::size_t contacts = 0;
+  for (int k = 0; k < 3000; ++k) {
+    sim.advance();
+    if (k % 5 == 0) contacts += check_lists_complete(sim);
+  }
+  INFO("rebuilds " << sim.rebuilds - rebuilds_at_start << ", platen travel " << sim.walls[1].displacement_m.norm()
+                   << " m, skin " << sim.skin_m << " m");
+  CHECK(contacts > 0);
+  CHECK(sim.rebuilds - rebuilds_at_start >= 3);  // the criterion was exercised
+  std::int64_t broken = 0;
+  for (auto b : sim.broken) broken += b;
+  CHECK(broken > 10);  // and the specimen did break up
+}
+
+TEMPLATE_TEST_CASE_SIG("spheres that drift into a wall find it among their candidates", "[neighbours]", ((int D), D), 2,
+                       3) {
+  // A loose grid of spheres (no contacts, no forces) moving as one at 1 m/s towards a fixed wall
+  // 10 skins away: the lists must be rebuilt on the way (the wall's candidates were only the spheres
+  // within a skin of it), and every sphere that reaches the wall must find it among its candidates.
+  using Vec = typename Dim<D>::Vec;
+  Simulation<D> sim;
+  test::single_material(sim, 2500.0, test::interface(1e9, 0.0, 0.0, 0.0, 0.0));
+  const double r = 1e-4, pitch = 3e-4, speed = 1.0;
+  const int side = D == 2 ? 8 : 4;
+  for (int a = 0; a < side; ++a)
+    for (int b = 0; b < side; ++b)
+      for (int c = 0; c < (D == 3 ? side : 1); ++c) {
+        Vec p = Vec::Zero();
+        p[0] = a * pitch;
+        p[1] = b * pitch;
+        if constexpr (D == 3) p[2] = c * pitch;
+        test::add_sphere(sim, p, r, Vec(-speed * Vec::Unit(1)));
+      }
+  sim.skin_m = 0.3 * r;
+  Wall<D> floor;
+  floor.name = "floor";
+  floor.normal = Vec::Unit(1);
+  floor.point = Vec(-(r + 10 * sim.skin_m) * Vec::Unit(1));
+  floor.E_c_Pa = 1e9;
+  sim.walls.push_back(floor);
+  sim.initialise();
+  const std::int64_t start = sim.rebuilds;
+  REQUIRE(sim.walls[0].candidates.empty());
+  std::size_t wall_contacts = 0;
+  // Until the bottom row has touched the wall and 20 steps more (it bounces back within ~6 steps).
+  int after_contact = 0;
+  for (int k = 0; k < 100000 && after_contact < 20; ++k) {
+    sim.advance();
+    wall_contacts += check_lists_complete(sim);
+    after_contact += wall_contacts > 0;
+  }
+  INFO("rebuilds " << sim.rebuilds - start << " over a travel of " << sim.time_s * speed / sim.skin_m << " skins");
+  CHECK(wall_contacts >= static_cast<std::size_t>(D == 2 ? side : side * side));  // the whole bottom row
+  CHECK(sim.rebuilds - start >= 10);  // at least one per skin of travel
+}
