@@ -11,7 +11,7 @@ endif()
 # The instruction set: "auto" takes x86-64-v3 (AVX2 with fused multiply-add) when the compiler has it
 # and this machine runs it, else x86-64-v2. FMA rounds a*b+c once, so results differ in the last bits
 # between the two; set KOLSKY_ARCH=x86-64-v2 to match runs from older machines bit for bit. Every
-# output's /meta records the choice. Measured: 8-10 % (2D) and 12-15 % (3D) faster (README).
+# output's /meta records the choice. Measured: 8-12 % faster steps (README, Performance).
 set(KOLSKY_ARCH "auto" CACHE STRING "instruction set to build for: auto, x86-64-v2, x86-64-v3, native, ...")
 set(KOLSKY_INSTRUCTION_SET "${KOLSKY_ARCH}")
 if(KOLSKY_ARCH STREQUAL "auto")
@@ -31,8 +31,11 @@ if(KOLSKY_ARCH STREQUAL "auto")
     set(KOLSKY_INSTRUCTION_SET "x86-64-v2")
   endif()
 endif()
-message(STATUS "kolsky: building for -march=${KOLSKY_INSTRUCTION_SET}")
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${KOLSKY_INSTRUCTION_SET} -DNDEBUG")
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")  # -march is a Release flag; say what the build really is
+  set(KOLSKY_INSTRUCTION_SET "compiler default (${CMAKE_BUILD_TYPE} build)")
+endif()
+message(STATUS "kolsky: instruction set ${KOLSKY_INSTRUCTION_SET}")
 add_compile_options(-Wall -Wextra)
 # Changes no value: std::sqrt need not set errno (no argument is negative), so it is one instruction
 # instead of one with a branch to the library for negative arguments.

@@ -17,7 +17,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Kolsky: strain-rate dynamic fracture of concrete with DEM and a split Hopkinson bar emulation"};
-  app.set_version_flag("--version", std::string("kolsky ") + kolsky::kVersion + " (" + kolsky::kGitRevision + ", -march=" +
+  app.set_version_flag("--version", std::string("kolsky ") + kolsky::kVersion + " (" + kolsky::kGitRevision + ", instruction set " +
                                         kolsky::kInstructionSet + ")");
   app.require_subcommand(1);
 

@@ -58,7 +58,7 @@ TEST_CASE("a 2D run writes the documented layout and stays exactly in the plane"
   CHECK(read_text_attribute(f, "/meta", "status") == "completed");
   CHECK_FALSE(read_text_attribute(f, "/meta", "git_revision").empty());
   CHECK_FALSE(read_text_attribute(f, "/meta", "version").empty());
-  CHECK_THAT(read_text_attribute(f, "/meta", "instruction_set"), Catch::StartsWith("x86-64") || Catch::Equals("native"));
+  CHECK_FALSE(read_text_attribute(f, "/meta", "instruction_set").empty());
   for (const char* a : {"seed", "threads", "dt"}) CHECK(H5Aexists_by_name(f, "/meta", a, H5P_DEFAULT) > 0);
   const auto time = read_doubles(f, "/series/time");
   const auto stress = read_doubles(f, "/series/stress");
