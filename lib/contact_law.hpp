@@ -11,8 +11,7 @@
 
 namespace kolsky {
 
-// What happened in one pair during one step: `broke` for this pair; the energies are ADDED to (at
-// most once per pair), so one PairEvents can sum a whole block of pairs for the energy ledger.
+// What happened in one pair during one step; summed per block for the energy ledger.
 struct PairEvents {
   double friction_J = 0.0;      // dissipated by Coulomb sliding
   double bond_release_J = 0.0;  // elastic energy released when a bond broke

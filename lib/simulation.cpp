@@ -409,10 +409,8 @@ void Simulation<D>::contact_forces() {
     T[i] = Dim<D>::zero_ang();
   }
   blocks.for_each_in_two_colours([&](std::size_t blk) {
-    // The block's energy sums live in a local PairEvents, which contact_law adds to directly (at most
-    // once per pair, so the sums are the same as adding each pair's share): no per-pair reset or
-    // add. Not the block's accumulator: every store to a double array could alias that.
-    PairEvents ev;
+    // Sums in locals: through the block's accumulator every store to a double array could alias them.
+    double friction_J = 0.0, release_J = 0.0;
     ContactBlock& acc = per_block[blk];
     for (std::size_t i = blocks.begin(blk), e = blocks.end(blk); i < e; ++i) {
       Vec f_i = Vec::Zero();
@@ -428,7 +426,7 @@ void Simulation<D>::contact_forces() {
         const std::int32_t bond = bonded ? code : PairList<D>::broken_index(code);
         const double u0 = code != PairList<D>::kNoBond ? u0s[bond] : 0.0;
         PairForce<D> f;
-        ev.broke = FailureMode::intact;
+        PairEvents ev;
         if (contact_law<D, Bonds, Shear>(kin, ifaces[piface[p]], bonded, u0, shear[p], dt, f, ev)) {
           F[j] += f.on_b;
           f_i -= f.on_b;
@@ -437,8 +435,10 @@ void Simulation<D>::contact_forces() {
             t_i += f.torque_a;
           }
         }
+        friction_J += ev.friction_J;
         if constexpr (Bonds) {
           if (ev.broke != FailureMode::intact) [[unlikely]] {
+            release_J += ev.bond_release_J;
             pbond[p] = PairList<D>::broken_code(bond);
             bonds.step_broken[bond] = now;
             bonds.failure[bond] = ev.broke;
@@ -449,8 +449,8 @@ void Simulation<D>::contact_forces() {
       F[i] += f_i;
       T[i] += t_i;
     }
-    acc.friction_J = ev.friction_J;
-    acc.bond_release_J = ev.bond_release_J;
+    acc.friction_J = friction_J;
+    acc.bond_release_J = release_J;
   });
   for (const auto& acc : per_block) {  // in block order: the same sum for any thread count
     ledger.friction_J += acc.friction_J;
