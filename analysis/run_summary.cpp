@@ -28,7 +28,8 @@ std::string RunSummary::indicators() const {
     o << "N_tr " << transits_before_peak.value_or(0.0) << ", rho c v/f_c " << wave_stress_ratio.value_or(0.0);
     if (test == "brazilian") o << (split_through_centre.value_or(false) ? ", split through the centre" : ", NOT split through the centre");
   }
-  if (apparent()) o << (loading == "shpb" ? " (not in equilibrium)" : " (wave dominated)");
+  // A Brazilian non-split is apparent too, but says so above: the label names only the wave question.
+  if (loading == "shpb" ? apparent() : wave_dominated()) o << (loading == "shpb" ? " (not in equilibrium)" : " (wave dominated)");
   return o.str();
 }
 

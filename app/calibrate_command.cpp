@@ -95,18 +95,19 @@ int calibrate_command(const CalibrateOptions& o) {
         t = run_one(o.tension_scene, "iteration-" + std::to_string(it) + "-tension", step);
         step.f_t_Pa = t->strength_Pa;
       }
-      const double eE = step.E_Pa ? *step.E_Pa / target.E_Pa - 1.0 : NAN, ef = *step.f_c_Pa / target.f_c_Pa - 1.0;
-      const double et = target.f_t_Pa ? *step.f_t_Pa / *target.f_t_Pa - 1.0 : NAN;
+      // A run that stopped before its peak measured no f_c (or f_t): NaN in the table, and it ends below.
+      const double eE = step.E_Pa.value_or(NAN) / target.E_Pa - 1.0, ef = step.f_c_Pa.value_or(NAN) / target.f_c_Pa - 1.0;
+      const double et = target.f_t_Pa ? step.f_t_Pa.value_or(NAN) / *target.f_t_Pa - 1.0 : NAN;
       const bool apparent = s.apparent() || (t && t->apparent());
       std::printf("%4d %11.6g %11.6g %9.4g %9.5g %9.5g %9.5g %7.3g%% %7.3g%% %7.3g%%%s\n", it, step.stiffness_factor,
-                  step.strength_factor, step.tension_ratio, step.E_Pa.value_or(NAN) / 1e9, *step.f_c_Pa / 1e6,
+                  step.strength_factor, step.tension_ratio, step.E_Pa.value_or(NAN) / 1e9, step.f_c_Pa.value_or(NAN) / 1e6,
                   step.f_t_Pa.value_or(NAN) / 1e6, 100.0 * eE, 100.0 * ef, 100.0 * et,
                   s.apparent()   ? "  (compression wave dominated: not quasi-static; lower the rate)"
                   : t && t->apparent() ? "  (tension: not a split through the centre, see its log)"
                                        : "");
       std::fflush(stdout);
       csv << it << "," << step.stiffness_factor << "," << step.strength_factor << "," << step.tension_ratio << ","
-          << step.E_Pa.value_or(NAN) << "," << *step.f_c_Pa << "," << step.f_t_Pa.value_or(NAN) << "," << eE << "," << ef
+          << step.E_Pa.value_or(NAN) << "," << step.f_c_Pa.value_or(NAN) << "," << step.f_t_Pa.value_or(NAN) << "," << eE << "," << ef
           << "," << et << "," << apparent << "," << csv_field(s.status) << "\n";
       done.push_back(step);
       if (!s.completed() || (t && !t->completed())) {
@@ -159,6 +160,9 @@ int calibrate_command(const CalibrateOptions& o) {
   } catch (const InputError& e) {
     std::cerr << "kolsky: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {  // a run that measured nothing to calibrate on, or wrote no output
+    std::cerr << "kolsky calibrate: " << e.what() << " (the iterations so far are in calibration.csv)\n";
+    return 3;
   }
 }
 

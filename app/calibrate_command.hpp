@@ -22,7 +22,8 @@ struct CalibrateOptions {
   std::string program;  // the kolsky binary; default: this program
 };
 
-// Exit status: 0 converged; 3 not within the tolerance after max_iterations (or a run stopped); 2 bad input.
+// Exit status: 0 converged; 3 not within the tolerance after max_iterations, or a run stopped or measured
+// no E / f_c / f_t to calibrate on; 2 bad input.
 int calibrate_command(const CalibrateOptions& options);
 
 }  // namespace kolsky

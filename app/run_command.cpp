@@ -269,7 +269,8 @@ int run_dimension(const ParsedScene& parsed, const RunOptions& opt) {
                         : "NOT a splitting failure: the bonds broken by the peak are not along the loaded diameter "
                           "(a contact failure under a platen; soften the platens, platen.E_c, or widen the flats)")
                 << " (" << (split ? split->in_band : 0) << " of " << (split ? split->broken : 0)
-                << " bonds broken by the peak within R/4 of the loaded diameter)\n";
+                << " bonds broken by the peak within R/4 of the loaded diameter, " << (split ? split->in_centre : 0)
+                << " of them within R/2 of the centre)\n";
     const auto& tp = platen->transient_peak();
     if (platen->arrival_time_s() && tp.stress_Pa > 0.5 * platen->peak().stress_Pa)
       std::cout << "  impact transient before the load reached the bottom platen: mean stress " << tp.stress_Pa / 1e6

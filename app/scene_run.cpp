@@ -29,17 +29,14 @@ ParsedScene parse_scene(const std::string& path, const std::vector<std::string>&
     // before any bond broke, so it is refused rather than reported.
     if (e.dimension == 3)
       reader.fail("platen.test", "\"compression\" in 3D (the Brazilian test is validated in 2D, on a disc)", "\"brazilian\"");
-    // The Brazilian formula needs a disc (2D) or a cylinder loaded across its axis (3D).
+    // The Brazilian formula needs a disc (in 3D a cylinder loaded across its axis, once validated).
     const auto& shape = e.particles.shape;
     const bool disc = e.particles.kind == "generate" && shape.kind == SpecimenShape::Kind::cylinder && shape.axis != p->axis;
     if (disc && shape.flat_half_angle_rad > 0.0 && shape.flat_axis != p->axis)
       reader.fail("particles.generate.flats_axis", "the platen axis (the flats are where the platens press)",
                   std::string(1, static_cast<char>('x' + shape.flat_axis)));
     if (!disc)
-      reader.fail("platen.test", std::string("a ") + (e.dimension == 2 ? "disc (particles.generate.shape = \"disc\")" :
-                                              "cylinder across the loading axis (particles.generate.shape = \"cylinder\", "
-                                              "cylinder_axis not the platen axis)") + " for a Brazilian test",
-                  "a " + shape.name());
+      reader.fail("platen.test", "a disc (particles.generate.shape = \"disc\") for a Brazilian test", "a " + shape.name());
   }
   if (e.mass_scale != 1.0) {
     if (!p) reader.fail("mass_scaling.factor", "a [platen] loading (the inertial number needs its strain rate)", "no platen");

@@ -35,7 +35,7 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
       << ", carved from the box packing (" << carved << " spheres outside it removed)";
   if (shape == "disc")
     o << "\n  disc of radius " << cylinder_radius_m * 1e3 << " mm"
-      << (flat_half_angle_rad > 0.0 ? " with flats of 2 alpha = " + std::to_string(2.0 * flat_half_angle_rad * 180.0 / M_PI) + " deg"
+      << (flat_half_angle_rad > 0.0 ? " with flats of 2 alpha = " + num(2.0 * flat_half_angle_rad * 180.0 / M_PI) + " deg"
                                     : std::string())
       << ", carved from the box packing (" << carved << " spheres outside it removed)";
   if (rigid)

@@ -34,12 +34,13 @@ struct SpecimenShape {
       return false;
     return dx * dx + dy * dy <= R * R;
   }
-  // Area (2D) or volume (3D); a flattened disc's flats are small (2 alpha <= 30 deg: < 1.2 %) and
-  // not subtracted.
+  // Area (2D) or volume (3D); a flattened disc loses two circular segments of R^2 (2a - sin 2a) / 2.
   double measure() const {
     double m = 1.0;
     for (double s : box_m) m *= s;
-    return kind == Kind::box ? m : M_PI * radius_m() * radius_m() * (box_m.size() == 3 ? box_m[axis] : 1.0);
+    if (kind == Kind::box) return m;
+    const double R = radius_m(), a = flat_half_angle_rad;
+    return (M_PI * R * R - R * R * (2.0 * a - std::sin(2.0 * a))) * (box_m.size() == 3 ? box_m[axis] : 1.0);
   }
   // Cross-section normal to `load_axis` (3D; a 2D caller multiplies its width by the depth).
   double cross_section(int load_axis) const {

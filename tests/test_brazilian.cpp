@@ -23,8 +23,9 @@ TEST_CASE("a flattened disc keeps only spheres inside the circle and between the
   SceneRun<2> run(parse_scene(kDisc));
   const auto& P = run.sim.particles;
   const double R = 10e-3, c = 10e-3, alpha = 10.0 * M_PI / 180.0;  // 20 mm disc, flats of 2 alpha = 20 deg
-  double reach = 0.0, top = 0.0;
+  double reach = 0.0, top = 0.0, solid = 0.0;
   for (std::size_t i = 0; i < P.size(); ++i) {
+    solid += M_PI * P.radius[i] * P.radius[i];
     const double dx = P.position[i].x() - c, dy = P.position[i].y() - c;
     reach = std::max(reach, std::hypot(dx, dy) + P.radius[i]);
     top = std::max(top, std::abs(dy) + P.radius[i]);
@@ -34,6 +35,9 @@ TEST_CASE("a flattened disc keeps only spheres inside the circle and between the
   CHECK(top > R * std::cos(alpha) - 2 * 0.25e-3);   // and the platens meet them (within a sphere)
   CHECK(run.specimen.shape == "disc");
   CHECK(run.specimen.cylinder_radius_m == Approx(R).epsilon(0.01));
+  // Porosity of the flattened outline: the circle less two segments of R^2 (2 alpha - sin 2 alpha) / 2.
+  const double area = M_PI * R * R - R * R * (2 * alpha - std::sin(2 * alpha));
+  CHECK(run.specimen.porosity == Approx(1.0 - solid / area).epsilon(1e-12));
 }
 
 TEST_CASE("a disc between soft bearing strips splits through its centre, and f_t = k 2 P / (pi D t)", "[brazilian]") {
