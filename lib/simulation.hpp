@@ -87,6 +87,17 @@ class Simulation {
  private:
   template <bool Bonds, bool Shear>
   void contact_forces();
+  // What one force block adds to the ledger and the broken-bond counts; summed in block order.
+  struct ContactBlock {
+    double friction_J = 0.0;
+    double bond_release_J = 0.0;
+    std::int32_t broken[InterfaceTable::kMaxInterfaces * 2] = {};
+  };
+  template <bool Bonds, bool Shear>
+  void scalar_force_block(std::size_t block);
+  template <bool Bonds>
+  void batched_force_block(std::size_t block);  // 3D with shear springs
+  void record_break(std::int32_t pair, std::int32_t bond, FailureMode mode, ContactBlock& acc);
   template <bool Friction>
   void wall_forces();
   template <bool SkipClumpMembers>
@@ -109,12 +120,6 @@ class Simulation {
   };
   std::vector<RowBuffer> row_buffers_;
   ForceBlocks force_blocks_;
-  // What one force block adds to the ledger and the broken-bond counts; summed in block order.
-  struct ContactBlock {
-    double friction_J = 0.0;
-    double bond_release_J = 0.0;
-    std::int32_t broken[InterfaceTable::kMaxInterfaces * 2] = {};
-  };
   std::vector<ContactBlock> contact_block_sums_;
   CellList<D> cells_;
   std::vector<Vec> reference_position_;

@@ -1,0 +1,204 @@
+#pragma once
+// The 3D contact law of contact_law.hpp (MODEL.md eqs. 1-5) for touching pairs four at a time, on
+// SIMD lanes (std::experimental::simd from libstdc++: one AVX2 register in the default build, two SSE
+// halves in an x86-64-v2 build). The force stage first sorts the pairs of a few rows into touching
+// ones, which are queued here with what that test already computed (dx, |dx|^2, the radii), and the
+// rest, which carry no force; so no lane is spent on a pair that does not touch. The lanes compute
+// the common path without branches — an intact bond within its strength, a frictional contact
+// sticking or sliding — and flag a lane whose bond breaks this step: that pair goes through the
+// scalar law, which owns the rare bookkeeping (released energy, the contact a broken bond leaves).
+// The arithmetic is the scalar law's, operation for operation, so a lane agrees with it to round-off
+// (fused multiply-adds may be placed differently); the order of the force sums is fixed by the pair
+// list, so results stay bit-identical for any thread count.
+#include <cstdint>
+#include <Eigen/Core>
+#include <experimental/simd>
+
+#include "interface_table.hpp"
+
+namespace kolsky {
+
+namespace stdx = std::experimental;
+
+class TouchingPairQueue {
+ public:
+  using V = stdx::simd<double, stdx::simd_abi::deduce_t<double, 4>>;
+  static constexpr int kLanes = 4;
+  static constexpr int kCapacity = 64;  // pairs queued before they are computed: stays in L1
+
+  int size() const { return count_; }
+  bool full() const { return count_ == kCapacity; }
+  void clear() { count_ = 0; }
+
+  void push(std::int32_t pair, std::int32_t i, std::int32_t j, std::uint8_t iface, const double dx[3], double d2,
+            double r_i, double r_j, bool bonded, double reference_m) {
+    const int k = count_++;
+    pair_[k] = pair;
+    i_[k] = i;
+    j_[k] = j;
+    iface_[k] = iface;
+    for (int c = 0; c < 3; ++c) dx_[c][k] = dx[c];
+    d2_[k] = d2;
+    r_i_[k] = r_i;
+    r_j_[k] = r_j;
+    bonded_[k] = static_cast<double>(bonded);
+    reference_[k] = reference_m;
+  }
+
+  // Runs the law on every queued pair. v, w: velocities and angular velocities (3 doubles per
+  // particle); shear: the pairs' springs (3 doubles per pair), read only: the caller writes the
+  // new springs of the pairs that did not break.
+  template <bool Bonds>
+  void compute(const double* __restrict v, const double* __restrict w, const double* __restrict shear,
+               const InterfaceParams* __restrict ifaces, double dt) {
+    // Pad the last group with copies of the last pair: valid memory, results never read.
+    const int padded = (count_ + kLanes - 1) / kLanes * kLanes;
+    for (int k = count_; k < padded; ++k) copy_entry(k, count_ - 1);
+    for (int k = 0; k < padded; k += kLanes) lanes<Bonds>(k, v, w, shear, ifaces, dt);
+  }
+
+  // Results of queued pair k.
+  std::int32_t pair(int k) const { return pair_[k]; }
+  std::int32_t i(int k) const { return i_[k]; }
+  std::int32_t j(int k) const { return j_[k]; }
+  bool breaks(int k) const { return breaks_[k] != 0.0; }
+  Eigen::Vector3d force_on_j(int k) const { return column(force_, k); }  // on i: minus
+  Eigen::Vector3d torque_i(int k) const { return column(torque_i_, k); }
+  Eigen::Vector3d torque_j(int k) const { return column(torque_j_, k); }
+  Eigen::Vector3d shear_spring(int k) const { return column(spring_, k); }  // the pair's new spring
+  double friction_J(int k) const { return friction_[k]; }
+
+ private:
+  using M = V::mask_type;
+  static constexpr auto aligned = stdx::vector_aligned;
+
+  static Eigen::Vector3d column(const double (&a)[3][kCapacity], int k) { return {a[0][k], a[1][k], a[2][k]}; }
+
+  void copy_entry(int to, int from) {
+    pair_[to] = pair_[from];
+    i_[to] = i_[from];
+    j_[to] = j_[from];
+    iface_[to] = iface_[from];
+    for (int c = 0; c < 3; ++c) dx_[c][to] = dx_[c][from];
+    d2_[to] = d2_[from];
+    r_i_[to] = r_i_[from];
+    r_j_[to] = r_j_[from];
+    bonded_[to] = bonded_[from];
+    reference_[to] = reference_[from];
+  }
+
+  struct V3 {
+    V x, y, z;
+  };
+  [[gnu::always_inline]] static V dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+  [[gnu::always_inline]] static V3 cross(const V3& a, const V3& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+  }
+  [[gnu::always_inline]] static V3 scaled(const V& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+  [[gnu::always_inline]] static V3 minus(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+  [[gnu::always_inline]] static V3 plus(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+  // Component c of 3-vectors stored at base[3 * index[lane] + c].
+  [[gnu::always_inline]] static V3 gather3(const double* __restrict base, const std::int32_t* index) {
+    const std::int32_t o[kLanes] = {3 * index[0], 3 * index[1], 3 * index[2], 3 * index[3]};
+    return {V([&](auto l) { return base[o[l]]; }), V([&](auto l) { return base[o[l] + 1]; }),
+            V([&](auto l) { return base[o[l] + 2]; })};
+  }
+  [[gnu::always_inline]] void store3(double (&to)[3][kCapacity], int k, const V3& a) {
+    a.x.copy_to(&to[0][k], aligned);
+    a.y.copy_to(&to[1][k], aligned);
+    a.z.copy_to(&to[2][k], aligned);
+  }
+
+  template <bool Bonds>
+  [[gnu::always_inline]] void lanes(int k, const double* __restrict v, const double* __restrict w, const double* __restrict shear,
+             const InterfaceParams* __restrict ifaces, double dt) {
+    const std::uint8_t* it = &iface_[k];
+    const V E([&](auto l) { return ifaces[it[l]].E_c_Pa; });
+    const V nu([&](auto l) { return ifaces[it[l]].nu_c; });
+    const V tan_mu([&](auto l) { return ifaces[it[l]].tan_mu; });
+    const V3 dx{V(&dx_[0][k], aligned), V(&dx_[1][k], aligned), V(&dx_[2][k], aligned)};
+    const V d2(&d2_[k], aligned), r_a(&r_i_[k], aligned), r_b(&r_j_[k], aligned);
+    const V reference(&reference_[k], aligned);
+    const M is_bond = Bonds ? V(&bonded_[k], aligned) > 0.0 : M(false);
+
+    // Normal part (eqs. 1, 3): the scalar law's operations in its order.
+    const V r_sum = r_a + r_b;
+    const V kn = E * 2.0 * r_a * r_b / r_sum;
+    const V ks = nu * kn;
+    const V inv_d2 = 1.0 / d2;
+    const V d = stdx::sqrt(d2);
+    const V inv_d = d * inv_d2;
+    const V3 n = scaled(inv_d, dx);
+    const V overlap = r_sum - d;
+    const V r_min = stdx::min(r_a, r_b);
+    const V fn = kn * (overlap - reference);
+    M breaks(false);
+    if constexpr (Bonds) {
+      const V T([&](auto l) { return ifaces[it[l]].T_Pa; });
+      breaks = is_bond && fn < -T * r_min * r_min;  // eq. 6
+    }
+
+    // The spring turned into the current tangent plane and twisted with the mean spin (Dim<3>).
+    const V3 fs = gather3(shear, &pair_[k]);
+    const V3 w_a = gather3(w, &i_[k]), w_b = gather3(w, &j_[k]);
+    const V3 w_mean = scaled(V(0.5), plus(w_a, w_b));
+    const V norm2 = dot(fs, fs);
+    V3 t = minus(fs, scaled(dot(fs, n), n));
+    t = plus(t, scaled(dot(w_mean, n) * dt, cross(n, t)));
+    const V t2 = dot(t, t);
+    V keep = stdx::sqrt(norm2 * t2) * (1.0 / t2);
+    stdx::where(!(t2 > 0.0), keep) = 0.0;  // no spring (or one along n): nothing to keep
+    const V3 fs_prev = scaled(keep, t);
+
+    // Slip at the contact point and the trial spring (eq. 2).
+    const V l_a = r_a - 0.5 * overlap, l_b = r_b - 0.5 * overlap;
+    const V3 v_a = gather3(v, &i_[k]), v_b = gather3(v, &j_[k]);
+    const V3 v_rel = minus(minus(v_b, v_a), cross(plus(scaled(l_a, w_a), scaled(l_b, w_b)), n));
+    const V3 v_t = minus(v_rel, scaled(dot(v_rel, n), n));
+    const V3 trial = minus(fs_prev, scaled(ks * dt, v_t));
+    const V trial2 = dot(trial, trial);
+
+    if constexpr (Bonds) {
+      const V C([&](auto l) { return ifaces[it[l]].C_Pa; });
+      const V strength = C * r_min * r_min + fn * tan_mu;  // eq. 4
+      breaks = breaks || (is_bond && (trial2 > strength * strength || strength < 0.0));
+    }
+    // Coulomb limit of a frictional contact (eq. 5).
+    const V limit = fn * tan_mu;
+    const M slides = !is_bond && trial2 > limit * limit;
+    V3 spring = trial;
+    V friction = 0.0;
+    if (stdx::any_of(slides)) {
+      V scale = limit / stdx::sqrt(trial2);
+      stdx::where(!(trial2 > 0.0), scale) = 0.0;
+      const V3 capped = scaled(scale, trial);
+      stdx::where(slides, spring.x) = capped.x;
+      stdx::where(slides, spring.y) = capped.y;
+      stdx::where(slides, spring.z) = capped.z;
+      // Trapezoidal work into the spring minus what it stores, as in the scalar law.
+      const V dissipated = 0.5 * dot(plus(fs_prev, spring), minus(trial, spring)) / ks;
+      stdx::where(slides && ks > 0.0, friction) = dissipated;
+    }
+
+    const V3 f = plus(scaled(fn, n), spring);
+    const V3 nxf = cross(n, spring);
+    store3(force_, k, f);
+    store3(torque_i_, k, scaled(-l_a, nxf));
+    store3(torque_j_, k, scaled(-l_b, nxf));
+    store3(spring_, k, spring);
+    friction.copy_to(&friction_[k], aligned);
+    V flag = 0.0;
+    stdx::where(breaks, flag) = 1.0;
+    flag.copy_to(&breaks_[k], aligned);
+  }
+
+  int count_ = 0;
+  std::int32_t pair_[kCapacity], i_[kCapacity], j_[kCapacity];
+  std::uint8_t iface_[kCapacity];
+  alignas(64) double dx_[3][kCapacity], d2_[kCapacity], r_i_[kCapacity], r_j_[kCapacity];
+  alignas(64) double bonded_[kCapacity], reference_[kCapacity];
+  alignas(64) double force_[3][kCapacity], torque_i_[3][kCapacity], torque_j_[3][kCapacity];
+  alignas(64) double spring_[3][kCapacity], friction_[kCapacity], breaks_[kCapacity];
+};
+
+}  // namespace kolsky
