@@ -1,15 +1,15 @@
 #pragma once
-// The 3D contact law of contact_law.hpp (MODEL.md eqs. 1-5) for touching pairs four at a time, on
-// SIMD lanes (std::experimental::simd from libstdc++: one AVX2 register in the default build, two SSE
-// halves in an x86-64-v2 build). The force stage first sorts the pairs of a few rows into touching
-// ones, which are queued here with what that test already computed (dx, |dx|^2, the radii), and the
-// rest, which carry no force; so no lane is spent on a pair that does not touch. The lanes compute
-// the common path without branches — an intact bond within its strength, a frictional contact
-// sticking or sliding — and flag a lane whose bond breaks this step: that pair goes through the
-// scalar law, which owns the rare bookkeeping (released energy, the contact a broken bond leaves).
-// The arithmetic is the scalar law's, operation for operation, so a lane agrees with it to round-off
-// (fused multiply-adds may be placed differently); the order of the force sums is fixed by the pair
-// list, so results stay bit-identical for any thread count.
+// The 3D contact law of contact_law.hpp (MODEL.md eqs. 1-5) for touching pairs a register at a time
+// (std::experimental::simd from libstdc++: 4 lanes with AVX2 in the default build, 2 with SSE in an
+// x86-64-v2 build). The force stage first sorts the pairs of a few rows into touching ones, which are
+// queued here with what that test already computed (dx, |dx|^2, the radii), and the rest, which carry
+// no force; so no lane is spent on a pair that does not touch. The lanes compute the common path
+// without branches — an intact bond within its strength, a frictional contact sticking or sliding —
+// and flag a lane whose bond breaks this step: that pair goes through the scalar law, which owns the
+// rare bookkeeping (released energy, the contact a broken bond leaves). The arithmetic is the scalar
+// law's, operation for operation, so a lane agrees with it to round-off (fused multiply-adds may be
+// placed differently); the order of the force sums is fixed by the pair list, so results stay
+// bit-identical for any thread count.
 #include <cstdint>
 #include <Eigen/Core>
 #include <experimental/simd>
@@ -22,8 +22,10 @@ namespace stdx = std::experimental;
 
 class TouchingPairQueue {
  public:
-  using V = stdx::simd<double, stdx::simd_abi::deduce_t<double, 4>>;
-  static constexpr int kLanes = 4;
+  // The machine's register width: 4 doubles with AVX2, 2 with SSE (a 4-wide simd emulated on SSE
+  // ran 2x slower than the scalar law).
+  using V = stdx::native_simd<double>;
+  static constexpr int kLanes = static_cast<int>(V::size());
   static constexpr int kCapacity = 64;  // pairs queued before they are computed: stays in L1
 
   int size() const { return count_; }
@@ -99,7 +101,8 @@ class TouchingPairQueue {
   [[gnu::always_inline]] static V3 plus(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
   // Component c of 3-vectors stored at base[3 * index[lane] + c].
   [[gnu::always_inline]] static V3 gather3(const double* __restrict base, const std::int32_t* index) {
-    const std::int32_t o[kLanes] = {3 * index[0], 3 * index[1], 3 * index[2], 3 * index[3]};
+    std::int32_t o[kLanes];
+    for (int l = 0; l < kLanes; ++l) o[l] = 3 * index[l];
     return {V([&](auto l) { return base[o[l]]; }), V([&](auto l) { return base[o[l] + 1]; }),
             V([&](auto l) { return base[o[l] + 2]; })};
   }

@@ -471,7 +471,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
   acc.bond_release_J = release_J;
 }
 
-// 3D with shear springs: the touching pairs of one block's rows go through the law four at a time
+// 3D with shear springs: the touching pairs of one block's rows go through the law a SIMD register at a time
 // (contact_batch.hpp). Pairs that do not touch carry no force; only the spring of a contact that
 // just separated needs the scalar law, and so does a pair whose bond breaks this step.
 template <int D>

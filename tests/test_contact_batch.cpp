@@ -1,4 +1,4 @@
-// The 3D force stage runs touching pairs through the law four at a time (contact_batch.hpp). The
+// The 3D force stage runs touching pairs through the law a SIMD register at a time (contact_batch.hpp). The
 // lanes must be the scalar law of contact_law.hpp — which test_contact_law.cpp checks against
 // MODEL.md — for every branch they take: intact bonds within their strength, frictional contacts
 // sticking and sliding (with the energy that sliding dissipates), and a bond that breaks, which the
@@ -73,7 +73,7 @@ TEST_CASE("the batched 3D law gives the scalar law's forces, torques, springs an
   const double dt = 2e-8;
   std::mt19937_64 rng(2026);
   const Kind kinds[] = {Kind::bond, Kind::bond_tension_break, Kind::bond_shear_break, Kind::sticking, Kind::sliding};
-  constexpr int per_kind = 13;  // 65 pairs: over one queue (64) and not a multiple of 4
+  constexpr int per_kind = 13;  // 65 pairs: over one queue (64) and not a multiple of the lanes
   std::vector<RandomPair> pairs;
   std::vector<Kind> kind_of;
   for (int k = 0; k < per_kind; ++k)
