@@ -79,6 +79,8 @@ void Simulation<D>::initialise() {
   const bool b = has_bonds();
   std::string law = std::string(b ? "bonded (tension T R^2, shear C R^2 + F_n tan mu) and " : "") +
                     (needs_shear_ ? "frictional contacts with shear springs" : "normal-only contacts (no shear stiffness)");
+  if (D == 3 && needs_shear_)
+    law += "; touching pairs " + std::to_string(TouchingPairQueue::kLanes) + " at a time on SIMD lanes";
   if (b && needs_shear_)
     pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<true, true>(); }});
   else if (b)
@@ -380,17 +382,10 @@ void Simulation<D>::choose_time_step() {
 template <int D>
 template <bool Bonds, bool Shear>
 void Simulation<D>::contact_forces() {
-  const std::size_t n = particles.size();
-  Vec* __restrict F = particles.force.data();
-  Ang* __restrict T = particles.torque.data();
   contact_block_sums_.assign(force_blocks_.count(), ContactBlock{});
-  // Each pair adds to both particles, so every force starts from zero; blocks in two colours keep the
-  // order of the sums fixed (force_blocks.hpp).
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    F[i] = Vec::Zero();
-    T[i] = Dim<D>::zero_ang();
-  }
+  // Each pair adds to both particles, onto forces and torques that start from zero (the store starts
+  // so, and integrate() leaves them so after using them); blocks in two colours keep the order of the
+  // sums fixed (force_blocks.hpp).
   if constexpr (D == 3 && Shear)
     force_blocks_.for_each_in_two_colours([&](std::size_t b) { batched_force_block<Bonds>(b); });
   else
@@ -719,19 +714,20 @@ void Simulation<D>::damping() {
 template <int D>
 void Simulation<D>::integrate() {
   // Leapfrog update; it also measures the largest displacement since the last pair-list rebuild,
-  // so the neighbours stage does not read every position again.
+  // so the neighbours stage does not read every position again, and it leaves the forces and torques
+  // it has used at zero, where the next force stage starts its sums (no pass of its own for that).
   const std::size_t n = particles.size();
   auto& P = particles;
   const double dt = dt_s;
   Vec* __restrict x = P.position.data();
   Vec* __restrict v = P.velocity.data();
-  const Vec* __restrict f = P.force.data();
+  Vec* __restrict f = P.force.data();
   const double* __restrict im = P.inv_mass.data();
   const Vec* __restrict ref = reference_position_.data();
   double max_d2 = 0.0;
   if (needs_rotation_) {
     Ang* __restrict w = P.angular_velocity.data();
-    const Ang* __restrict t = P.torque.data();
+    Ang* __restrict t = P.torque.data();
     const double* __restrict iI = P.inv_inertia.data();
 #pragma omp parallel for reduction(max : max_d2) schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
@@ -739,6 +735,8 @@ void Simulation<D>::integrate() {
       x[i] += dt * v[i];
       w[i] += (dt * iI[i]) * t[i];
       max_d2 = std::max(max_d2, (x[i] - ref[i]).squaredNorm());
+      f[i] = Vec::Zero();
+      t[i] = Dim<D>::zero_ang();
     }
   } else {
 #pragma omp parallel for reduction(max : max_d2) schedule(static) if (n > kParallelMin)
@@ -746,6 +744,7 @@ void Simulation<D>::integrate() {
       v[i] += (dt * im[i]) * f[i];
       x[i] += dt * v[i];
       max_d2 = std::max(max_d2, (x[i] - ref[i]).squaredNorm());
+      f[i] = Vec::Zero();  // torques stay zero: nothing makes one without rotation
     }
   }
   max_displacement2_ = max_d2;
