@@ -472,118 +472,117 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
 template <int D>
 template <bool Bonds>
 void Simulation<D>::batched_force_block(std::size_t blk) {
-  if constexpr (D == 3) {
-    const auto& P = particles;
-    const double dt = dt_s;
-    const Vec* __restrict x = P.position.data();
-    const Vec* __restrict v = P.velocity.data();
-    const Ang* __restrict w = P.angular_velocity.data();
-    const double* __restrict r = P.radius.data();
-    Vec* __restrict F = particles.force.data();
-    Ang* __restrict T = particles.torque.data();
-    const std::int32_t* __restrict row = pairs.row_start.data();
-    const std::int32_t* __restrict pj = pairs.j.data();
-    const std::int32_t* __restrict pbond = pairs.bond.data();
-    const std::uint8_t* __restrict piface = pairs.interface_type.data();
-    Vec* __restrict shear = pairs.shear_force_N.data();
-    const double* __restrict u0s = bonds.initial_overlap_m.data();
-    const InterfaceParams* __restrict ifaces = interfaces.interfaces().data();
-    // The j side of a row spans about one layer of cells: more streams than the hardware prefetcher
-    // follows, so the x and r of the pair this many places ahead are fetched by hand (measured at
-    // 200,000 spheres: 10 % faster; 8, 32 or 64 places ahead, or all six arrays, no better).
-    constexpr std::int32_t kPrefetchPairs = 16;
-    const std::int32_t last_pair = static_cast<std::int32_t>(pairs.size()) - 1;
-    double friction_J = 0.0, release_J = 0.0;
-    ContactBlock& acc = contact_block_sums_[blk];
-    TouchingPairQueue queue;
+  static_assert(D == 3, "the lanes hold 3-vectors");
+  const auto& P = particles;
+  const double dt = dt_s;
+  const Vec* __restrict x = P.position.data();
+  const Vec* __restrict v = P.velocity.data();
+  const Ang* __restrict w = P.angular_velocity.data();
+  const double* __restrict r = P.radius.data();
+  Vec* __restrict F = particles.force.data();
+  Ang* __restrict T = particles.torque.data();
+  const std::int32_t* __restrict row = pairs.row_start.data();
+  const std::int32_t* __restrict pj = pairs.j.data();
+  const std::int32_t* __restrict pbond = pairs.bond.data();
+  const std::uint8_t* __restrict piface = pairs.interface_type.data();
+  Vec* __restrict shear = pairs.shear_force_N.data();
+  const double* __restrict u0s = bonds.initial_overlap_m.data();
+  const InterfaceParams* __restrict ifaces = interfaces.interfaces().data();
+  // The j side of a row spans about one layer of cells: more streams than the hardware prefetcher
+  // follows, so the x and r of the pair this many places ahead are fetched by hand (measured at
+  // 200,000 spheres: 10 % faster; 8, 32 or 64 places ahead, or all six arrays, no better).
+  constexpr std::int32_t kPrefetchPairs = 16;
+  const std::int32_t last_pair = static_cast<std::int32_t>(pairs.size()) - 1;
+  double friction_J = 0.0, release_J = 0.0;
+  ContactBlock& acc = contact_block_sums_[blk];
+  TouchingPairQueue queue;
 
-    auto scalar_pair = [&](std::size_t i, std::int32_t p) {
-      const std::size_t j = pj[p];
-      const PairKinematics<D> kin{x[i], x[j], v[i], v[j], w[i], w[j], r[i], r[j]};
+  auto scalar_pair = [&](std::size_t i, std::int32_t p) {
+    const std::size_t j = pj[p];
+    const PairKinematics<D> kin{x[i], x[j], v[i], v[j], w[i], w[j], r[i], r[j]};
+    const std::int32_t code = Bonds ? pbond[p] : PairList<D>::kNoBond;
+    bool bonded = code >= 0;
+    const std::int32_t bond = bonded ? code : PairList<D>::broken_index(code);
+    const double u0 = code != PairList<D>::kNoBond ? u0s[bond] : 0.0;
+    PairForce<D> f;
+    PairEvents ev;
+    if (contact_law<D, Bonds, true>(kin, ifaces[piface[p]], bonded, u0, shear[p], dt, f, ev)) {
+      F[j] += f.on_b;
+      F[i] -= f.on_b;
+      T[j] += f.torque_b;
+      T[i] += f.torque_a;
+    }
+    friction_J += ev.friction_J;
+    if (Bonds && ev.broke != FailureMode::intact) {
+      release_J += ev.bond_release_J;
+      record_break(p, bond, ev.broke, acc);
+    }
+  };
+  auto flush = [&] {
+    if (queue.size() == 0) return;
+    queue.compute<Bonds>(v->data(), w->data(), shear->data(), ifaces, dt);
+    // The i side of consecutive pairs of one row is summed in registers, as in the scalar loop.
+    std::int32_t row_i = queue.i(0);
+    Vec f_i = Vec::Zero(), t_i = Vec::Zero();
+    for (int k = 0; k < queue.size(); ++k) {
+      const std::int32_t p = queue.pair(k), i = queue.i(k), j = queue.j(k);
+      if (i != row_i) {
+        F[row_i] += f_i;
+        T[row_i] += t_i;
+        f_i.setZero();
+        t_i.setZero();
+        row_i = i;
+      }
+      if (Bonds && queue.breaks(k)) [[unlikely]] {
+        scalar_pair(i, p);  // from the spring as it was: the lanes wrote nothing
+        continue;
+      }
+      const Vec f = queue.force_on_j(k);
+      F[j] += f;
+      f_i -= f;
+      T[j] += queue.torque_j(k);
+      t_i += queue.torque_i(k);
+      shear[p] = queue.shear_spring(k);
+      friction_J += queue.friction_J(k);
+    }
+    F[row_i] += f_i;
+    T[row_i] += t_i;
+    queue.clear();
+  };
+
+  for (std::size_t i = force_blocks_.begin(blk), e = force_blocks_.end(blk); i < e; ++i) {
+    const Vec xi = x[i];
+    const double ri = r[i];
+    for (auto p = row[i]; p < row[i + 1]; ++p) {
+      const std::int32_t ahead = pj[std::min(p + kPrefetchPairs, last_pair)];
+      __builtin_prefetch(&x[ahead]);
+      __builtin_prefetch(&r[ahead]);
+      // The scalar law's contact test (contact_law.hpp) sorts the pair.
+      const std::int32_t j = pj[p];
       const std::int32_t code = Bonds ? pbond[p] : PairList<D>::kNoBond;
-      bool bonded = code >= 0;
-      const std::int32_t bond = bonded ? code : PairList<D>::broken_index(code);
-      const double u0 = code != PairList<D>::kNoBond ? u0s[bond] : 0.0;
-      PairForce<D> f;
-      PairEvents ev;
-      if (contact_law<D, Bonds, true>(kin, ifaces[piface[p]], bonded, u0, shear[p], dt, f, ev)) {
-        F[j] += f.on_b;
-        F[i] -= f.on_b;
-        T[j] += f.torque_b;
-        T[i] += f.torque_a;
-      }
-      friction_J += ev.friction_J;
-      if (Bonds && ev.broke != FailureMode::intact) {
-        release_J += ev.bond_release_J;
-        record_break(p, bond, ev.broke, acc);
-      }
-    };
-    auto flush = [&] {
-      if (queue.size() == 0) return;
-      queue.compute<Bonds>(v->data(), w->data(), shear->data(), ifaces, dt);
-      // The i side of consecutive pairs of one row is summed in registers, as in the scalar loop.
-      std::int32_t row_i = queue.i(0);
-      Vec f_i = Vec::Zero(), t_i = Vec::Zero();
-      for (int k = 0; k < queue.size(); ++k) {
-        const std::int32_t p = queue.pair(k), i = queue.i(k), j = queue.j(k);
-        if (i != row_i) {
-          F[row_i] += f_i;
-          T[row_i] += t_i;
-          f_i.setZero();
-          t_i.setZero();
-          row_i = i;
-        }
-        if (Bonds && queue.breaks(k)) [[unlikely]] {
-          scalar_pair(i, p);  // from the spring as it was: the lanes wrote nothing
-          continue;
-        }
-        const Vec f = queue.force_on_j(k);
-        F[j] += f;
-        f_i -= f;
-        T[j] += queue.torque_j(k);
-        t_i += queue.torque_i(k);
-        shear[p] = queue.shear_spring(k);
-        friction_J += queue.friction_J(k);
-      }
-      F[row_i] += f_i;
-      T[row_i] += t_i;
-      queue.clear();
-    };
-
-    for (std::size_t i = force_blocks_.begin(blk), e = force_blocks_.end(blk); i < e; ++i) {
-      const Vec xi = x[i];
-      const double ri = r[i];
-      for (auto p = row[i]; p < row[i + 1]; ++p) {
-        const std::int32_t ahead = pj[std::min(p + kPrefetchPairs, last_pair)];
-        __builtin_prefetch(&x[ahead]);
-        __builtin_prefetch(&r[ahead]);
-        // The scalar law's contact test (contact_law.hpp) sorts the pair.
-        const std::int32_t j = pj[p];
-        const std::int32_t code = Bonds ? pbond[p] : PairList<D>::kNoBond;
-        const bool is_bond = code >= 0;
-        const double u0 = code != PairList<D>::kNoBond ? u0s[is_bond ? code : PairList<D>::broken_index(code)] : 0.0;
-        const double u_ref = is_bond ? 0.0 : std::max(u0, 0.0);
-        const Vec dx = x[j] - xi;
-        const double d2 = dx.squaredNorm();
-        const double r_sum = ri + r[j];
-        if (is_bond || d2 < (r_sum - u_ref) * (r_sum - u_ref)) {
-          queue.push(p, static_cast<std::int32_t>(i), j, piface[p], dx.data(), d2, ri, r[j], is_bond,
-                     is_bond ? u0 : u_ref);
-          // The lanes read these, and the forces go there, up to a queue's worth of pairs later.
-          __builtin_prefetch(&v[j]);
-          __builtin_prefetch(&w[j]);
-          __builtin_prefetch(&F[j], 1);
-          __builtin_prefetch(&T[j], 1);
-          if (queue.full()) flush();
-        } else if (shear[p].squaredNorm() > 0.0) {
-          scalar_pair(i, p);  // a contact that separated: its spring is lost to friction
-        }
+      const bool is_bond = code >= 0;
+      const double u0 = code != PairList<D>::kNoBond ? u0s[is_bond ? code : PairList<D>::broken_index(code)] : 0.0;
+      const double u_ref = is_bond ? 0.0 : std::max(u0, 0.0);
+      const Vec dx = x[j] - xi;
+      const double d2 = dx.squaredNorm();
+      const double r_sum = ri + r[j];
+      if (is_bond || d2 < (r_sum - u_ref) * (r_sum - u_ref)) {
+        queue.push(p, static_cast<std::int32_t>(i), j, piface[p], dx.data(), d2, ri, r[j], is_bond,
+                   is_bond ? u0 : u_ref);
+        // The lanes read these, and the forces go there, up to a queue's worth of pairs later.
+        __builtin_prefetch(&v[j]);
+        __builtin_prefetch(&w[j]);
+        __builtin_prefetch(&F[j], 1);
+        __builtin_prefetch(&T[j], 1);
+        if (queue.full()) flush();
+      } else if (shear[p].squaredNorm() > 0.0) {
+        scalar_pair(i, p);  // a contact that separated: its spring is lost to friction
       }
     }
-    flush();
-    acc.friction_J = friction_J;
-    acc.bond_release_J = release_J;
   }
+  flush();
+  acc.friction_J = friction_J;
+  acc.bond_release_J = release_J;
 }
 
 template <int D>
