@@ -105,16 +105,15 @@ void Simulation<D>::initialise() {
   else
     pipeline.skip("gravity", "no gravity set");
   const bool rigid = has_rigid_clumps();
-  if (damping_alpha > 0.0) {
-    if (rigid)
-      pipeline.add({"cundall_damping", "alpha_d = " + num(damping_alpha) + " (eq. 7), on free spheres", Hook::damping,
-                    [this](std::int64_t) { damping<true>(); }});
-    else
-      pipeline.add({"cundall_damping", "alpha_d = " + num(damping_alpha) + " (eq. 7)", Hook::damping,
-                    [this](std::int64_t) { damping<false>(); }});
-  } else {
+  // Damping is per particle, like the leapfrog after it: without rigid clumps (whose bodies collect
+  // the damped member forces in between) both run in one pass, which reads and writes the forces,
+  // velocities and masses once instead of twice. The ledger's kinetic sample then damps its own copy.
+  damping_in_integrate_ = damping_alpha > 0.0 && !rigid;
+  if (damping_alpha > 0.0 && rigid)
+    pipeline.add({"cundall_damping", "alpha_d = " + num(damping_alpha) + " (eq. 7), on free spheres", Hook::damping,
+                  [this](std::int64_t) { damp_free_spheres(); }});
+  else if (damping_alpha == 0.0)
     pipeline.skip("cundall_damping", "alpha_d = 0");
-  }
   if (rigid) {
     pipeline.add({"rigid_clump_forces",
                   std::to_string(clumps.size()) + " rigid clumps (" + std::to_string(clumps.member_count()) +
@@ -131,9 +130,18 @@ void Simulation<D>::initialise() {
   if (walls.empty()) pipeline.skip("wall_forces", "no walls");
   pipeline.add({"energy_ledger", "kinetic and elastic energy for the ledger and the watchdog", Hook::sample,
                 [this](std::int64_t) { sample_energy(); }, sample_every});
-  pipeline.add({"integrate", needs_rotation_ ? "leapfrog, translation and rotation"
-                                             : "leapfrog, translation only (no shear forces, so no torques)",
-                Hook::integrate, [this](std::int64_t) { integrate(); }});
+  const std::string leapfrog = needs_rotation_ ? "leapfrog, translation and rotation"
+                                               : "leapfrog, translation only (no shear forces, so no torques)";
+  const std::string damped = "Cundall damping alpha_d = " + num(damping_alpha) + " (eq. 7) and " + leapfrog +
+                             ", in one pass over the particles";
+  if (damping_in_integrate_ && needs_rotation_)
+    pipeline.add({"damp_and_integrate", damped, Hook::integrate, [this](std::int64_t) { integrate<true, true>(); }});
+  else if (damping_in_integrate_)
+    pipeline.add({"damp_and_integrate", damped, Hook::integrate, [this](std::int64_t) { integrate<true, false>(); }});
+  else if (needs_rotation_)
+    pipeline.add({"integrate", leapfrog, Hook::integrate, [this](std::int64_t) { integrate<false, true>(); }});
+  else
+    pipeline.add({"integrate", leapfrog, Hook::integrate, [this](std::int64_t) { integrate<false, false>(); }});
   if (rigid)
     pipeline.add({"rigid_clump_integrate", "leapfrog of the bodies (3D: quaternions), members placed with them",
                   Hook::integrate, [this](std::int64_t) { rigid_clump_integrate(); }});
@@ -665,12 +673,26 @@ void Simulation<D>::gravity_force() {
   for (std::size_t i = 0; i < n; ++i) particles.force[i] += particles.mass[i] * gravity_m_s2;
 }
 
+namespace {
+
+// One degree of freedom under Cundall damping (eq. 7): F_k (1 - alpha sgn(F_k v_k)), v_k the velocity
+// estimated at the current time, v_half + h F_k (h = dt / 2m, or dt / 2I). Returns the energy it
+// dissipates this step: the damping force times the mean of v(n-1/2) and v(n+1/2), which closes the
+// ledger exactly for the leapfrog scheme. -alpha F sgn(F v) = -alpha |F| sgn(v): copysign and a mask,
+// no integer compare or conversion (same results to the bit, 9 % fewer instructions).
+[[gnu::always_inline]] inline double cundall_damp(double& f, double v_half, double h, double alpha, double dt) {
+  const double v_now = v_half + h * f;
+  const double df = v_now != 0.0 ? -std::copysign(alpha * std::abs(f), v_now) : 0.0;
+  f += df;
+  return -df * (v_half + h * f) * dt;
+}
+
+}  // namespace
+
 template <int D>
-template <bool SkipClumpMembers>
-void Simulation<D>::damping() {
-  // Cundall non-viscous damping on every degree of freedom (eq. 7): F_k (1 - alpha sgn(F_k v_k)),
-  // with v_k the velocity estimated at the current time. The ledger takes the damping force times
-  // the mean of v(n-1/2) and v(n+1/2), which closes it exactly for the leapfrog scheme.
+void Simulation<D>::damp_free_spheres() {
+  // The damping pass of a specimen with rigid clumps: their members are damped with their body
+  // (rigid_clump_forces), which needs the damped forces of the free spheres before integration.
   const std::size_t n = particles.size();
   auto& P = particles;
   const double a = damping_alpha, dt = dt_s;
@@ -679,27 +701,17 @@ void Simulation<D>::damping() {
   const double* __restrict im = P.inv_mass.data();
   const double* __restrict iI = P.inv_inertia.data();
   const bool rot = needs_rotation_;
-  // One damped degree of freedom; returns the energy it dissipates this step.
-  // -alpha F sgn(F v) = -alpha |F| sgn(v): copysign and a mask, no integer compare or conversion
-  // (same results to the bit, 9 % fewer instructions in the stage).
-  auto damp = [a, dt](double& f, double vel, double h) {
-    const double v_now = vel + h * f;
-    const double df = v_now != 0.0 ? -std::copysign(a * std::abs(f), v_now) : 0.0;
-    f += df;
-    return -df * (vel + h * f) * dt;
-  };
   ledger.damping_J += block_sum(n, [&](std::size_t b, std::size_t e) {
     double sum = 0.0;
     for (std::size_t i = b; i < e; ++i) {
-      if constexpr (SkipClumpMembers)
-        if (im[i] == 0.0) continue;  // damped with its rigid body
+      if (im[i] == 0.0) continue;  // damped with its rigid body
       const double h = 0.5 * dt * im[i];
       double particle = 0.0;  // per-particle partial sum: shorter dependency chain on `sum`
-      for (int k = 0; k < D; ++k) particle += damp(F[D * i + k], v[D * i + k], h);
+      for (int k = 0; k < D; ++k) particle += cundall_damp(F[D * i + k], v[D * i + k], h, a, dt);
       if (rot) {
         const double hr = 0.5 * dt * iI[i];
         for (int k = 0; k < Dim<D>::rot_dofs; ++k)
-          particle += damp(ang_component(P.torque[i], k), ang_component(P.angular_velocity[i], k), hr);
+          particle += cundall_damp(ang_component(P.torque[i], k), ang_component(P.angular_velocity[i], k), hr, a, dt);
       }
       sum += particle;
     }
@@ -711,42 +723,72 @@ void Simulation<D>::damping() {
 // Integration (leapfrog: v at half steps, x at whole steps)
 
 template <int D>
+template <bool Damped, bool Rotation>
 void Simulation<D>::integrate() {
-  // Leapfrog update; it also measures the largest displacement since the last pair-list rebuild,
-  // so the neighbours stage does not read every position again, and it leaves the forces and torques
-  // it has used at zero, where the next force stage starts its sums (no pass of its own for that).
-  const std::size_t n = particles.size();
+  // Leapfrog update, after Cundall damping of the same particle when Damped (the damping sum is
+  // kept in the blocks of block_sum, so it is the same for any thread count). It also measures the
+  // largest displacement since the last pair-list rebuild, so the neighbours stage does not read
+  // every position again, and it leaves the forces and torques it has used at zero, where the next
+  // force stage starts its sums (no pass of its own for that).
+  const StepSums sums = block_reduce<StepSums>(
+      particles.size(),
+      [this](std::size_t b, std::size_t e, StepSums& out) { out = integrate_block<Damped, Rotation>(b, e); },
+      [](StepSums& total, const StepSums& part) {
+        total.damping_J += part.damping_J;
+        total.max_d2 = std::max(total.max_d2, part.max_d2);
+      });
+  if constexpr (Damped)
+    if (damping_booked_step_ != step) ledger.damping_J += sums.damping_J;  // else booked by the sample
+  max_displacement2_ = sums.max_d2;
+}
+
+template <int D>
+template <bool Damped, bool Rotation>
+typename Simulation<D>::StepSums Simulation<D>::integrate_block(std::size_t b, std::size_t e) {
   auto& P = particles;
-  const double dt = dt_s;
+  const double dt = dt_s, a = damping_alpha;
+  // Local restrict pointers (not captured ones): the compiler keeps them in registers.
   Vec* __restrict x = P.position.data();
   Vec* __restrict v = P.velocity.data();
   Vec* __restrict f = P.force.data();
+  Ang* __restrict w = P.angular_velocity.data();
+  Ang* __restrict t = P.torque.data();
   const double* __restrict im = P.inv_mass.data();
+  const double* __restrict iI = P.inv_inertia.data();
   const Vec* __restrict ref = reference_position_.data();
-  double max_d2 = 0.0;
-  if (needs_rotation_) {
-    Ang* __restrict w = P.angular_velocity.data();
-    Ang* __restrict t = P.torque.data();
-    const double* __restrict iI = P.inv_inertia.data();
-#pragma omp parallel for reduction(max : max_d2) schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      v[i] += (dt * im[i]) * f[i];
-      x[i] += dt * v[i];
-      w[i] += (dt * iI[i]) * t[i];
-      max_d2 = std::max(max_d2, (x[i] - ref[i]).squaredNorm());
-      f[i] = Vec::Zero();
-      t[i] = Dim<D>::zero_ang();
+  double damping_J = 0.0, max_d2 = 0.0;
+  for (std::size_t i = b; i < e; ++i) {
+    Vec f_i = f[i];
+    Ang t_i = t[i];
+    if constexpr (Damped) {
+      const double h = 0.5 * dt * im[i];
+      double particle = 0.0;  // per-particle partial sum: shorter dependency chain
+      // Damped as plain doubles, then made a vector again: writing the components of f_i one by one
+      // and loading it back as one 2D vector stalls on store forwarding (the stage took 2x longer).
+      double fk[D];
+      for (int k = 0; k < D; ++k) {
+        fk[k] = f_i[k];
+        particle += cundall_damp(fk[k], v[i][k], h, a, dt);
+      }
+      if constexpr (D == 2) f_i = Vec(fk[0], fk[1]);  // in registers (a Map would go through memory)
+      else f_i = Vec(fk[0], fk[1], fk[2]);
+      if constexpr (Rotation) {
+        const double hr = 0.5 * dt * iI[i];
+        for (int k = 0; k < Dim<D>::rot_dofs; ++k)
+          particle += cundall_damp(ang_component(t_i, k), ang_component(w[i], k), hr, a, dt);
+      }
+      damping_J += particle;
     }
-  } else {
-#pragma omp parallel for reduction(max : max_d2) schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      v[i] += (dt * im[i]) * f[i];
-      x[i] += dt * v[i];
-      max_d2 = std::max(max_d2, (x[i] - ref[i]).squaredNorm());
-      f[i] = Vec::Zero();  // torques stay zero: nothing makes one without rotation
+    v[i] += (dt * im[i]) * f_i;
+    x[i] += dt * v[i];
+    f[i] = Vec::Zero();
+    if constexpr (Rotation) {
+      w[i] += (dt * iI[i]) * t_i;
+      t[i] = Dim<D>::zero_ang();  // without rotation torques stay zero: nothing makes one
     }
+    max_d2 = std::max(max_d2, (x[i] - ref[i]).squaredNorm());
   }
-  max_displacement2_ = max_d2;
+  return {damping_J, max_d2};
 }
 
 template <int D>
@@ -796,20 +838,51 @@ void Simulation<D>::sample_energy() {
   const auto& P = particles;
   const double dt = dt_s;
   const bool rot = needs_rotation_;
-  // Kinetic: 1/2 m v(n-1/2).v(n+1/2) with v(n+1/2) as the integrator will compute it.
-  ledger.kinetic_J = block_sum(n, [&](std::size_t b, std::size_t e) {
-    double s = 0.0;
-    for (std::size_t i = b; i < e; ++i) {
-      if (P.inv_mass[i] == 0.0) continue;  // a rigid clump member: its body carries the energy
-      const Vec v_plus = P.velocity[i] + (dt * P.inv_mass[i]) * P.force[i];
-      s += 0.5 * P.mass[i] * P.velocity[i].dot(v_plus);
-      if (rot) {
-        const Ang w_plus = P.angular_velocity[i] + (dt * P.inv_inertia[i]) * P.torque[i];
-        s += 0.5 / P.inv_inertia[i] * Dim<D>::dot_ang(P.angular_velocity[i], w_plus);
-      }
-    }
-    return s;
-  });
+  const bool damped_here = damping_in_integrate_;
+  const double alpha = damping_alpha;
+  // Kinetic: 1/2 m v(n-1/2).v(n+1/2) with v(n+1/2) as the integrator will compute it. When damping
+  // runs inside integrate(), this step's forces are damped here on a copy as integrate() will damp
+  // them, and what that dissipates is booked now (integrate() then books nothing this step), so the
+  // sample sees the ledger of the whole step. Both sums keep the blocks of block_sum.
+  struct KineticAcc {
+    double kinetic = 0.0, damping = 0.0;
+  };
+  const KineticAcc k_acc = block_reduce<KineticAcc>(
+      n,
+      [&](std::size_t b, std::size_t e, KineticAcc& out) {
+        double s = 0.0, damping = 0.0;
+        for (std::size_t i = b; i < e; ++i) {
+          if (P.inv_mass[i] == 0.0) continue;  // a rigid clump member: its body carries the energy
+          Vec f = P.force[i];
+          double particle = 0.0;  // damping of this particle, summed as integrate() sums it
+          if (damped_here)
+            for (int k = 0; k < D; ++k)
+              particle += cundall_damp(f[k], P.velocity[i][k], 0.5 * dt * P.inv_mass[i], alpha, dt);
+          const Vec v_plus = P.velocity[i] + (dt * P.inv_mass[i]) * f;
+          s += 0.5 * P.mass[i] * P.velocity[i].dot(v_plus);
+          if (rot) {
+            Ang t = P.torque[i];
+            if (damped_here)
+              for (int k = 0; k < Dim<D>::rot_dofs; ++k)
+                particle += cundall_damp(ang_component(t, k), ang_component(P.angular_velocity[i], k),
+                                         0.5 * dt * P.inv_inertia[i], alpha, dt);
+            const Ang w_plus = P.angular_velocity[i] + (dt * P.inv_inertia[i]) * t;
+            s += 0.5 / P.inv_inertia[i] * Dim<D>::dot_ang(P.angular_velocity[i], w_plus);
+          }
+          damping += particle;
+        }
+        out.kinetic = s;
+        out.damping = damping;
+      },
+      [](KineticAcc& total, const KineticAcc& part) {
+        total.kinetic += part.kinetic;
+        total.damping += part.damping;
+      });
+  ledger.kinetic_J = k_acc.kinetic;
+  if (damped_here && damping_booked_step_ != step) {
+    ledger.damping_J += k_acc.damping;
+    damping_booked_step_ = step;
+  }
   if (has_rigid_clumps()) ledger.kinetic_J += clumps.kinetic_energy(dt);
   struct Acc {
     double normal = 0.0, shear = 0.0, max_overlap = 0.0;

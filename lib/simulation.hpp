@@ -100,11 +100,16 @@ class Simulation {
   void record_break(std::int32_t pair, std::int32_t bond, FailureMode mode, ContactBlock& acc);
   template <bool Friction>
   void wall_forces();
-  template <bool SkipClumpMembers>
-  void damping();
+  void damp_free_spheres();
   void rigid_clump_forces();
   void rigid_clump_integrate();
+  template <bool Damped, bool Rotation>
   void integrate();
+  struct StepSums {
+    double damping_J = 0.0, max_d2 = 0.0;  // dissipated by damping; largest squared displacement
+  };
+  template <bool Damped, bool Rotation>
+  StepSums integrate_block(std::size_t begin, std::size_t end);
   void move_walls();
   void gravity_force();
   void gravity_work();
@@ -127,6 +132,8 @@ class Simulation {
   double max_displacement2_ = 0.0;  // largest squared displacement since the last rebuild
   bool needs_shear_ = false;
   bool needs_rotation_ = false;
+  bool damping_in_integrate_ = false;  // Cundall damping runs inside integrate() (no rigid clumps)
+  std::int64_t damping_booked_step_ = -1;  // the step whose damping the ledger sample booked
 };
 
 extern template class Simulation<2>;

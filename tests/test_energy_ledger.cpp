@@ -48,3 +48,37 @@ TEMPLATE_TEST_CASE_SIG("the damping term closes the energy balance when alpha_d 
   // Without the damping term the books would be off by far more than the tolerance.
   CHECK(std::abs(L.residual_J() + L.damping_J) > 10 * std::abs(L.residual_J()));
 }
+
+TEMPLATE_TEST_CASE_SIG("a damped sphere falling freely: every sample books the damping of every step up to it",
+                       "[energy]", ((int D), D), 2, 3) {
+  // Gravity g on a free sphere, Cundall damping alpha (eq. 7): the force is m g (1 - alpha) and the
+  // damping force alpha m g opposes the motion, so leapfrog gives v(k+1/2) = (k + 1) dt g (1 - alpha)
+  // from rest, and step k dissipates alpha m g dt times the mean of v(k-1/2) and v(k+1/2). Through
+  // step n that sums to alpha (1 - alpha) m g^2 dt^2 (n + 1)^2 / 2. The ledger sample of step n
+  // (which the series records) must hold all of it, whether or not the damping pass has run yet.
+  using Vec = typename Dim<D>::Vec;
+  Simulation<D> sim;
+  test::single_material(sim, 2500.0, test::interface(1e9, 0.2, 0.0, 0.0, 0.0));
+  const double r = 1e-3, g = 9.81, alpha = 0.1;
+  test::add_sphere(sim, Vec(Vec::Zero()), r, Vec(Vec::Zero()));
+  sim.gravity_m_s2 = Vec(-g * Vec::Unit(1));
+  sim.damping_alpha = alpha;
+  sim.sample_every = 7;  // steps between samples are booked by the damping pass alone
+  sim.initialise();
+  const double m = sim.particles.mass[0], dt = sim.dt_s;
+  int samples = 0;
+  sim.pipeline.add({"test_probe", "damping at the sample", Hook::sample, [&](std::int64_t step) {
+                      const double n1 = static_cast<double>(step + 1);
+                      const double expected = alpha * (1.0 - alpha) * m * g * g * dt * dt * n1 * n1 / 2.0;
+                      INFO("step " << step);
+                      // 1e-12: round-off of a few hundred sums (one step's share is 1/(2n) of it).
+                      CHECK(sim.ledger.damping_J == Approx(expected).epsilon(1e-12));
+                      ++samples;
+                    },
+                    sim.sample_every});
+  for (int k = 0; k < 300; ++k) sim.advance();
+  CHECK(samples == 43);
+  // After the last step (299) the books hold all 300 steps, booked once each.
+  CHECK(sim.ledger.damping_J == Approx(alpha * (1.0 - alpha) * m * g * g * dt * dt * 300.0 * 300.0 / 2.0).epsilon(1e-12));
+  CHECK(sim.particles.velocity[0][1] == Approx(-300.0 * dt * g * (1.0 - alpha)).epsilon(1e-12));
+}

@@ -58,20 +58,24 @@ TEST_CASE("bonds, walls, damping and gravity each add their stage", "[pipeline]"
   sim.gravity_m_s2 = Dim<2>::Vec(0, -9.81);
   sim.initialise();
   CHECK_THAT(reason(sim, "contact_forces"), Catch::Contains("bonded"));
-  for (const char* present : {"cundall_damping", "wall_forces", "move_walls", "gravity", "gravity_work"})
+  for (const char* present : {"damp_and_integrate", "wall_forces", "move_walls", "gravity", "gravity_work"})
     CHECK(sim.pipeline.has(present));
-  // Stages run in hook order: forces before damping before integration.
+  // Without rigid clumps damping runs inside the integration pass, not as a pass of its own.
+  CHECK_FALSE(sim.pipeline.has("cundall_damping"));
+  CHECK_FALSE(sim.pipeline.has("integrate"));
+  CHECK_THAT(reason(sim, "damp_and_integrate"), Catch::Contains("alpha_d = 0.05") && Catch::Contains("one pass"));
+  // Stages run in hook order: forces before the ledger sample before integration.
   std::vector<std::string> order;
   for (const auto& s : sim.pipeline.stages()) order.push_back(s.name);
   auto at = [&](const std::string& n) { return std::find(order.begin(), order.end(), n) - order.begin(); };
   CHECK(at("contact_forces") < at("wall_forces"));
-  CHECK(at("wall_forces") < at("cundall_damping"));
-  CHECK(at("cundall_damping") < at("integrate"));
+  CHECK(at("wall_forces") < at("energy_ledger"));
+  CHECK(at("energy_ledger") < at("damp_and_integrate"));
   // Every stage is timed: after a few steps each has calls and the table lists it.
   for (int k = 0; k < 10; ++k) sim.advance();
   for (const auto& s : sim.pipeline.stages())
     if (s.every == 1) CHECK(s.calls == 10);
-  CHECK_THAT(sim.pipeline.timing_table(1.0), Catch::Contains("cundall_damping"));
+  CHECK_THAT(sim.pipeline.timing_table(1.0), Catch::Contains("damp_and_integrate"));
 }
 
 namespace {
@@ -112,6 +116,13 @@ TEST_CASE("concrete scenes: rigid clumps, platen, bars and the pulse shaper each
   CHECK(has_stage(shpb, "shpb_bars"));
   CHECK_FALSE(has_stage(shpb, "shpb_bars", "pulse shaper"));
   CHECK(has_stage(shaped, "shpb_bars", "pulse shaper"));
+  // Damping runs inside the integration pass, except with rigid clumps, whose bodies take the damped
+  // member forces in between: there it is a pass of its own, on the free spheres.
+  CHECK(has_stage(breakable, "damp_and_integrate", "alpha_d"));
+  CHECK_FALSE(has_stage(breakable, "cundall_damping"));
+  CHECK(has_stage(rigid, "cundall_damping", "free spheres"));
+  CHECK(has_stage(rigid, "integrate"));
+  CHECK_FALSE(has_stage(rigid, "damp_and_integrate"));
   // No ramp asked for, no ramp stage.
   CHECK_FALSE(has_stage(breakable, "platen_ramp"));
   CHECK(has_stage(stage_names("compression/small-2d.toml", {"platen.ramp_time=10 us"}), "platen_ramp"));
@@ -141,7 +152,8 @@ TEST_CASE("pores and mass scaling add no stage, and a stage that is not in the p
     CHECK(s.calls <= 20);
   }
   CHECK_FALSE(run.sim.pipeline.has("cundall_damping"));
-  CHECK_THAT(run.sim.pipeline.timing_table(1.0), !Catch::Contains("cundall_damping"));
+  CHECK_FALSE(run.sim.pipeline.has("damp_and_integrate"));
+  CHECK_THAT(run.sim.pipeline.timing_table(1.0), !Catch::Contains("damp"));
 }
 
 TEST_CASE("outputs nobody asked for are not written: strain snapshots and dispersed gauges only on request", "[pipeline][output]") {
