@@ -12,6 +12,7 @@
 #include "block_reduce.hpp"
 #include "contact_batch.hpp"
 #include "contact_law.hpp"
+#include "damped_leapfrog.hpp"
 
 namespace kolsky {
 
@@ -673,22 +674,6 @@ void Simulation<D>::gravity_force() {
   for (std::size_t i = 0; i < n; ++i) particles.force[i] += particles.mass[i] * gravity_m_s2;
 }
 
-namespace {
-
-// One degree of freedom under Cundall damping (eq. 7): F_k (1 - alpha sgn(F_k v_k)), v_k the velocity
-// estimated at the current time, v_half + h F_k (h = dt / 2m, or dt / 2I). Returns the energy it
-// dissipates this step: the damping force times the mean of v(n-1/2) and v(n+1/2), which closes the
-// ledger exactly for the leapfrog scheme. -alpha F sgn(F v) = -alpha |F| sgn(v): copysign and a mask,
-// no integer compare or conversion (same results to the bit, 9 % fewer instructions).
-[[gnu::always_inline]] inline double cundall_damp(double& f, double v_half, double h, double alpha, double dt) {
-  const double v_now = v_half + h * f;
-  const double df = v_now != 0.0 ? -std::copysign(alpha * std::abs(f), v_now) : 0.0;
-  f += df;
-  return -df * (v_half + h * f) * dt;
-}
-
-}  // namespace
-
 template <int D>
 void Simulation<D>::damp_free_spheres() {
   // The damping pass of a specimen with rigid clumps: their members are damped with their body
@@ -729,66 +714,30 @@ void Simulation<D>::integrate() {
   // kept in the blocks of block_sum, so it is the same for any thread count). It also measures the
   // largest displacement since the last pair-list rebuild, so the neighbours stage does not read
   // every position again, and it leaves the forces and torques it has used at zero, where the next
-  // force stage starts its sums (no pass of its own for that).
-  const StepSums sums = block_reduce<StepSums>(
-      particles.size(),
-      [this](std::size_t b, std::size_t e, StepSums& out) { out = integrate_block<Damped, Rotation>(b, e); },
-      [](StepSums& total, const StepSums& part) {
+  // force stage starts its sums (no pass of its own for that). Lanes: damped_leapfrog.hpp.
+  auto& P = particles;
+  if (P.size() == 0) return;
+  const LeapfrogArrays arrays{P.position.data()->data(),
+                              P.velocity.data()->data(),
+                              P.force.data()->data(),
+                              &ang_component(P.angular_velocity[0], 0),
+                              &ang_component(P.torque[0], 0),
+                              P.inv_mass.data(),
+                              P.inv_inertia.data(),
+                              reference_position_.data()->data()};
+  const double dt = dt_s, alpha = damping_alpha;
+  const LeapfrogSums sums = block_reduce<LeapfrogSums>(
+      P.size(),
+      [&](std::size_t b, std::size_t e, LeapfrogSums& out) {
+        out = damped_leapfrog<D, Dim<D>::rot_dofs, Damped, Rotation>(b, e, arrays, dt, alpha);
+      },
+      [](LeapfrogSums& total, const LeapfrogSums& part) {
         total.damping_J += part.damping_J;
         total.max_d2 = std::max(total.max_d2, part.max_d2);
       });
   if constexpr (Damped)
     if (damping_booked_step_ != step) ledger.damping_J += sums.damping_J;  // else booked by the sample
   max_displacement2_ = sums.max_d2;
-}
-
-template <int D>
-template <bool Damped, bool Rotation>
-typename Simulation<D>::StepSums Simulation<D>::integrate_block(std::size_t b, std::size_t e) {
-  auto& P = particles;
-  const double dt = dt_s, a = damping_alpha;
-  // Local restrict pointers (not captured ones): the compiler keeps them in registers.
-  Vec* __restrict x = P.position.data();
-  Vec* __restrict v = P.velocity.data();
-  Vec* __restrict f = P.force.data();
-  Ang* __restrict w = P.angular_velocity.data();
-  Ang* __restrict t = P.torque.data();
-  const double* __restrict im = P.inv_mass.data();
-  const double* __restrict iI = P.inv_inertia.data();
-  const Vec* __restrict ref = reference_position_.data();
-  double damping_J = 0.0, max_d2 = 0.0;
-  for (std::size_t i = b; i < e; ++i) {
-    Vec f_i = f[i];
-    Ang t_i = t[i];
-    if constexpr (Damped) {
-      const double h = 0.5 * dt * im[i];
-      double particle = 0.0;  // per-particle partial sum: shorter dependency chain
-      // Damped as plain doubles, then made a vector again: writing the components of f_i one by one
-      // and loading it back as one 2D vector stalls on store forwarding (the stage took 2x longer).
-      double fk[D];
-      for (int k = 0; k < D; ++k) {
-        fk[k] = f_i[k];
-        particle += cundall_damp(fk[k], v[i][k], h, a, dt);
-      }
-      if constexpr (D == 2) f_i = Vec(fk[0], fk[1]);  // in registers (a Map would go through memory)
-      else f_i = Vec(fk[0], fk[1], fk[2]);
-      if constexpr (Rotation) {
-        const double hr = 0.5 * dt * iI[i];
-        for (int k = 0; k < Dim<D>::rot_dofs; ++k)
-          particle += cundall_damp(ang_component(t_i, k), ang_component(w[i], k), hr, a, dt);
-      }
-      damping_J += particle;
-    }
-    v[i] += (dt * im[i]) * f_i;
-    x[i] += dt * v[i];
-    f[i] = Vec::Zero();
-    if constexpr (Rotation) {
-      w[i] += (dt * iI[i]) * t_i;
-      t[i] = Dim<D>::zero_ang();  // without rotation torques stay zero: nothing makes one
-    }
-    max_d2 = std::max(max_d2, (x[i] - ref[i]).squaredNorm());
-  }
-  return {damping_J, max_d2};
 }
 
 template <int D>

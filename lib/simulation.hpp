@@ -105,11 +105,6 @@ class Simulation {
   void rigid_clump_integrate();
   template <bool Damped, bool Rotation>
   void integrate();
-  struct StepSums {
-    double damping_J = 0.0, max_d2 = 0.0;  // dissipated by damping; largest squared displacement
-  };
-  template <bool Damped, bool Rotation>
-  StepSums integrate_block(std::size_t begin, std::size_t end);
   void move_walls();
   void gravity_force();
   void gravity_work();

@@ -3,6 +3,7 @@ add_executable(kolsky_tests
   main.cpp
   test_contact_law.cpp
   test_contact_batch.cpp
+  test_damped_leapfrog.cpp
   test_collision.cpp
   test_wall_friction.cpp
   test_energy_ledger.cpp
