@@ -16,6 +16,9 @@
 
 namespace kolsky {
 
+// Degrees of freedom per register: 4 with AVX2, 2 with SSE.
+inline constexpr int kLeapfrogLanes = static_cast<int>(std::experimental::native_simd<double>::size());
+
 struct LeapfrogSums {
   double damping_J = 0.0;  // dissipated by damping this step
   double max_d2 = 0.0;     // largest squared displacement from the reference positions

@@ -131,8 +131,9 @@ void Simulation<D>::initialise() {
   if (walls.empty()) pipeline.skip("wall_forces", "no walls");
   pipeline.add({"energy_ledger", "kinetic and elastic energy for the ledger and the watchdog", Hook::sample,
                 [this](std::int64_t) { sample_energy(); }, sample_every});
-  const std::string leapfrog = needs_rotation_ ? "leapfrog, translation and rotation"
-                                               : "leapfrog, translation only (no shear forces, so no torques)";
+  const std::string leapfrog = (needs_rotation_ ? std::string("leapfrog, translation and rotation")
+                                                : std::string("leapfrog, translation only (no shear forces, so no torques)")) +
+                               ", " + std::to_string(kLeapfrogLanes) + " degrees of freedom at a time on SIMD lanes";
   const std::string damped = "Cundall damping alpha_d = " + num(damping_alpha) + " (eq. 7) and " + leapfrog +
                              ", in one pass over the particles";
   if (damping_in_integrate_ && needs_rotation_)
