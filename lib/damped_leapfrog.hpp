@@ -6,8 +6,8 @@
 // the lanes to match. Every operation is the scalar loop's, lane by lane, so positions, velocities
 // and the damping energy are the scalar loop's to the bit (the test compares both); the energy and
 // the displacement of each particle are summed in scalar code in the scalar loop's order.
-// Written for speed: the scalar loop was compute bound (about 45 cycles a particle in 3D, in cache
-// or not), not memory bound.
+// Written for speed: the scalar loop was compute bound (it cost about the same per particle with
+// 2,000 spheres in cache as with 200,000), not memory bound.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>

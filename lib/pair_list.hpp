@@ -21,6 +21,18 @@ struct PairList {
   static constexpr std::int32_t kNoBond = -1;
   static constexpr std::int32_t broken_code(std::int32_t b) { return -2 - b; }
   static constexpr std::int32_t broken_index(std::int32_t code) { return -2 - code; }
+  // What a bond code says, with the bond's U_0 from `u0_m` (the bond table's): an intact bond, a
+  // broken one (its contact keeps the reference overlap), or no bond (U_0 = 0).
+  struct BondState {
+    bool intact;
+    std::int32_t index;  // the bond, intact or broken
+    double u0_m;
+  };
+  static BondState bond_state(std::int32_t code, const double* u0_m) {
+    const bool intact = code >= 0;
+    const std::int32_t index = intact ? code : broken_index(code);
+    return {intact, index, code != kNoBond ? u0_m[index] : 0.0};
+  }
   std::vector<std::uint8_t> interface_type;  // resolved when the pair entered the list
   std::vector<typename Dim<D>::Shear> shear_force_N;  // tangential spring force on j (on i: minus)
   std::size_t size() const { return j.size(); }

@@ -447,13 +447,11 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
     for (auto p = row[i]; p < row[i + 1]; ++p) {
       const std::size_t j = pj[p];
       const PairKinematics<D> kin{xi, x[j], vi, v[j], wi, w[j], ri, r[j]};
-      const std::int32_t code = Bonds ? pbond[p] : PairList<D>::kNoBond;
-      bool bonded = code >= 0;
-      const std::int32_t bond = bonded ? code : PairList<D>::broken_index(code);
-      const double u0 = code != PairList<D>::kNoBond ? u0s[bond] : 0.0;
+      const auto b = PairList<D>::bond_state(Bonds ? pbond[p] : PairList<D>::kNoBond, u0s);
+      bool bonded = b.intact;
       PairForce<D> f;
       PairEvents ev;
-      if (contact_law<D, Bonds, Shear>(kin, ifaces[piface[p]], bonded, u0, shear[p], dt, f, ev)) {
+      if (contact_law<D, Bonds, Shear>(kin, ifaces[piface[p]], bonded, b.u0_m, shear[p], dt, f, ev)) {
         F[j] += f.on_b;
         f_i -= f.on_b;
         if constexpr (Shear) {
@@ -465,7 +463,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
       if constexpr (Bonds) {
         if (ev.broke != FailureMode::intact) [[unlikely]] {
           release_J += ev.bond_release_J;
-          record_break(p, bond, ev.broke, acc);
+          record_break(p, b.index, ev.broke, acc);
         }
       }
     }
@@ -510,13 +508,11 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
   auto scalar_pair = [&](std::size_t i, std::int32_t p) {
     const std::size_t j = pj[p];
     const PairKinematics<D> kin{x[i], x[j], v[i], v[j], w[i], w[j], r[i], r[j]};
-    const std::int32_t code = Bonds ? pbond[p] : PairList<D>::kNoBond;
-    bool bonded = code >= 0;
-    const std::int32_t bond = bonded ? code : PairList<D>::broken_index(code);
-    const double u0 = code != PairList<D>::kNoBond ? u0s[bond] : 0.0;
+    const auto b = PairList<D>::bond_state(Bonds ? pbond[p] : PairList<D>::kNoBond, u0s);
+    bool bonded = b.intact;
     PairForce<D> f;
     PairEvents ev;
-    if (contact_law<D, Bonds, true>(kin, ifaces[piface[p]], bonded, u0, shear[p], dt, f, ev)) {
+    if (contact_law<D, Bonds, true>(kin, ifaces[piface[p]], bonded, b.u0_m, shear[p], dt, f, ev)) {
       F[j] += f.on_b;
       F[i] -= f.on_b;
       T[j] += f.torque_b;
@@ -525,7 +521,7 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
     friction_J += ev.friction_J;
     if (Bonds && ev.broke != FailureMode::intact) {
       release_J += ev.bond_release_J;
-      record_break(p, bond, ev.broke, acc);
+      record_break(p, b.index, ev.broke, acc);
     }
   };
   auto flush = [&] {
@@ -569,9 +565,9 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
       __builtin_prefetch(&r[ahead]);
       // The scalar law's contact test (contact_law.hpp) sorts the pair.
       const std::int32_t j = pj[p];
-      const std::int32_t code = Bonds ? pbond[p] : PairList<D>::kNoBond;
-      const bool is_bond = code >= 0;
-      const double u0 = code != PairList<D>::kNoBond ? u0s[is_bond ? code : PairList<D>::broken_index(code)] : 0.0;
+      const auto b = PairList<D>::bond_state(Bonds ? pbond[p] : PairList<D>::kNoBond, u0s);
+      const bool is_bond = b.intact;
+      const double u0 = b.u0_m;
       const double u_ref = is_bond ? 0.0 : std::max(u0, 0.0);
       const Vec dx = x[j] - xi;
       const double d2 = dx.squaredNorm();
