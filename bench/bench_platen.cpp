@@ -1,16 +1,19 @@
 // Cost of the engine on the seed's specimen sizes: a 2D bonded plate (30,000 spheres, d = 0.25-0.50
 // mm, coordination 4.6) and a 3D bonded block (200,000 spheres) under platen compression with the
 // compression study's damping. Prints ns per particle-step, particle-steps per second, memory per
-// particle and the share of each pipeline stage, for each thread count.
+// particle and the share of each pipeline stage, for each thread count. The thread counts take turns
+// in windows of one run, so a speed-up compares the same states and the same minutes of the machine.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "scene_run.hpp"
 
@@ -70,7 +73,7 @@ double engine_bytes(const Simulation<D>& s) {
 }
 
 template <int D>
-void bench(std::size_t particles, std::int64_t steps, const std::vector<int>& threads, double rate) {
+void bench(std::size_t particles, std::int64_t steps, int rounds, const std::vector<int>& threads, double rate) {
   const std::string path = "/tmp/kolsky-bench-" + std::to_string(D) + "d.toml";
   std::ofstream(path) << scene_text(D, particles, rate);
   const auto parsed = parse_scene(path);
@@ -83,33 +86,51 @@ void bench(std::size_t particles, std::int64_t steps, const std::vector<int>& th
   std::printf("\n%dD bonded %s: %zu spheres, %zu bonds, coordination %.2f, built in %.1f s; %zu pairs in the list;"
               " platen at %g 1/s\n", D, D == 2 ? "plate" : "block", n, sim.bonds.size(), run.specimen.coordination, build_s,
               sim.pairs.size(), rate);
-  // Warm up (first neighbour rebuilds, page faults), then time each thread count on the same state.
+  // Warm up (first neighbour rebuilds, page faults). Then the thread counts take turns in windows of
+  // steps / rounds steps, so that each sees the same mix of the run's states (at 100 1/s the rebuild
+  // rate changes as the platen advances) and of this VM's slow and fast minutes.
   for (int k = 0; k < 50; ++k) sim.advance();
-  std::printf("| threads | ns / particle-step | particle-steps / s | speed-up | engine bytes / particle |\n");
-  std::printf("|---|---|---|---|---|\n");
-  double one = 0.0;
+  const std::size_t nt = threads.size();
+  const std::int64_t window = std::max<std::int64_t>(1, steps / rounds);
+  std::vector<double> seconds(nt, 0.0), fastest(nt, INFINITY), rebuild_s(nt, 0.0);
+  std::vector<std::int64_t> rebuilds(nt, 0);
+  std::vector<std::vector<double>> stage_s(nt, std::vector<double>(sim.pipeline.stages().size(), 0.0));
+  for (int round = 0; round < rounds; ++round)
+    for (std::size_t t = 0; t < nt; ++t) {
+      omp_set_num_threads(threads[t]);
+      std::vector<double> stage0;
+      for (const auto& s : sim.pipeline.stages()) stage0.push_back(s.seconds);
+      const auto rebuilds0 = sim.rebuilds;
+      const double rebuild_s0 = sim.rebuild_seconds;
+      const auto a = std::chrono::steady_clock::now();
+      for (std::int64_t k = 0; k < window; ++k) sim.advance();
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+      seconds[t] += sec;
+      fastest[t] = std::min(fastest[t], sec);
+      rebuilds[t] += sim.rebuilds - rebuilds0;
+      rebuild_s[t] += sim.rebuild_seconds - rebuild_s0;
+      for (std::size_t k = 0; k < stage0.size(); ++k) stage_s[t][k] += sim.pipeline.stages()[k].seconds - stage0[k];
+    }
+  const double per_step = 1e9 / (static_cast<double>(window) * n);  // ns per particle-step per second
+  std::printf("| threads | ns / particle-step | fastest window | particle-steps / s | speed-up | engine bytes / particle |\n");
+  std::printf("|---|---|---|---|---|---|\n");
   std::string shares;
-  for (int t : threads) {
-    omp_set_num_threads(t);
-    for (auto& s : const_cast<std::vector<Stage>&>(sim.pipeline.stages())) s.seconds = 0.0;
-    const auto a = std::chrono::steady_clock::now();
-    const auto rebuilds0 = sim.rebuilds;
-    const double rebuild_s0 = sim.rebuild_seconds;
-    for (std::int64_t k = 0; k < steps; ++k) sim.advance();
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-    const double ns = sec / (static_cast<double>(steps) * n) * 1e9;
-    if (t == threads.front()) one = ns;
-    std::printf("| %d | %.1f | %.3g | %.2fx | %.0f |\n", t, ns, 1e9 / ns, one / ns, engine_bytes(sim) / n);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const double ns = seconds[t] / rounds * per_step;
+    std::printf("| %d | %.1f | %.1f | %.3g | %.2fx | %.0f |\n", threads[t], ns, fastest[t] * per_step, 1e9 / ns,
+                seconds[0] / seconds[t], engine_bytes(sim) / n);
     std::ostringstream o;
     double total = 0.0;
-    for (const auto& s : sim.pipeline.stages()) total += s.seconds;
-    o << "  stage shares at " << t << " thread(s):";
-    for (const auto& s : sim.pipeline.stages())
-      if (s.seconds > 0.005 * total) o << " " << s.name << " " << std::lround(100.0 * s.seconds / total) << "%";
-    o << " (" << sim.rebuilds - rebuilds0 << " pair-list rebuilds, " << std::lround(1e3 * (sim.rebuild_seconds - rebuild_s0))
-      << " ms)";
+    for (double s : stage_s[t]) total += s;
+    o << "  stage shares at " << threads[t] << " thread(s):";
+    for (std::size_t k = 0; k < stage_s[t].size(); ++k)
+      if (stage_s[t][k] > 0.005 * total)
+        o << " " << sim.pipeline.stages()[k].name << " " << std::lround(100.0 * stage_s[t][k] / total) << "%";
+    o << " (" << rebuilds[t] << " pair-list rebuilds, " << std::lround(1e3 * rebuild_s[t]) << " ms)";
     shares += o.str() + "\n";
   }
+  std::printf("  %d rounds of %lld steps per thread count, taken in turn; speed-up from the totals\n", rounds,
+              static_cast<long long>(window));
   std::printf("%s  peak resident memory of the process so far: %.0f bytes / particle (includes the generator)\n",
               shares.c_str(), peak_rss_bytes() / n);
 }
@@ -123,18 +144,21 @@ int main(int argc, char** argv) {
   std::vector<int> threads{1, 2};
   std::string which = "both";
   double rate = 100.0;
+  int rounds = 5;
   app.add_option("--2d-particles", n2, "spheres in the 2D plate");
   app.add_option("--3d-particles", n3, "spheres in the 3D block");
   app.add_option("--2d-steps", s2, "timed steps, 2D");
   app.add_option("--3d-steps", s3, "timed steps, 3D");
   app.add_option("--threads", threads, "thread counts to time");
+  app.add_option("--rounds", rounds, "windows per thread count, the counts taking turns (steps / rounds each)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--only", which, "2d, 3d or both")->check(CLI::IsMember({"2d", "3d", "both"}));
   app.add_option("--rate", rate, "platen strain rate in 1/s (high rates rebuild the pair list more often)")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
-    if (which != "3d") bench<2>(n2, s2, threads, rate);
-    if (which != "2d") bench<3>(n3, s3, threads, rate);
+    if (which != "3d") bench<2>(n2, s2, rounds, threads, rate);
+    if (which != "2d") bench<3>(n3, s3, rounds, threads, rate);
   } catch (const InputError& e) {
     std::fprintf(stderr, "kolsky_bench: %s\n", e.what());
     return 2;
