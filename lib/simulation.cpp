@@ -167,13 +167,18 @@ void Simulation<D>::advance() {
 
 template <int D>
 void Simulation<D>::seed_pairs_from_bonds() {
-  // The first pair list holds the bonds only, in rows by i with j ascending; rebuild_pairs() merges
-  // the cell-list candidates in.
+  // The first pair list holds the bonds only, in rows by i with j ascending (3D: intact ones first);
+  // rebuild_pairs() merges the cell-list candidates in.
   const std::size_t n = particles.size(), nb = bonds.size();
   std::vector<std::int32_t> order(nb);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) {
-    return bonds.i[x] != bonds.i[y] ? bonds.i[x] < bonds.i[y] : bonds.j[x] < bonds.j[y];
+    if (bonds.i[x] != bonds.i[y]) return bonds.i[x] < bonds.i[y];
+    if constexpr (PairList<D>::kIntactBondsFirst) {
+      const bool intact_x = bonds.failure[x] == FailureMode::intact, intact_y = bonds.failure[y] == FailureMode::intact;
+      if (intact_x != intact_y) return intact_x;
+    }
+    return bonds.j[x] < bonds.j[y];
   });
   pairs.row_start.assign(n + 1, 0);
   for (std::size_t b = 0; b < nb; ++b) ++pairs.row_start[bonds.i[b] + 1];
@@ -244,28 +249,35 @@ void Simulation<D>::rebuild_pairs() {
         if ((x[j] - x[i]).squaredNorm() < reach * reach) cand.push_back(j);
       });
       std::sort(cand.begin(), cand.end());
+      // The old row in ascending j (a 3D row is two ascending runs, see pair_list.hpp).
+      auto& old_row = B.old_row;
+      old_row.clear();
+      if (!old.row_start.empty())
+        for (auto o = old.row_start[i]; o < old.row_start[i + 1]; ++o) old_row.push_back(o);
+      if constexpr (PairList<D>::kIntactBondsFirst)
+        std::sort(old_row.begin(), old_row.end(), [&](std::int32_t a, std::int32_t b) { return old.j[a] < old.j[b]; });
       // Merge with the old row: keep the state of pairs that stay; keep bonds, intact or broken, at
       // any distance (a broken bond's contact keeps its reference overlap).
-      std::size_t c = 0;
-      std::int32_t o = old.row_start.empty() ? 0 : old.row_start[i];
-      const std::int32_t o_end = old.row_start.empty() ? 0 : old.row_start[i + 1];
+      std::size_t c = 0, k = 0;
       const std::size_t before = B.j.size();
-      while (c < cand.size() || o < o_end) {
+      while (c < cand.size() || k < old_row.size()) {
         const std::int32_t jc = c < cand.size() ? cand[c] : INT32_MAX;
-        const std::int32_t jo = o < o_end ? old.j[o] : INT32_MAX;
+        const std::int32_t o = k < old_row.size() ? old_row[k] : -1;
+        const std::int32_t jo = o >= 0 ? old.j[o] : INT32_MAX;
         if (jo <= jc) {
           if (jo == jc || old.bond[o] != PairList<D>::kNoBond) {
             B.j.push_back(jo);
             B.source.push_back(o);
           }
           if (jo == jc) ++c;
-          ++o;
+          ++k;
         } else {
           B.j.push_back(jc);
           B.source.push_back(-1);
           ++c;
         }
       }
+      if constexpr (PairList<D>::kIntactBondsFirst) intact_bonds_first(B, before, old);
       pairs.row_start[i + 1] = static_cast<std::int32_t>(B.j.size() - before);
     }
 #pragma omp barrier
@@ -312,12 +324,34 @@ void Simulation<D>::rebuild_pairs() {
   rebuild_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The entries of one new row from `begin` on, intact bonds first, each part keeping its order
+// (pair_list.hpp): the scratch is the thread's, so no allocation once it has grown.
+template <int D>
+void Simulation<D>::intact_bonds_first(RowBuffer& B, std::size_t begin, const PairList<D>& old) {
+  B.tail_j.clear();
+  B.tail_source.clear();
+  std::size_t to = begin;
+  for (std::size_t k = begin; k < B.j.size(); ++k) {
+    const std::int32_t o = B.source[k];
+    if (o >= 0 && old.bond[o] >= 0) {
+      B.j[to] = B.j[k];
+      B.source[to] = o;
+      ++to;
+    } else {
+      B.tail_j.push_back(B.j[k]);
+      B.tail_source.push_back(o);
+    }
+  }
+  std::copy(B.tail_j.begin(), B.tail_j.end(), B.j.begin() + static_cast<std::ptrdiff_t>(to));
+  std::copy(B.tail_source.begin(), B.tail_source.end(), B.source.begin() + static_cast<std::ptrdiff_t>(to));
+}
+
 template <int D>
 void Simulation<D>::build_force_blocks() {
   std::size_t gap = 0;
   for (std::size_t i = 0; i < particles.size(); ++i)
-    if (pairs.row_start[i + 1] > pairs.row_start[i])  // rows are sorted: the last j is the farthest
-      gap = std::max(gap, static_cast<std::size_t>(pairs.j[pairs.row_start[i + 1] - 1]) - i);
+    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p)  // 3D rows are two sorted runs
+      gap = std::max(gap, static_cast<std::size_t>(pairs.j[p]) - i);
   force_blocks_.build(particles.size(), gap);
 }
 
@@ -475,8 +509,10 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
 }
 
 // 3D with shear springs: the touching pairs of one block's rows go through the law a SIMD register at a time
-// (contact_batch.hpp). Pairs that do not touch carry no force; only the spring of a contact that
-// just separated needs the scalar law, and so does a pair whose bond breaks this step.
+// (contact_batch.hpp). A row's intact bonds come first (pair_list.hpp) and are queued without a
+// test; the other pairs are queued if they touch. Pairs that do not touch carry no force; only the
+// spring of a contact that just separated needs the scalar law, and so does a pair whose bond
+// breaks this step.
 template <int D>
 template <bool Bonds>
 void Simulation<D>::batched_force_block(std::size_t blk) {
@@ -556,13 +592,37 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
     queue.clear();
   };
 
+  auto prefetch_ahead = [&](std::int32_t p) {
+    const std::int32_t ahead = pj[std::min(p + kPrefetchPairs, last_pair)];
+    __builtin_prefetch(&x[ahead]);
+    __builtin_prefetch(&r[ahead]);
+  };
+  auto enqueue = [&](std::int32_t p, std::size_t i, std::int32_t j, const Vec& dx, double d2, double ri, bool is_bond,
+                     double reference_m) {
+    queue.push(p, static_cast<std::int32_t>(i), j, piface[p], dx.data(), d2, ri, r[j], is_bond, reference_m);
+    // The lanes read these, and the forces go there, up to a queue's worth of pairs later.
+    __builtin_prefetch(&v[j]);
+    __builtin_prefetch(&w[j]);
+    __builtin_prefetch(&F[j], 1);
+    __builtin_prefetch(&T[j], 1);
+    if (queue.full()) flush();
+  };
+
   for (std::size_t i = force_blocks_.begin(blk), e = force_blocks_.end(blk); i < e; ++i) {
     const Vec xi = x[i];
     const double ri = r[i];
-    for (auto p = row[i]; p < row[i + 1]; ++p) {
-      const std::int32_t ahead = pj[std::min(p + kPrefetchPairs, last_pair)];
-      __builtin_prefetch(&x[ahead]);
-      __builtin_prefetch(&r[ahead]);
+    auto p = row[i];
+    const auto row_end = row[i + 1];
+    // The row's leading intact bonds (pair_list.hpp): always in contact, no test to sort them.
+    if constexpr (Bonds)
+      for (; p < row_end && pbond[p] >= 0; ++p) {
+        prefetch_ahead(p);
+        const std::int32_t j = pj[p];
+        const Vec dx = x[j] - xi;
+        enqueue(p, i, j, dx, dx.squaredNorm(), ri, true, u0s[pbond[p]]);
+      }
+    for (; p < row_end; ++p) {
+      prefetch_ahead(p);
       // The scalar law's contact test (contact_law.hpp) sorts the pair.
       const std::int32_t j = pj[p];
       const auto b = PairList<D>::bond_state(Bonds ? pbond[p] : PairList<D>::kNoBond, u0s);
@@ -573,14 +633,7 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
       const double d2 = dx.squaredNorm();
       const double r_sum = ri + r[j];
       if (is_bond || d2 < (r_sum - u_ref) * (r_sum - u_ref)) {
-        queue.push(p, static_cast<std::int32_t>(i), j, piface[p], dx.data(), d2, ri, r[j], is_bond,
-                   is_bond ? u0 : u_ref);
-        // The lanes read these, and the forces go there, up to a queue's worth of pairs later.
-        __builtin_prefetch(&v[j]);
-        __builtin_prefetch(&w[j]);
-        __builtin_prefetch(&F[j], 1);
-        __builtin_prefetch(&T[j], 1);
-        if (queue.full()) flush();
+        enqueue(p, i, j, dx, d2, ri, is_bond, is_bond ? u0 : u_ref);
       } else if (shear[p].squaredNorm() > 0.0) {
         scalar_pair(i, p);  // a contact that separated: its spring is lost to friction
       }

@@ -117,8 +117,10 @@ class Simulation {
   // Rebuild scratch, kept between rebuilds so that a rebuild allocates nothing once warmed up.
   struct RowBuffer {
     std::vector<std::int32_t> j, source, candidates;
+    std::vector<std::int32_t> old_row, tail_j, tail_source;  // one row's scratch (3D rows' layout)
   };
   std::vector<RowBuffer> row_buffers_;
+  void intact_bonds_first(RowBuffer& B, std::size_t begin, const PairList<D>& old);
   ForceBlocks force_blocks_;
   std::vector<ContactBlock> contact_block_sums_;
   CellList<D> cells_;

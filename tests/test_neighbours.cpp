@@ -1,10 +1,12 @@
 // The pair list and the wall candidates stay complete between rebuilds (the rule in
 // Simulation::update_neighbours: rebuild once a sphere may have moved half the skin, or a sphere and
 // a wall together a whole skin): checked by brute force over every pair and every wall while a
-// specimen fragments under a fast platen, and while a cloud of spheres drifts into a wall.
+// specimen fragments under a fast platen, and while a cloud of spheres drifts into a wall; and the
+// order of a row that the 3D force stage relies on for speed (intact bonds first).
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <memory>
+#include <vector>
 #include <sstream>
 
 #include "scene_run.hpp"
@@ -48,6 +50,50 @@ std::size_t check_lists_complete(const Simulation<D>& sim) {
   return touching;
 }
 
+// Right after a rebuild, each row is in ascending j (2D), or (3D) its intact bonds in ascending j
+// and then its other pairs in ascending j (pair_list.hpp), each j once; a bond that broke in the
+// step since the rebuild counts as intact. Returns the rows that hold both bonds and other pairs
+// (where the order is a choice), or fails naming the first row out of order.
+template <int D>
+std::size_t check_row_layout(const Simulation<D>& sim) {
+  const auto& P = sim.pairs;
+  const std::size_t n = sim.particles.size();
+  std::size_t mixed = 0;
+  auto bond_at_rebuild = [&](std::int32_t p) {
+    const std::int32_t code = P.bond[p];
+    if (code >= 0) return true;
+    return code != PairList<D>::kNoBond && sim.bonds.step_broken[PairList<D>::broken_index(code)] == sim.step - 1;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int32_t p = P.row_start[i];
+    const std::int32_t end = P.row_start[i + 1];
+    std::vector<std::int32_t> js;
+    auto ascending_run = [&](bool bonds) {
+      std::int32_t last = -1;
+      for (; p < end && (!PairList<D>::kIntactBondsFirst || bond_at_rebuild(p) == bonds); ++p) {
+        if (P.j[p] <= last || static_cast<std::size_t>(P.j[p]) <= i) return false;
+        last = P.j[p];
+        js.push_back(last);
+      }
+      return true;
+    };
+    bool ok = true, has_bond = false, has_other = false;
+    for (auto q = p; q < end; ++q) (bond_at_rebuild(q) ? has_bond : has_other) = true;
+    mixed += has_bond && has_other;
+    if (PairList<D>::kIntactBondsFirst) ok = ascending_run(true);
+    ok = ok && ascending_run(false) && p == end;
+    std::sort(js.begin(), js.end());
+    ok = ok && std::adjacent_find(js.begin(), js.end()) == js.end();
+    if (!ok) {
+      std::ostringstream m;
+      m << "row " << i << " is out of order after the rebuild at step " << sim.step - 1 << ": j =";
+      for (auto q = P.row_start[i]; q < end; ++q) m << " " << P.j[q] << (bond_at_rebuild(q) ? "(bond)" : "");
+      FAIL(m.str());
+    }
+  }
+  return mixed;
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("no touching pair or wall contact is missing from the lists while a specimen fragments",
@@ -73,6 +119,26 @@ TEMPLATE_TEST_CASE_SIG("no touching pair or wall contact is missing from the lis
   std::int64_t broken = 0;
   for (auto b : sim.broken) broken += b;
   CHECK(broken > 10);  // and the specimen did break up
+}
+
+TEMPLATE_TEST_CASE_SIG("after every rebuild a row holds its pairs in the order the force stage expects",
+                       "[neighbours]", ((int D), D), 2, 3) {
+  // The seed's strengths at 1000 1/s to 1 % strain: the lists are rebuilt often while most bonds
+  // hold and contacts form beside them, so rows mix bonds and other pairs.
+  const auto path = test::write_scene(test::platen_scene(D, D == 2 ? 6.0 : 2.6, "", 24, 48, 1000.0, 0.01), "row-order");
+  auto run = std::make_unique<SceneRun<D>>(parse_scene(path));
+  auto& sim = run->sim;
+  std::size_t rebuilds_checked = 0, mixed_rows = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const auto rebuilds = sim.rebuilds;
+    sim.advance();
+    if (sim.rebuilds == rebuilds) continue;
+    ++rebuilds_checked;
+    mixed_rows += check_row_layout(sim);
+  }
+  INFO("rebuilds checked " << rebuilds_checked << ", rows mixing bonds and other pairs " << mixed_rows);
+  CHECK(rebuilds_checked >= 3);
+  CHECK(mixed_rows > 100);  // the order was put to the test
 }
 
 TEMPLATE_TEST_CASE_SIG("spheres that drift into a wall find it among their candidates", "[neighbours]", ((int D), D), 2,
