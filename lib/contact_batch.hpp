@@ -65,8 +65,9 @@ class TouchingPairQueue {
   std::int32_t j(int k) const { return j_[k]; }
   bool breaks(int k) const { return breaks_[k] != 0.0; }
   Eigen::Vector3d force_on_j(int k) const { return column(force_, k); }  // on i: minus
-  Eigen::Vector3d torque_i(int k) const { return column(torque_i_, k); }
-  Eigen::Vector3d torque_j(int k) const { return column(torque_j_, k); }
+  // The torques are -l_a n x F_s on i and -l_b n x F_s on j: one cross product and two arms.
+  Eigen::Vector3d torque_i(int k) const { return -arm_i_[k] * column(n_cross_spring_, k); }
+  Eigen::Vector3d torque_j(int k) const { return -arm_j_[k] * column(n_cross_spring_, k); }
   Eigen::Vector3d shear_spring(int k) const { return column(spring_, k); }  // the pair's new spring
   double friction_J(int k) const { return friction_[k]; }
 
@@ -186,8 +187,9 @@ class TouchingPairQueue {
     const V3 f = plus(scaled(fn, n), spring);
     const V3 nxf = cross(n, spring);
     store3(force_, k, f);
-    store3(torque_i_, k, scaled(-l_a, nxf));
-    store3(torque_j_, k, scaled(-l_b, nxf));
+    store3(n_cross_spring_, k, nxf);
+    l_a.copy_to(&arm_i_[k], aligned);
+    l_b.copy_to(&arm_j_[k], aligned);
     store3(spring_, k, spring);
     friction.copy_to(&friction_[k], aligned);
     V flag = 0.0;
@@ -200,7 +202,7 @@ class TouchingPairQueue {
   std::uint8_t iface_[kCapacity];
   alignas(64) double dx_[3][kCapacity], d2_[kCapacity], r_i_[kCapacity], r_j_[kCapacity];
   alignas(64) double bonded_[kCapacity], reference_[kCapacity];
-  alignas(64) double force_[3][kCapacity], torque_i_[3][kCapacity], torque_j_[3][kCapacity];
+  alignas(64) double force_[3][kCapacity], n_cross_spring_[3][kCapacity], arm_i_[kCapacity], arm_j_[kCapacity];
   alignas(64) double spring_[3][kCapacity], friction_[kCapacity], breaks_[kCapacity];
 };
 
