@@ -359,6 +359,57 @@ void Simulation<D>::build_force_blocks() {
 // Time step (MODEL.md section 3)
 
 template <int D>
+void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vector<double>& ks_sum_of) const {
+  // Summed in the order of a serial loop over the pairs (rows ascending), whatever the thread count.
+  // A pair of force block b reaches blocks b and b + 1 only (force_blocks.hpp), and every pair of
+  // block b comes before any of b + 1. So first each block adds its pairs' shares for the next
+  // block's spheres, which start from zero; then each block adds the shares for its own spheres onto
+  // what the block before left there.
+  const std::size_t n = particles.size();
+  const auto& x = particles.position;
+  const auto& r = particles.radius;
+  kn_sum_of.assign(n, 0.0);
+  ks_sum_of.assign(n, 0.0);
+  auto stiffness = [&](std::int32_t p, std::size_t i, std::size_t j, double& kn, double& nu) {
+    const double rs = r[i] + r[j];
+    if (pairs.bond[p] < 0 && (x[j] - x[i]).squaredNorm() >= rs * rs) return false;  // not touching
+    const auto& ip = interfaces[pairs.interface_type[p]];
+    kn = ip.E_c_Pa * 2.0 * r[i] * r[j] / rs;
+    nu = ip.nu_c;
+    return true;
+  };
+  const long blocks = static_cast<long>(force_blocks_.count());
+#pragma omp parallel if (n > kParallelMin)
+  {
+#pragma omp for schedule(static)
+    for (long b = 0; b < blocks; ++b)  // shares for the next block's spheres
+      for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
+        for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+          const std::size_t j = pairs.j[p];
+          double kn, nu;
+          if (j < end || !stiffness(p, i, j, kn, nu)) continue;
+          kn_sum_of[j] += kn;
+          ks_sum_of[j] += nu * kn;
+        }
+    // implicit barrier
+#pragma omp for schedule(static)
+    for (long b = 0; b < blocks; ++b)  // shares for the block's own spheres
+      for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
+        for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+          const std::size_t j = pairs.j[p];
+          double kn, nu;
+          if (!stiffness(p, i, j, kn, nu)) continue;
+          kn_sum_of[i] += kn;
+          ks_sum_of[i] += nu * kn;
+          if (j < end) {
+            kn_sum_of[j] += kn;
+            ks_sum_of[j] += nu * kn;
+          }
+        }
+  }
+}
+
+template <int D>
 double Simulation<D>::critical_dt() const {
   // dt_i = sqrt(m_i / k_i), k_i the sum of the normal stiffnesses acting on i (bonds, touching
   // contacts, walls), and for rotation sqrt(I_i / sum K_s R^2) = sqrt(0.4 m_i / sum K_s). A particle
@@ -369,20 +420,8 @@ double Simulation<D>::critical_dt() const {
   const auto& r = particles.radius;
   double e_max = interfaces.max_modulus_Pa();
   for (const auto& w : walls) e_max = std::max(e_max, w.E_c_Pa);
-  // Sum K_n and K_s of the touching pairs per particle (serial over pairs: runs at rebuilds only).
-  std::vector<double> kn_sum_of(n, 0.0), ks_sum_of(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
-      const std::size_t j = pairs.j[p];
-      const double rs = r[i] + r[j];
-      if (pairs.bond[p] < 0 && (x[j] - x[i]).squaredNorm() >= rs * rs) continue;
-      const auto& ip = interfaces[pairs.interface_type[p]];
-      const double kn = ip.E_c_Pa * 2.0 * r[i] * r[j] / rs;
-      kn_sum_of[i] += kn;
-      kn_sum_of[j] += kn;
-      ks_sum_of[i] += ip.nu_c * kn;
-      ks_sum_of[j] += ip.nu_c * kn;
-    }
+  std::vector<double> kn_sum_of, ks_sum_of;
+  pair_stiffness_sums(kn_sum_of, ks_sum_of);
   // Members of rigid clumps move with their body: the body's step replaces theirs.
   double dt_min = has_rigid_clumps() ? clumps.critical_dt(kn_sum_of, particles, e_max) : INFINITY;
   const double* im = particles.inv_mass.data();

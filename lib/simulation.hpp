@@ -80,6 +80,8 @@ class Simulation {
   void advance();  // one step through the pipeline
   // Stable step of the current contact network with safety factor 1 (MODEL.md section 3).
   double critical_dt() const;
+  // Sums of K_n and K_s over the touching or bonded pairs of each particle (walls not included).
+  void pair_stiffness_sums(std::vector<double>& kn_N_per_m, std::vector<double>& ks_N_per_m) const;
   // Kinetic and elastic energy now, into the ledger (called by the sample stage).
   void sample_energy();
   std::string describe_instability(const std::string& what) const;

@@ -9,6 +9,7 @@ add_executable(kolsky_tests
   test_energy_ledger.cpp
   test_reproducibility.cpp
   test_stability.cpp
+  test_time_step.cpp
   test_scene_errors.cpp
   test_output.cpp
   test_pipeline.cpp
