@@ -18,7 +18,7 @@ for dim in 2 3; do
     steps=$((work / n)); [ "$steps" -lt "$least" ] && steps=$least
     echo "${dim}D, $n spheres, $steps timed steps" >&2
     "$BENCH" --only ${dim}d --${dim}d-particles "$n" --${dim}d-steps "$steps" --rate 1 | awk -v dim="$dim" -F'|' '
-      /^\| [0-9]+ \|/ { t = $2 + 0; ns[t] = $3 + 0; ps[t] = $4 + 0; bytes[t] = $6 + 0; order[++k] = t }
+      /^\| [0-9]+ \|/ { t = $2 + 0; ns[t] = $3 + 0; ps[t] = $5 + 0; bytes[t] = $7 + 0; order[++k] = t }
       /^3D bonded|^2D bonded/ { split($0, a, " "); n = a[4] + 0 }
       /stage shares at/ { line = $0; sub(/^ *stage shares at /, "", line); t = line + 0; sub(/^[0-9]+ thread\(s\): /, "", line); share[t] = line }
       /peak resident memory/ { match($0, /so far: [0-9.]+/); rss = substr($0, RSTART + 8, RLENGTH - 8) }
