@@ -51,27 +51,6 @@ double peak_rss_bytes() {
   return 0.0;
 }
 
-template <class V>
-double bytes(const V& v) {
-  return static_cast<double>(v.capacity() * sizeof(typename V::value_type));
-}
-
-template <int D>
-double engine_bytes(const Simulation<D>& s) {
-  const auto& P = s.particles;
-  double b = bytes(P.position) + bytes(P.velocity) + bytes(P.angular_velocity) + bytes(P.force) + bytes(P.torque) +
-             bytes(P.radius) + bytes(P.mass) + bytes(P.inv_mass) + bytes(P.inv_inertia) + bytes(P.phase) +
-             bytes(P.clump) + bytes(P.id);
-  const auto& Q = s.pairs;
-  b += bytes(Q.j) + bytes(Q.bond) + bytes(Q.interface_type) + bytes(Q.shear_force_N) +
-       bytes(Q.row_start);
-  const auto& B = s.bonds;
-  b += bytes(B.i) + bytes(B.j) + bytes(B.interface_type) + bytes(B.initial_overlap_m) + bytes(B.step_broken) +
-       bytes(B.failure);
-  b += static_cast<double>(P.size()) * sizeof(typename Dim<D>::Vec);  // neighbour reference positions
-  return b;
-}
-
 template <int D>
 void bench(std::size_t particles, std::int64_t steps, int rounds, const std::vector<int>& threads, double rate) {
   const std::string path = "/tmp/kolsky-bench-" + std::to_string(D) + "d.toml";
@@ -118,7 +97,7 @@ void bench(std::size_t particles, std::int64_t steps, int rounds, const std::vec
   for (std::size_t t = 0; t < nt; ++t) {
     const double ns = seconds[t] / rounds * per_step;
     std::printf("| %d | %.1f | %.1f | %.3g | %.2fx | %.0f |\n", threads[t], ns, fastest[t] * per_step, 1e9 / ns,
-                seconds[0] / seconds[t], engine_bytes(sim) / n);
+                seconds[0] / seconds[t], static_cast<double>(sim.memory_bytes()) / n);
     std::ostringstream o;
     double total = 0.0;
     for (double s : stage_s[t]) total += s;

@@ -87,6 +87,11 @@ class CellList {
     return idx;
   }
 
+  std::size_t memory_bytes() const {
+    return start_.capacity() * sizeof(std::int32_t) + items_.capacity() * sizeof(std::int32_t) +
+           cell_of_.capacity() * sizeof(std::int64_t);
+  }
+
  private:
   Vec lo_ = Vec::Zero();
   double inv_h_ = 1.0;

@@ -257,27 +257,32 @@ void Simulation<D>::rebuild_pairs() {
       if constexpr (PairList<D>::kIntactBondsFirst)
         std::sort(old_row.begin(), old_row.end(), [&](std::int32_t a, std::int32_t b) { return old.j[a] < old.j[b]; });
       // Merge with the old row: keep the state of pairs that stay; keep bonds, intact or broken, at
-      // any distance (a broken bond's contact keeps its reference overlap).
-      std::size_t c = 0, k = 0;
+      // any distance (a broken bond's contact keeps its reference overlap). 3D rows take their
+      // intact bonds first and the other pairs after them, each part in ascending j (pair_list.hpp).
       const std::size_t before = B.j.size();
+      B.tail_j.clear();
+      B.tail_source.clear();
+      auto emit = [&](std::int32_t j, std::int32_t o) {
+        const bool after_bonds = PairList<D>::kIntactBondsFirst && (o < 0 || old.bond[o] < 0);
+        (after_bonds ? B.tail_j : B.j).push_back(j);
+        (after_bonds ? B.tail_source : B.source).push_back(o);
+      };
+      std::size_t c = 0, k = 0;
       while (c < cand.size() || k < old_row.size()) {
         const std::int32_t jc = c < cand.size() ? cand[c] : INT32_MAX;
         const std::int32_t o = k < old_row.size() ? old_row[k] : -1;
         const std::int32_t jo = o >= 0 ? old.j[o] : INT32_MAX;
         if (jo <= jc) {
-          if (jo == jc || old.bond[o] != PairList<D>::kNoBond) {
-            B.j.push_back(jo);
-            B.source.push_back(o);
-          }
+          if (jo == jc || old.bond[o] != PairList<D>::kNoBond) emit(jo, o);
           if (jo == jc) ++c;
           ++k;
         } else {
-          B.j.push_back(jc);
-          B.source.push_back(-1);
+          emit(jc, -1);
           ++c;
         }
       }
-      if constexpr (PairList<D>::kIntactBondsFirst) intact_bonds_first(B, before, old);
+      B.j.insert(B.j.end(), B.tail_j.begin(), B.tail_j.end());
+      B.source.insert(B.source.end(), B.tail_source.begin(), B.tail_source.end());
       pairs.row_start[i + 1] = static_cast<std::int32_t>(B.j.size() - before);
     }
 #pragma omp barrier
@@ -306,6 +311,10 @@ void Simulation<D>::rebuild_pairs() {
         if (B.source[p - pairs.row_start[b]] < 0)
           pairs.interface_type[p] = interfaces.resolve(particles.phase[i], particles.phase[pairs.j[p]],
                                                        particles.clump[i], particles.clump[pairs.j[p]]);
+    // These two hold a whole pair list's j and origin (8 bytes a pair, 32 per sphere in 3D): given
+    // back, so that between rebuilds the engine holds one pair list.
+    std::vector<std::int32_t>().swap(B.j);
+    std::vector<std::int32_t>().swap(B.source);
   }
   build_force_blocks();
 
@@ -324,28 +333,6 @@ void Simulation<D>::rebuild_pairs() {
   rebuild_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The entries of one new row from `begin` on, intact bonds first, each part keeping its order
-// (pair_list.hpp): the scratch is the thread's, so no allocation once it has grown.
-template <int D>
-void Simulation<D>::intact_bonds_first(RowBuffer& B, std::size_t begin, const PairList<D>& old) {
-  B.tail_j.clear();
-  B.tail_source.clear();
-  std::size_t to = begin;
-  for (std::size_t k = begin; k < B.j.size(); ++k) {
-    const std::int32_t o = B.source[k];
-    if (o >= 0 && old.bond[o] >= 0) {
-      B.j[to] = B.j[k];
-      B.source[to] = o;
-      ++to;
-    } else {
-      B.tail_j.push_back(B.j[k]);
-      B.tail_source.push_back(o);
-    }
-  }
-  std::copy(B.tail_j.begin(), B.tail_j.end(), B.j.begin() + static_cast<std::ptrdiff_t>(to));
-  std::copy(B.tail_source.begin(), B.tail_source.end(), B.source.begin() + static_cast<std::ptrdiff_t>(to));
-}
-
 template <int D>
 void Simulation<D>::build_force_blocks() {
   std::size_t gap = 0;
@@ -353,6 +340,39 @@ void Simulation<D>::build_force_blocks() {
     for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p)  // 3D rows are two sorted runs
       gap = std::max(gap, static_cast<std::size_t>(pairs.j[p]) - i);
   force_blocks_.build(particles.size(), gap);
+}
+
+namespace {
+template <class V>
+std::size_t capacity_bytes(const V& v) {
+  return v.capacity() * sizeof(typename V::value_type);
+}
+}  // namespace
+
+template <int D>
+std::size_t Simulation<D>::memory_bytes() const {
+  const auto& P = particles;
+  std::size_t b = capacity_bytes(P.position) + capacity_bytes(P.velocity) + capacity_bytes(P.angular_velocity) +
+                  capacity_bytes(P.force) + capacity_bytes(P.torque) + capacity_bytes(P.radius) +
+                  capacity_bytes(P.mass) + capacity_bytes(P.inv_mass) + capacity_bytes(P.inv_inertia) +
+                  capacity_bytes(P.phase) + capacity_bytes(P.clump) + capacity_bytes(P.id);
+  b += capacity_bytes(pairs.row_start) + capacity_bytes(pairs.j) + capacity_bytes(pairs.bond) +
+       capacity_bytes(pairs.interface_type) + capacity_bytes(pairs.shear_force_N);
+  b += capacity_bytes(bonds.i) + capacity_bytes(bonds.j) + capacity_bytes(bonds.interface_type) +
+       capacity_bytes(bonds.initial_overlap_m) + capacity_bytes(bonds.step_broken) + capacity_bytes(bonds.failure);
+  for (const auto& w : walls) b += capacity_bytes(w.candidates) + capacity_bytes(w.shear_force_N);
+  for (const auto& B : row_buffers_)
+    b += capacity_bytes(B.j) + capacity_bytes(B.source) + capacity_bytes(B.candidates) + capacity_bytes(B.old_row) +
+         capacity_bytes(B.tail_j) + capacity_bytes(B.tail_source);
+  const auto& C = clumps;
+  b += capacity_bytes(C.clump_id) + capacity_bytes(C.mass_kg) + capacity_bytes(C.inv_mass) +
+       capacity_bytes(C.inertia) + capacity_bytes(C.centre_m) + capacity_bytes(C.velocity) + capacity_bytes(C.force) +
+       capacity_bytes(C.torque) + capacity_bytes(C.orientation) + capacity_bytes(C.angular_velocity) +
+       capacity_bytes(C.angular_momentum_3d) + capacity_bytes(C.overlap_volume_m3) + capacity_bytes(C.member_start) +
+       capacity_bytes(C.member_slot) + capacity_bytes(C.member_offset_body);
+  b += cells_.memory_bytes() + capacity_bytes(reference_position_) + capacity_bytes(contact_block_sums_) +
+       capacity_bytes(broken);
+  return b;
 }
 
 // ---------------------------------------------------------------------------------------------

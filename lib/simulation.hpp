@@ -82,6 +82,9 @@ class Simulation {
   double critical_dt() const;
   // Sums of K_n and K_s over the touching or bonded pairs of each particle (walls not included).
   void pair_stiffness_sums(std::vector<double>& kn_N_per_m, std::vector<double>& ks_N_per_m) const;
+  // Bytes the engine's arrays hold between steps (capacities: particles, pairs, bonds, walls, clumps,
+  // cell list, rebuild scratch), for the memory column of the benchmark.
+  std::size_t memory_bytes() const;
   // Kinetic and elastic energy now, into the ledger (called by the sample stage).
   void sample_energy();
   std::string describe_instability(const std::string& what) const;
@@ -116,13 +119,13 @@ class Simulation {
   void build_force_blocks();
   void choose_time_step();
 
-  // Rebuild scratch, kept between rebuilds so that a rebuild allocates nothing once warmed up.
+  // Rebuild scratch per thread. The row-sized parts are kept between rebuilds (no allocation per
+  // row); j and source, as large as the pair list, are given back after each rebuild.
   struct RowBuffer {
     std::vector<std::int32_t> j, source, candidates;
     std::vector<std::int32_t> old_row, tail_j, tail_source;  // one row's scratch (3D rows' layout)
   };
   std::vector<RowBuffer> row_buffers_;
-  void intact_bonds_first(RowBuffer& B, std::size_t begin, const PairList<D>& old);
   ForceBlocks force_blocks_;
   std::vector<ContactBlock> contact_block_sums_;
   CellList<D> cells_;
