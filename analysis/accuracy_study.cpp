@@ -6,7 +6,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "scene_reader.hpp"
+#include "io/scene_reader.hpp"
 
 namespace kolsky {
 

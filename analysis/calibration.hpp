@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "interface_table.hpp"
+#include "engine/interface_table.hpp"
 
 namespace kolsky {
 

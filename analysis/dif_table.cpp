@@ -7,9 +7,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "csv_field.hpp"
+#include "io/csv_field.hpp"
 #include "dif_codes.hpp"
-#include "run_file.hpp"
+#include "io/run_file.hpp"
 
 namespace kolsky {
 

@@ -1,7 +1,7 @@
 #include "fragment_input.hpp"
 
-#include "run_file_reader.hpp"
-#include "scene_reader.hpp"
+#include "io/run_file_reader.hpp"
+#include "io/scene_reader.hpp"
 
 namespace kolsky {
 

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "run_file_reader.hpp"
-#include "scene_reader.hpp"
+#include "io/run_file_reader.hpp"
+#include "io/scene_reader.hpp"
 
 namespace kolsky {
 

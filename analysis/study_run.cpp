@@ -5,9 +5,9 @@
 
 #include "fragment_input.hpp"
 #include "fragments.hpp"
-#include "run_file_reader.hpp"
+#include "io/run_file_reader.hpp"
 #include "run_summary.hpp"
-#include "scene_reader.hpp"
+#include "io/scene_reader.hpp"
 
 namespace kolsky {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <set>
 
-#include "scene_reader.hpp"
+#include "io/scene_reader.hpp"
 
 namespace kolsky {
 

@@ -10,8 +10,8 @@
 
 #include "calibration.hpp"
 #include "case_pool.hpp"
-#include "csv_field.hpp"
-#include "interrupt.hpp"
+#include "io/csv_field.hpp"
+#include "run/interrupt.hpp"
 #include "run_summary.hpp"
 #include "scene_run.hpp"
 

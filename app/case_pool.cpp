@@ -13,10 +13,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include "csv_field.hpp"
-#include "interrupt.hpp"
-#include "run_file_reader.hpp"
-#include "scene_reader.hpp"
+#include "io/csv_field.hpp"
+#include "run/interrupt.hpp"
+#include "io/run_file_reader.hpp"
+#include "io/scene_reader.hpp"
 
 extern char** environ;
 

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "dif_table.hpp"
-#include "scene_reader.hpp"
+#include "io/scene_reader.hpp"
 
 namespace kolsky {
 

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "run_file_reader.hpp"
-#include "scene_reader.hpp"
+#include "io/run_file_reader.hpp"
+#include "io/scene_reader.hpp"
 #include "vtk_export.hpp"
 
 namespace kolsky {

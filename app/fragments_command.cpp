@@ -6,10 +6,10 @@
 #include <iostream>
 
 #include "fragment_input.hpp"
-#include "run_file.hpp"
-#include "run_file_reader.hpp"
+#include "io/run_file.hpp"
+#include "io/run_file_reader.hpp"
 #include "run_summary.hpp"
-#include "scene_reader.hpp"
+#include "io/scene_reader.hpp"
 
 namespace kolsky {
 

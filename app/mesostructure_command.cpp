@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "image_mesostructure.hpp"
+#include "specimen/image_mesostructure.hpp"
 #include "scene_run.hpp"
 
 namespace kolsky {

@@ -5,8 +5,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "run_file_reader.hpp"
-#include "scene_reader.hpp"
+#include "io/run_file_reader.hpp"
+#include "io/scene_reader.hpp"
 #include "wave_reduction.hpp"
 
 namespace kolsky {

@@ -13,7 +13,7 @@
 #include "fragment_input.hpp"
 #include "fragments_command.hpp"
 #include "run_summary.hpp"
-#include "scene_reader.hpp"
+#include "io/scene_reader.hpp"
 
 #ifndef KOLSKY_REPORT_SCRIPT
 #error "KOLSKY_REPORT_SCRIPT must name analysis/report/kolsky_report.py"

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "brazilian_check.hpp"
-#include "csv_field.hpp"  // join_overrides: a run names the variant it was
-#include "interrupt.hpp"
-#include "run_file.hpp"
+#include "io/csv_field.hpp"  // join_overrides: a run names the variant it was
+#include "run/interrupt.hpp"
+#include "io/run_file.hpp"
 #include "scene_run.hpp"
 #include "stress_strain.hpp"
 #include "wave_reduction.hpp"

@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "inertial_number.hpp"
-#include "watchdog.hpp"
+#include "engine/watchdog.hpp"
 
 namespace kolsky {
 
@@ -61,6 +61,7 @@ SceneRun<D>::SceneRun(const ParsedScene& scene) {
   if (scene.shpb) scene_striker_velocity_ = scene.shpb->striker_velocity_m_s;
   if (scene.platen) platen_limit_ = scene.platen->inertial_number_limit;
   specimen = build_specimen<D>(e, sim);
+  apply_engine_scene<D>(e, sim);
   if (scene.platen) {
     platen.emplace(*scene.platen, specimen);
     platen->add_walls(sim);

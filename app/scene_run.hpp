@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "engine_series.hpp"
+#include "run/engine_series.hpp"
 #include "platen.hpp"
-#include "shpb_test.hpp"
-#include "runner.hpp"
-#include "scene.hpp"
-#include "scene_reader.hpp"
-#include "series_recorder.hpp"
-#include "simulation.hpp"
-#include "specimen.hpp"
+#include "split_hopkinson_bar.hpp"
+#include "run/runner.hpp"
+#include "run/engine_scene.hpp"
+#include "io/scene_reader.hpp"
+#include "io/series_recorder.hpp"
+#include "engine/simulation.hpp"
+#include "specimen/specimen.hpp"
 
 namespace kolsky {
 
@@ -36,7 +36,7 @@ class SceneRun {
   Simulation<D> sim;
   SpecimenReport specimen;
   std::optional<PlatenTest<D>> platen;
-  std::optional<ShpbTest<D>> shpb;
+  std::optional<SplitHopkinsonBar<D>> shpb;
   SeriesRecorder recorder;
   Runner<D> runner{sim, recorder};
   // Text shown before a run and by --explain: specimen, time step, loading.

@@ -9,8 +9,8 @@
 
 #include "accuracy_study.hpp"
 #include "case_pool.hpp"
-#include "csv_field.hpp"
-#include "interrupt.hpp"
+#include "io/csv_field.hpp"
+#include "run/interrupt.hpp"
 #include "report_command.hpp"
 #include "scene_run.hpp"
 #include "study_results.hpp"

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "csv_field.hpp"
-#include "run_file.hpp"
+#include "io/csv_field.hpp"
+#include "io/run_file.hpp"
 
 namespace kolsky {
 

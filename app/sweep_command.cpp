@@ -15,12 +15,12 @@
 #endif
 
 #include "case_pool.hpp"
-#include "csv_field.hpp"
+#include "io/csv_field.hpp"
 #include "dif_table.hpp"
-#include "interrupt.hpp"
+#include "run/interrupt.hpp"
 #include "report_command.hpp"
-#include "run_file.hpp"
-#include "run_file_reader.hpp"
+#include "io/run_file.hpp"
+#include "io/run_file_reader.hpp"
 #include "run_summary.hpp"
 #include "scene_run.hpp"
 #include "sweep_plan.hpp"

@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "bond_table.hpp"
-#include "snapshot.hpp"
+#include "engine/bond_table.hpp"
+#include "run/snapshot.hpp"
 
 namespace kolsky {
 

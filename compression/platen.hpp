@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "runner.hpp"
-#include "scene_reader.hpp"
-#include "series_recorder.hpp"
-#include "simulation.hpp"
-#include "snapshot.hpp"
-#include "specimen.hpp"
+#include "run/runner.hpp"
+#include "io/scene_reader.hpp"
+#include "io/series_recorder.hpp"
+#include "engine/simulation.hpp"
+#include "run/snapshot.hpp"
+#include "specimen/specimen.hpp"
 
 namespace kolsky {
 

@@ -1,7 +1,7 @@
 # Split Hopkinson pressure bar emulation: uses lib/, never the other way round.
-add_library(kolsky_shpb dispersion.cpp elastic_bar.cpp pulse_shaper.cpp shpb_design.cpp shpb_test.cpp wave_reduction.cpp)
+add_library(kolsky_shpb dispersion.cpp elastic_bar.cpp pulse_shaper.cpp shpb_design.cpp split_hopkinson_bar.cpp wave_reduction.cpp)
 target_include_directories(kolsky_shpb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_library(FFTW3_LIBRARY fftw3 REQUIRED)
 find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
 target_include_directories(kolsky_shpb PRIVATE ${FFTW3_INCLUDE_DIR})
-target_link_libraries(kolsky_shpb PUBLIC kolsky_engine PRIVATE ${FFTW3_LIBRARY})
+target_link_libraries(kolsky_shpb PUBLIC kolsky_run PRIVATE ${FFTW3_LIBRARY})

@@ -1,6 +1,6 @@
 #include "pulse_shaper.hpp"
 
-#include "simulation.hpp"  // SimulationAborted
+#include "engine/simulation.hpp"  // SimulationAborted
 
 #include <stdexcept>
 #include <string>

@@ -2,7 +2,7 @@
 // Small builders shared by the tests: hand-made particle systems with known answers.
 #include <cmath>
 
-#include "simulation.hpp"
+#include "engine/simulation.hpp"
 
 namespace kolsky::test {
 

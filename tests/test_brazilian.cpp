@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "dif_table.hpp"
-#include "run_file_reader.hpp"
+#include "io/run_file_reader.hpp"
 #include "run_summary.hpp"
 #include "scene_run.hpp"
 #include "support.hpp"

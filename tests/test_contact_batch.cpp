@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "contact_batch.hpp"
-#include "contact_law.hpp"
+#include "engine/contact_batch.hpp"
+#include "engine/contact_law.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "contact_law.hpp"
+#include "engine/contact_law.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

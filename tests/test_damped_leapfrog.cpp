@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "damped_leapfrog.hpp"
+#include "engine/damped_leapfrog.hpp"
 
 using namespace kolsky;
 

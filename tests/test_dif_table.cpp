@@ -8,7 +8,7 @@
 
 #include "dif_codes.hpp"
 #include "dif_command.hpp"
-#include "run_file_reader.hpp"
+#include "io/run_file_reader.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

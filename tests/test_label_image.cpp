@@ -10,8 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "image_mesostructure.hpp"
-#include "scene_reader.hpp"
+#include "specimen/image_mesostructure.hpp"
+#include "io/scene_reader.hpp"
 #include "scene_run.hpp"
 #include "support.hpp"
 

@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "grading.hpp"
-#include "inclusion.hpp"
-#include "mesostructure.hpp"
-#include "packing.hpp"
+#include "specimen/grading.hpp"
+#include "specimen/inclusion.hpp"
+#include "specimen/mesostructure.hpp"
+#include "specimen/packing.hpp"
 
 using namespace kolsky;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <set>
 
-#include "packing.hpp"
+#include "specimen/packing.hpp"
 
 using namespace kolsky;
 

@@ -2,7 +2,7 @@
 // shear stiffness, walls, damping or gravity has no stage for them.
 #include <catch2/catch.hpp>
 
-#include "run_file_reader.hpp"
+#include "io/run_file_reader.hpp"
 #include "scene_run.hpp"
 #include "support.hpp"
 

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "report_command.hpp"
-#include "run_file_reader.hpp"
+#include "io/run_file_reader.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

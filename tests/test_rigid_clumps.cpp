@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "clump_mass.hpp"
+#include "engine/clump_mass.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

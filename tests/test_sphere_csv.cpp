@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "scene_run.hpp"
-#include "sphere_csv.hpp"
+#include "specimen/sphere_csv.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

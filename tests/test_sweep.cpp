@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "run_file_reader.hpp"
-#include "scene_reader.hpp"
+#include "io/run_file_reader.hpp"
+#include "io/scene_reader.hpp"
 #include "scene_run.hpp"
 #include "support.hpp"
 #include "sweep_command.hpp"

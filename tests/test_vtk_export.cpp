@@ -8,7 +8,7 @@
 
 #include "export_command.hpp"
 #include "fragment_input.hpp"
-#include "run_file_reader.hpp"
+#include "io/run_file_reader.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

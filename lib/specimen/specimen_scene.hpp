@@ -1,25 +1,19 @@
 #pragma once
-// The engine's part of a scene file (schema: cases/README.md). Loading protocols read their own
-// sections (compression/platen_scene.hpp) from the same SceneReader; the app composes them.
+// The specimen's part of a scene file (reference: docs/scene.md): phases and the interface table
+// (or the [concrete] preset), the particles (generated or imported), the mesostructure (generated or
+// from a labelled image). The run layer reads the rest (lib/run/engine_scene.hpp).
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "interface_table.hpp"
+#include "engine/interface_table.hpp"
 #include "image_mesostructure.hpp"
+#include "io/scene_reader.hpp"
 #include "mesostructure.hpp"
-#include "scene_reader.hpp"
-#include "simulation.hpp"
 #include "specimen_shape.hpp"
 
 namespace kolsky {
-
-struct WallSpec {
-  std::string name;
-  std::vector<double> point, normal, velocity;  // dimension components each
-  double E_c_Pa = 0.0, nu_c = 0.0, mu_deg = 0.0;
-};
 
 struct ParticleSource {
   std::string kind;  // "generate" or "csv"
@@ -45,8 +39,7 @@ struct ConcreteScene {
   std::string aggregates = "breakable";
 };
 
-struct EngineScene {
-  std::string path, text;
+struct SpecimenScene {
   int dimension = 2;
   std::uint64_t seed = 1;
   InterfaceTable interfaces;
@@ -54,20 +47,8 @@ struct EngineScene {
   ParticleSource particles;
   std::optional<MesostructureSpec> mesostructure;  // aggregates and pores in a generated packing
   std::optional<ImageMesostructureSpec> image_mesostructure;  // or from a labelled image / volume
-  std::vector<WallSpec> walls;
-  std::vector<double> gravity;
-  double damping_alpha = 0.0;
-  TimeStepRule time_step;
-  std::string time_step_rule = "stable";  // or "paper": dt = 1e-8 s / strain rate (set by the loading)
-  double mass_scale = 1.0;
-  double skin_m = 0.0;
-  std::optional<double> stop_time_s;
-  std::optional<std::int64_t> stop_steps;
-  std::optional<std::int64_t> sample_every;
-  std::int64_t samples = 2000;  // target number of series rows when the run length is known
-  std::string output_directory;
 };
 
-EngineScene read_engine_scene(SceneReader& reader);
+SpecimenScene read_specimen_scene(SceneReader& reader);
 
 }  // namespace kolsky

@@ -17,12 +17,12 @@
 #include "elastic_bar.hpp"
 #include "pulse_shaper.hpp"
 #include "shpb_design.hpp"
-#include "runner.hpp"
-#include "scene_reader.hpp"
-#include "series_recorder.hpp"
-#include "simulation.hpp"
+#include "run/runner.hpp"
+#include "io/scene_reader.hpp"
+#include "io/series_recorder.hpp"
+#include "engine/simulation.hpp"
 #include "wave_reduction.hpp"
-#include "specimen.hpp"
+#include "specimen/specimen.hpp"
 
 namespace kolsky {
 
@@ -51,9 +51,9 @@ struct GaugeRecord {
 };
 
 template <int D>
-class ShpbTest {
+class SplitHopkinsonBar {
  public:
-  ShpbTest(const ShpbSpec& spec, const SpecimenReport& specimen);
+  SplitHopkinsonBar(const ShpbSpec& spec, const SpecimenReport& specimen);
   // Adds the two faces as walls; before Simulation::initialise().
   void add_walls(Simulation<D>& sim);
   // Builds the bars for the simulation's step, runs them until the pulse is about to arrive, and adds
@@ -117,7 +117,7 @@ class ShpbTest {
   double striker_energy_J_ = 0.0, bar_seconds_ = 0.0;
 };
 
-extern template class ShpbTest<2>;
-extern template class ShpbTest<3>;
+extern template class SplitHopkinsonBar<2>;
+extern template class SplitHopkinsonBar<3>;
 
 }  // namespace kolsky

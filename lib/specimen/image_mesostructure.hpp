@@ -12,7 +12,7 @@
 
 #include "label_image.hpp"
 #include "mesostructure.hpp"
-#include "particles.hpp"
+#include "engine/particles.hpp"
 
 namespace kolsky {
 

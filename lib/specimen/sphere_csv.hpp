@@ -3,8 +3,8 @@
 // name or by index in [materials] order; clump -1 or empty for none). 2D scenes require z = 0.
 #include <string>
 
-#include "interface_table.hpp"
-#include "particles.hpp"
+#include "engine/interface_table.hpp"
+#include "engine/particles.hpp"
 
 namespace kolsky {
 

@@ -1,6 +1,8 @@
-#include "scene.hpp"
+#include "specimen_scene.hpp"
 
 #include <cmath>
+
+#include "engine/number_text.hpp"
 
 namespace kolsky {
 
@@ -29,13 +31,13 @@ InterfaceParams read_interface_params(SceneReader& r, const std::string& k, cons
   return p;
 }
 
-std::uint8_t phase_named(SceneReader& r, const EngineScene& s, const std::string& key, const std::string& name) {
+std::uint8_t phase_named(SceneReader& r, const SpecimenScene& s, const std::string& key, const std::string& name) {
   const int k = s.interfaces.phase_index(name);
   if (k < 0) r.fail(key, "names of phases defined under [materials]", "\"" + name + "\"");
   return static_cast<std::uint8_t>(k);
 }
 
-void read_interface_table(SceneReader& r, EngineScene& s) {
+void read_interface_table(SceneReader& r, SpecimenScene& s) {
   for (const auto& name : r.subtables("materials")) {
     const double rho = r.quantity("materials." + name + ".density", Unit::density, {1.0, 1e5});
     s.interfaces.add_phase({name, rho});
@@ -58,7 +60,7 @@ void read_interface_table(SceneReader& r, EngineScene& s) {
 // E_c, C, T = factor x mortar, ITZ = itz_factor x mortar (0.7; E_c 7.84 GPa for Table 1's 7.8),
 // nu_c and mu_c as the mortar's. Mortar-mortar: mortar; spheres of one aggregate: aggregate;
 // mortar-aggregate and two different aggregates: ITZ.
-void read_concrete(SceneReader& r, EngineScene& s) {
+void read_concrete(SceneReader& r, SpecimenScene& s) {
   auto& c = s.concrete;
   c.given = true;
   c.aggregate_factor = r.quantity("concrete.aggregate_factor", Unit::none, {0.0, 1000.0, true});
@@ -95,7 +97,7 @@ void read_concrete(SceneReader& r, EngineScene& s) {
 }
 
 // [mesostructure]: aggregates from a grading curve and macropores, in a generated packing.
-MesostructureSpec read_mesostructure(SceneReader& r, const EngineScene& s) {
+MesostructureSpec read_mesostructure(SceneReader& r, const SpecimenScene& s) {
   const std::string m = "mesostructure.";
   const int D = s.dimension;
   MesostructureSpec spec;
@@ -200,10 +202,8 @@ ImageMesostructureSpec read_image_mesostructure(SceneReader& r, int dimension) {
 
 }  // namespace
 
-EngineScene read_engine_scene(SceneReader& r) {
-  EngineScene s;
-  s.path = r.path();
-  s.text = r.text();
+SpecimenScene read_specimen_scene(SceneReader& r) {
+  SpecimenScene s;
   s.dimension = static_cast<int>(r.integer("dimension", 2, 3));
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 0, INT64_MAX, 1));
   const std::size_t D = static_cast<std::size_t>(s.dimension);
@@ -314,55 +314,6 @@ EngineScene read_engine_scene(SceneReader& r) {
   }
   if (D == 2 && r.has("particles.depth")) ps.depth_m = r.quantity("particles.depth", Unit::length, positive);
 
-  // Walls.
-  if (r.has("walls"))
-    for (const auto& name : r.subtables("walls")) {
-      const std::string k = "walls." + name + ".";
-      WallSpec w;
-      w.name = name;
-      w.point = r.vector(k + "point", Unit::length, D, {-kBig, kBig});
-      w.normal = r.vector(k + "normal", Unit::none, D, {-kBig, kBig});
-      double len = 0.0;
-      for (double c : w.normal) len += c * c;
-      if (len == 0.0) r.fail(k + "normal", "a non-zero vector", "the zero vector");
-      w.velocity = r.vector(k + "velocity", Unit::velocity, D, {-1e4, 1e4}, std::vector<double>(D, 0.0));
-      w.E_c_Pa = r.quantity(k + "E_c", Unit::pressure, {0.0, 1e13, true});
-      w.mu_deg = r.quantity(k + "mu_c", Unit::angle_deg, {0.0, 89.9}, 0.0);
-      w.nu_c = r.quantity(k + "nu_c", Unit::none, {0.0, 10.0}, w.mu_deg > 0.0 ? 0.2 : 0.0);
-      s.walls.push_back(w);
-    }
-  s.gravity = r.vector("gravity", Unit::acceleration, D, {-1e6, 1e6}, std::vector<double>(D, 0.0));
-
-  s.damping_alpha = r.quantity("damping.alpha", Unit::none, {0.0, 0.99}, 0.0);
-  // The compression study's rule dt = 1e-8 s / rate (time_step.rule = "paper") is completed by the
-  // loading section, which knows the rate; the default is the stable step with a safety factor.
-  // A step chosen with --set replaces the file's choice (rule, fixed or safety factor), so that a
-  // study or a sweep can try the paper's rule on a scene that sets a safety factor.
-  const char* step_choices[] = {"time_step.rule", "time_step.fixed", "time_step.safety_factor"};
-  for (const char* given : step_choices)
-    if (r.overridden(given))
-      for (const char* other : step_choices)
-        if (!r.overridden(other)) r.drop(other);
-  s.time_step_rule = r.text_value("time_step.rule", {"stable", "paper"}, std::string("stable"));
-  if (s.time_step_rule == "paper") {
-    for (const char* k : {"time_step.fixed", "time_step.safety_factor"})
-      if (r.has(k)) r.fail(k, "either time_step.rule = \"paper\" or a fixed step or safety factor", "both");
-  } else if (r.has("time_step.fixed")) {
-    s.time_step.fixed_s = r.quantity("time_step.fixed", Unit::time, positive);
-    if (r.has("time_step.safety_factor"))
-      r.fail("time_step.safety_factor", "either time_step.fixed or time_step.safety_factor", "both");
-  } else {
-    s.time_step.safety_factor = r.quantity("time_step.safety_factor", Unit::none, {0.0, 1.0, true}, 0.5);
-  }
-  s.time_step.enforce_limit = r.boolean("time_step.enforce_limit", true);
-  s.skin_m = r.quantity("neighbours.skin", Unit::length, positive, 0.0);
-  s.mass_scale = r.quantity("mass_scaling.factor", Unit::none, {1.0, 1e12}, 1.0);
-
-  if (r.has("stop.time")) s.stop_time_s = r.quantity("stop.time", Unit::time, positive);
-  if (r.has("stop.steps")) s.stop_steps = r.integer("stop.steps", 1, INT64_MAX / 2);
-  if (r.has("output.sample_every")) s.sample_every = r.integer("output.sample_every", 1, INT64_MAX / 2);
-  s.samples = r.integer("output.samples", 10, 10000000, 2000);
-  s.output_directory = r.text_value("output.directory", {}, "");
   return s;
 }
 

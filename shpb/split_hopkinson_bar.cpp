@@ -1,4 +1,4 @@
-#include "shpb_test.hpp"
+#include "split_hopkinson_bar.hpp"
 
 #include <chrono>
 
@@ -55,7 +55,7 @@ std::optional<ShpbSpec> read_shpb_scene(SceneReader& r, int dimension) {
 }
 
 template <int D>
-ShpbTest<D>::ShpbTest(const ShpbSpec& spec, const SpecimenReport& sp) : spec_(spec) {
+SplitHopkinsonBar<D>::SplitHopkinsonBar(const ShpbSpec& spec, const SpecimenReport& sp) : spec_(spec) {
   box_lo_ = sp.box_min[spec.axis];
   box_hi_ = sp.box_max[spec.axis];
   length_m_ = box_hi_ - box_lo_;
@@ -66,7 +66,7 @@ ShpbTest<D>::ShpbTest(const ShpbSpec& spec, const SpecimenReport& sp) : spec_(sp
 }
 
 template <int D>
-void ShpbTest<D>::add_walls(Simulation<D>& sim) {
+void SplitHopkinsonBar<D>::add_walls(Simulation<D>& sim) {
   const double E = spec_.face_E_c_Pa ? *spec_.face_E_c_Pa : sim.interfaces.max_modulus_Pa();
   in_face_ = sim.walls.size();
   sim.walls.push_back(axis_wall<D>("incident_face", spec_.axis, box_lo_, true, E));
@@ -75,30 +75,30 @@ void ShpbTest<D>::add_walls(Simulation<D>& sim) {
 }
 
 template <int D>
-double ShpbTest<D>::incident_face_force_N() const {
+double SplitHopkinsonBar<D>::incident_face_force_N() const {
   const auto& w = sim_->walls[in_face_];
   return w.force_on_particles_N.dot(w.normal);
 }
 
 template <int D>
-double ShpbTest<D>::transmitted_face_force_N() const {
+double SplitHopkinsonBar<D>::transmitted_face_force_N() const {
   const auto& w = sim_->walls[tr_face_];
   return w.force_on_particles_N.dot(w.normal);
 }
 
 template <int D>
-double ShpbTest<D>::specimen_strain() const {
+double SplitHopkinsonBar<D>::specimen_strain() const {
   const int a = spec_.axis;
   return (sim_->walls[in_face_].displacement_m[a] - sim_->walls[tr_face_].displacement_m[a]) / length_m_;
 }
 
 template <int D>
-double ShpbTest<D>::bar_energy_J() const {
+double SplitHopkinsonBar<D>::bar_energy_J() const {
   return striker_->energy_J() + incident_->energy_J() + transmitted_->energy_J();
 }
 
 template <int D>
-void ShpbTest<D>::record_gauges(double t) {
+void SplitHopkinsonBar<D>::record_gauges(double t) {
   // Linear interpolation between bar steps onto the oscilloscope's clock.
   const double e_in = incident_->strain(gauge_in_node_), e_tr = transmitted_->strain(gauge_tr_node_);
   while (next_sample_s_ <= t) {
@@ -114,7 +114,7 @@ void ShpbTest<D>::record_gauges(double t) {
 }
 
 template <int D>
-void ShpbTest<D>::advance_bars(double F_in, double F_tr, double& disp_in, double& disp_tr) {
+void SplitHopkinsonBar<D>::advance_bars(double F_in, double F_tr, double& disp_in, double& disp_tr) {
   // Striker on incident (unilateral, or through the pulse shaper), incident on the specimen face,
   // specimen face on transmitted.
   const double F_st = shaper_ ? shaper_->step_force(*striker_, *incident_, incident_->dt_s())
@@ -129,7 +129,7 @@ void ShpbTest<D>::advance_bars(double F_in, double F_tr, double& disp_in, double
 }
 
 template <int D>
-void ShpbTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner) {
+void SplitHopkinsonBar<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner) {
   using Vec = typename Dim<D>::Vec;
   sim_ = &sim;
   // Bar cells: a whole number of bar steps per DEM step, cells no longer than max_cell.
@@ -207,7 +207,7 @@ void ShpbTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& run
 }
 
 template <int D>
-GaugeRecord ShpbTest<D>::recorded_gauges() const {
+GaugeRecord SplitHopkinsonBar<D>::recorded_gauges() const {
   if (!spec_.emulate_dispersion || gauges_.time_s.size() < 2) return gauges_;
   GaugeRecord g = gauges_;
   const double c0 = incident_->wave_speed(), dt = g.time_s[1] - g.time_s[0];
@@ -227,13 +227,13 @@ GaugeRecord ShpbTest<D>::recorded_gauges() const {
 }
 
 template <int D>
-BarSignals ShpbTest<D>::recorded_signals() const {
+BarSignals SplitHopkinsonBar<D>::recorded_signals() const {
   const GaugeRecord g = recorded_gauges();
   return {g.time_s, g.incident_strain, g.transmitted_strain, incident_gauge_from_face_m_, transmitted_gauge_from_face_m_};
 }
 
 template <int D>
-ShpbDesignInput ShpbTest<D>::design_input() const {
+ShpbDesignInput SplitHopkinsonBar<D>::design_input() const {
   ShpbDesignInput in;
   in.specimen_length_m = length_m_;
   in.specimen_area_m2 = specimen_area_m2_;
@@ -251,7 +251,7 @@ ShpbDesignInput ShpbTest<D>::design_input() const {
 }
 
 template <int D>
-ReductionSetup ShpbTest<D>::reduction_setup() const {
+ReductionSetup SplitHopkinsonBar<D>::reduction_setup() const {
   ReductionSetup s;
   s.bar_E_Pa = spec_.bar.E_Pa;
   s.bar_wave_speed_m_s = incident_->wave_speed();
@@ -264,7 +264,7 @@ ReductionSetup ShpbTest<D>::reduction_setup() const {
   return s;
 }
 
-template class ShpbTest<2>;
-template class ShpbTest<3>;
+template class SplitHopkinsonBar<2>;
+template class SplitHopkinsonBar<3>;
 
 }  // namespace kolsky

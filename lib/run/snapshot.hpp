@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "run_file.hpp"
-#include "simulation.hpp"
+#include "io/run_file.hpp"
+#include "engine/simulation.hpp"
 
 namespace kolsky {
 

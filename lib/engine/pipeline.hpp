@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "number_text.hpp"
+
 namespace kolsky {
 
 enum class Hook { neighbours, forces, after_forces, damping, sample, integrate, after_integrate };
@@ -38,8 +40,5 @@ class Pipeline {
   std::vector<Stage> stages_;
   std::vector<std::pair<std::string, std::string>> skipped_;
 };
-
-// Short decimal text of a number ("0.05", "5.6e-05"), for messages.
-std::string num(double v);
 
 }  // namespace kolsky

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <random>
 
-#include "cell_list.hpp"
+#include "engine/cell_list.hpp"
 
 namespace kolsky {
 

@@ -1,11 +1,11 @@
 #pragma once
-// Builds the particles, bonds and walls of a Simulation from the engine scene, and reports what a
+// Builds the particles and bonds of a Simulation (and its interface table) from the specimen scene, and reports what a
 // user compares with a paper: spheres per phase, bonds per interface type, coordination, porosity.
 #include <string>
 #include <vector>
 
-#include "scene.hpp"
-#include "simulation.hpp"
+#include "engine/simulation.hpp"
+#include "specimen_scene.hpp"
 
 namespace kolsky {
 
@@ -48,6 +48,6 @@ struct SpecimenReport {
 };
 
 template <int D>
-SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim);
+SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim);
 
 }  // namespace kolsky

@@ -171,7 +171,7 @@ void apply_image_mesostructure(const ImageMesostructureSpec& spec, const Interfa
 }  // namespace
 
 template <int D>
-SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
+SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
   using Vec = typename Dim<D>::Vec;
   const auto t0 = std::chrono::steady_clock::now();
   SpecimenReport rep;
@@ -276,30 +276,11 @@ SpecimenReport build_specimen(const EngineScene& scene, Simulation<D>& sim) {
   }
   if (D == 2) rep.depth_m = src.depth_m ? *src.depth_m : rep.mean_diameter_m;
 
-  for (const auto& ws : scene.walls) {
-    Wall<D> w;
-    w.name = ws.name;
-    for (int k = 0; k < D; ++k) {
-      w.point[k] = ws.point[k];
-      w.normal[k] = ws.normal[k];
-      w.velocity_m_s[k] = ws.velocity[k];
-    }
-    w.normal.normalize();
-    w.E_c_Pa = ws.E_c_Pa;
-    w.nu_c = ws.nu_c;
-    w.tan_mu = std::tan(ws.mu_deg * M_PI / 180.0);
-    sim.walls.push_back(w);
-  }
-  for (int k = 0; k < D; ++k) sim.gravity_m_s2[k] = scene.gravity[k];
-  sim.damping_alpha = scene.damping_alpha;
-  sim.time_step = scene.time_step;
-  sim.mass_scale = scene.mass_scale;
-  sim.skin_m = scene.skin_m;
   rep.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
 }
 
-template SpecimenReport build_specimen<2>(const EngineScene&, Simulation<2>&);
-template SpecimenReport build_specimen<3>(const EngineScene&, Simulation<3>&);
+template SpecimenReport build_specimen<2>(const SpecimenScene&, Simulation<2>&);
+template SpecimenReport build_specimen<3>(const SpecimenScene&, Simulation<3>&);
 
 }  // namespace kolsky

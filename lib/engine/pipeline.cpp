@@ -55,12 +55,6 @@ std::string Pipeline::explain() const {
   return o.str();
 }
 
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
 std::string Pipeline::timing_table(double wall_seconds) const {
   std::ostringstream o;
   double total = 0.0;

@@ -12,7 +12,7 @@
 #include <map>
 #include <sstream>
 
-#include "scene_reader.hpp"
+#include "io/input_error.hpp"
 
 namespace kolsky {
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "scene_reader.hpp"
+#include "io/input_error.hpp"
 
 namespace kolsky {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "series_recorder.hpp"
-#include "simulation.hpp"
+#include "io/series_recorder.hpp"
+#include "engine/simulation.hpp"
 
 namespace kolsky {
 

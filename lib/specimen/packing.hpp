@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "bond_table.hpp"
-#include "interface_table.hpp"
-#include "particles.hpp"
+#include "engine/bond_table.hpp"
+#include "engine/interface_table.hpp"
+#include "engine/particles.hpp"
 
 namespace kolsky {
 

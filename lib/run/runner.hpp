@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "interrupt.hpp"
-#include "series_recorder.hpp"
-#include "simulation.hpp"
+#include "io/series_recorder.hpp"
+#include "engine/simulation.hpp"
 
 namespace kolsky {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scene_reader.hpp"  // InputError
+#include "input_error.hpp"
 
 namespace kolsky {
 

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "dimension.hpp"
+#include "engine/dimension.hpp"
 
 namespace kolsky {
 

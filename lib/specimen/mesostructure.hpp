@@ -11,7 +11,7 @@
 
 #include "grading.hpp"
 #include "inclusion.hpp"
-#include "particles.hpp"
+#include "engine/particles.hpp"
 #include "specimen_shape.hpp"
 
 namespace kolsky {

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "input_error.hpp"
+
 namespace toml {
 inline namespace v3 {
 class table;
@@ -17,11 +19,6 @@ class node;
 }  // namespace toml
 
 namespace kolsky {
-
-// Bad input: the program exits with status 2 and writes nothing that looks like a result.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 enum class Unit { none, length, time, pressure, density, velocity, acceleration, rate, angle_deg };
 

@@ -1,0 +1,248 @@
+// The force stage: the pair law (contact_law.hpp) over the pair list, in force blocks whose order
+// makes the sums independent of the thread count; 3D touching pairs on SIMD lanes (contact_batch.hpp).
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "contact_batch.hpp"
+#include "contact_law.hpp"
+
+namespace kolsky {
+
+// ---------------------------------------------------------------------------------------------
+// Forces
+
+template <int D>
+template <bool Bonds, bool Shear>
+void Simulation<D>::contact_forces() {
+  contact_block_sums_.assign(force_blocks_.count(), ContactBlock{});
+  // Each pair adds to both particles, onto forces and torques that start from zero (the store starts
+  // so, and integrate() leaves them so after using them); blocks in two colours keep the order of the
+  // sums fixed (force_blocks.hpp).
+  if constexpr (D == 3 && Shear)
+    force_blocks_.for_each_in_two_colours([&](std::size_t b) { batched_force_block<Bonds>(b); });
+  else
+    force_blocks_.for_each_in_two_colours([&](std::size_t b) { scalar_force_block<Bonds, Shear>(b); });
+  for (const auto& acc : contact_block_sums_) {  // in block order: the same sum for any thread count
+    ledger.friction_J += acc.friction_J;
+    ledger.bond_release_J += acc.bond_release_J;
+    for (int k = 0; k < InterfaceTable::kMaxInterfaces * 2; ++k) broken[k] += acc.broken[k];
+  }
+}
+
+template <int D>
+void Simulation<D>::record_break(std::int32_t pair, std::int32_t bond, FailureMode mode, ContactBlock& acc) {
+  pairs.bond[pair] = PairList<D>::broken_code(bond);
+  bonds.step_broken[bond] = step;
+  bonds.failure[bond] = mode;
+  ++acc.broken[pairs.interface_type[pair] * 2 + (static_cast<int>(mode) - 1)];
+}
+
+// The pair law of contact_law.hpp on every pair of one block's rows, one pair at a time.
+template <int D>
+template <bool Bonds, bool Shear>
+void Simulation<D>::scalar_force_block(std::size_t blk) {
+  const auto& P = particles;
+  const double dt = dt_s;
+  // Raw restrict pointers: the compiler may keep them in registers (no aliasing through vectors).
+  const Vec* __restrict x = P.position.data();
+  const Vec* __restrict v = P.velocity.data();
+  const Ang* __restrict w = P.angular_velocity.data();
+  const double* __restrict r = P.radius.data();
+  Vec* __restrict F = particles.force.data();
+  Ang* __restrict T = particles.torque.data();
+  const std::int32_t* __restrict row = pairs.row_start.data();
+  const std::int32_t* __restrict pj = pairs.j.data();
+  const std::int32_t* __restrict pbond = pairs.bond.data();
+  const std::uint8_t* __restrict piface = pairs.interface_type.data();
+  typename Dim<D>::Shear* __restrict shear = pairs.shear_force_N.data();
+  const double* __restrict u0s = bonds.initial_overlap_m.data();
+  const InterfaceParams* __restrict ifaces = interfaces.interfaces().data();
+  // Sums in locals: through the block's accumulator every store to a double array could alias them.
+  double friction_J = 0.0, release_J = 0.0;
+  ContactBlock& acc = contact_block_sums_[blk];
+  for (std::size_t i = force_blocks_.begin(blk), e = force_blocks_.end(blk); i < e; ++i) {
+    Vec f_i = Vec::Zero();
+    Ang t_i = Dim<D>::zero_ang();
+    const Vec xi = x[i], vi = v[i];
+    const Ang wi = w[i];
+    const double ri = r[i];
+    for (auto p = row[i]; p < row[i + 1]; ++p) {
+      const std::size_t j = pj[p];
+      const PairKinematics<D> kin{xi, x[j], vi, v[j], wi, w[j], ri, r[j]};
+      const auto b = PairList<D>::bond_state(Bonds ? pbond[p] : PairList<D>::kNoBond, u0s);
+      bool bonded = b.intact;
+      PairForce<D> f;
+      PairEvents ev;
+      if (contact_law<D, Bonds, Shear>(kin, ifaces[piface[p]], bonded, b.u0_m, shear[p], dt, f, ev)) {
+        F[j] += f.on_b;
+        f_i -= f.on_b;
+        if constexpr (Shear) {
+          T[j] += f.torque_b;
+          t_i += f.torque_a;
+        }
+      }
+      friction_J += ev.friction_J;
+      if constexpr (Bonds) {
+        if (ev.broke != FailureMode::intact) [[unlikely]] {
+          release_J += ev.bond_release_J;
+          record_break(p, b.index, ev.broke, acc);
+        }
+      }
+    }
+    F[i] += f_i;
+    T[i] += t_i;
+  }
+  acc.friction_J = friction_J;
+  acc.bond_release_J = release_J;
+}
+
+// 3D with shear springs: the touching pairs of one block's rows go through the law a SIMD register at a time
+// (contact_batch.hpp). A row's intact bonds come first (pair_list.hpp) and are queued without a
+// test; the other pairs are queued if they touch. Pairs that do not touch carry no force; only the
+// spring of a contact that just separated needs the scalar law, and so does a pair whose bond
+// breaks this step.
+template <int D>
+template <bool Bonds>
+void Simulation<D>::batched_force_block(std::size_t blk) {
+  static_assert(D == 3, "the lanes hold 3-vectors");
+  const auto& P = particles;
+  const double dt = dt_s;
+  const Vec* __restrict x = P.position.data();
+  const Vec* __restrict v = P.velocity.data();
+  const Ang* __restrict w = P.angular_velocity.data();
+  const double* __restrict r = P.radius.data();
+  Vec* __restrict F = particles.force.data();
+  Ang* __restrict T = particles.torque.data();
+  const std::int32_t* __restrict row = pairs.row_start.data();
+  const std::int32_t* __restrict pj = pairs.j.data();
+  const std::int32_t* __restrict pbond = pairs.bond.data();
+  const std::uint8_t* __restrict piface = pairs.interface_type.data();
+  Vec* __restrict shear = pairs.shear_force_N.data();
+  const double* __restrict u0s = bonds.initial_overlap_m.data();
+  const InterfaceParams* __restrict ifaces = interfaces.interfaces().data();
+  // The j side of a row spans about one layer of cells: more streams than the hardware prefetcher
+  // follows, so the x and r of the pair this many places ahead are fetched by hand (measured at
+  // 200,000 spheres: 10 % faster; 8, 32 or 64 places ahead, or all six arrays, no better).
+  constexpr std::int32_t kPrefetchPairs = 16;
+  const std::int32_t last_pair = static_cast<std::int32_t>(pairs.size()) - 1;
+  double friction_J = 0.0, release_J = 0.0;
+  ContactBlock& acc = contact_block_sums_[blk];
+  TouchingPairQueue queue;
+
+  auto scalar_pair = [&](std::size_t i, std::int32_t p) {
+    const std::size_t j = pj[p];
+    const PairKinematics<D> kin{x[i], x[j], v[i], v[j], w[i], w[j], r[i], r[j]};
+    const auto b = PairList<D>::bond_state(Bonds ? pbond[p] : PairList<D>::kNoBond, u0s);
+    bool bonded = b.intact;
+    PairForce<D> f;
+    PairEvents ev;
+    if (contact_law<D, Bonds, true>(kin, ifaces[piface[p]], bonded, b.u0_m, shear[p], dt, f, ev)) {
+      F[j] += f.on_b;
+      F[i] -= f.on_b;
+      T[j] += f.torque_b;
+      T[i] += f.torque_a;
+    }
+    friction_J += ev.friction_J;
+    if (Bonds && ev.broke != FailureMode::intact) {
+      release_J += ev.bond_release_J;
+      record_break(p, b.index, ev.broke, acc);
+    }
+  };
+  auto flush = [&] {
+    if (queue.size() == 0) return;
+    queue.compute<Bonds>(v->data(), w->data(), shear->data(), ifaces, dt);
+    // The i side of consecutive pairs of one row is summed in registers, as in the scalar loop.
+    std::int32_t row_i = queue.i(0);
+    Vec f_i = Vec::Zero(), t_i = Vec::Zero();
+    for (int k = 0; k < queue.size(); ++k) {
+      const std::int32_t p = queue.pair(k), i = queue.i(k), j = queue.j(k);
+      if (i != row_i) {
+        F[row_i] += f_i;
+        T[row_i] += t_i;
+        f_i.setZero();
+        t_i.setZero();
+        row_i = i;
+      }
+      if (Bonds && queue.breaks(k)) [[unlikely]] {
+        scalar_pair(i, p);  // from the spring as it was: the lanes wrote nothing
+        continue;
+      }
+      const Vec f = queue.force_on_j(k);
+      F[j] += f;
+      f_i -= f;
+      T[j] += queue.torque_j(k);
+      t_i += queue.torque_i(k);
+      shear[p] = queue.shear_spring(k);
+      friction_J += queue.friction_J(k);
+    }
+    F[row_i] += f_i;
+    T[row_i] += t_i;
+    queue.clear();
+  };
+
+  auto prefetch_ahead = [&](std::int32_t p) {
+    const std::int32_t ahead = pj[std::min(p + kPrefetchPairs, last_pair)];
+    __builtin_prefetch(&x[ahead]);
+    __builtin_prefetch(&r[ahead]);
+  };
+  auto enqueue = [&](std::int32_t p, std::size_t i, std::int32_t j, const Vec& dx, double d2, double ri, bool is_bond,
+                     double reference_m) {
+    queue.push(p, static_cast<std::int32_t>(i), j, piface[p], dx.data(), d2, ri, r[j], is_bond, reference_m);
+    // The lanes read these, and the forces go there, up to a queue's worth of pairs later.
+    __builtin_prefetch(&v[j]);
+    __builtin_prefetch(&w[j]);
+    __builtin_prefetch(&F[j], 1);
+    __builtin_prefetch(&T[j], 1);
+    if (queue.full()) flush();
+  };
+
+  for (std::size_t i = force_blocks_.begin(blk), e = force_blocks_.end(blk); i < e; ++i) {
+    const Vec xi = x[i];
+    const double ri = r[i];
+    auto p = row[i];
+    const auto row_end = row[i + 1];
+    // The row's leading intact bonds (pair_list.hpp): always in contact, no test to sort them.
+    if constexpr (Bonds)
+      for (; p < row_end && pbond[p] >= 0; ++p) {
+        prefetch_ahead(p);
+        const std::int32_t j = pj[p];
+        const Vec dx = x[j] - xi;
+        enqueue(p, i, j, dx, dx.squaredNorm(), ri, true, u0s[pbond[p]]);
+      }
+    for (; p < row_end; ++p) {
+      prefetch_ahead(p);
+      // The scalar law's contact test (contact_law.hpp) sorts the pair.
+      const std::int32_t j = pj[p];
+      const auto b = PairList<D>::bond_state(Bonds ? pbond[p] : PairList<D>::kNoBond, u0s);
+      const bool is_bond = b.intact;
+      const double u0 = b.u0_m;
+      const double u_ref = is_bond ? 0.0 : std::max(u0, 0.0);
+      const Vec dx = x[j] - xi;
+      const double d2 = dx.squaredNorm();
+      const double r_sum = ri + r[j];
+      if (is_bond || d2 < (r_sum - u_ref) * (r_sum - u_ref)) {
+        enqueue(p, i, j, dx, d2, ri, is_bond, is_bond ? u0 : u_ref);
+      } else if (shear[p].squaredNorm() > 0.0) {
+        scalar_pair(i, p);  // a contact that separated: its spring is lost to friction
+      }
+    }
+  }
+  flush();
+  acc.friction_J = friction_J;
+  acc.bond_release_J = release_J;
+}
+
+template void Simulation<2>::record_break(std::int32_t, std::int32_t, FailureMode, ContactBlock&);
+template void Simulation<2>::contact_forces<true, true>();
+template void Simulation<2>::contact_forces<true, false>();
+template void Simulation<2>::contact_forces<false, true>();
+template void Simulation<2>::contact_forces<false, false>();
+template void Simulation<3>::record_break(std::int32_t, std::int32_t, FailureMode, ContactBlock&);
+template void Simulation<3>::contact_forces<true, true>();
+template void Simulation<3>::contact_forces<true, false>();
+template void Simulation<3>::contact_forces<false, true>();
+template void Simulation<3>::contact_forces<false, false>();
+
+}  // namespace kolsky

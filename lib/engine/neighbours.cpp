@@ -1,0 +1,215 @@
+// Neighbours: the pair list seeded with the bonds, rebuilt from the cell list when a particle moved
+// half the skin (keeping the state of pairs that stay), the force blocks and the walls' candidates.
+#include "simulation.hpp"
+
+#include <omp.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace kolsky {
+
+namespace {
+
+// Contiguous share of [0, n) for thread t of nt: concatenating the shares in thread order gives the
+// serial order, so per-thread buffers merge into a thread-count independent result.
+inline void thread_range(std::size_t n, int t, int nt, std::size_t& b, std::size_t& e) {
+  const std::size_t chunk = (n + nt - 1) / nt;
+  b = std::min(n, chunk * t);
+  e = std::min(n, b + chunk);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Neighbours
+
+template <int D>
+void Simulation<D>::seed_pairs_from_bonds() {
+  // The first pair list holds the bonds only, in rows by i with j ascending (3D: intact ones first);
+  // rebuild_pairs() merges the cell-list candidates in.
+  const std::size_t n = particles.size(), nb = bonds.size();
+  std::vector<std::int32_t> order(nb);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) {
+    if (bonds.i[x] != bonds.i[y]) return bonds.i[x] < bonds.i[y];
+    if constexpr (PairList<D>::kIntactBondsFirst) {
+      const bool intact_x = bonds.failure[x] == FailureMode::intact, intact_y = bonds.failure[y] == FailureMode::intact;
+      if (intact_x != intact_y) return intact_x;
+    }
+    return bonds.j[x] < bonds.j[y];
+  });
+  pairs.row_start.assign(n + 1, 0);
+  for (std::size_t b = 0; b < nb; ++b) ++pairs.row_start[bonds.i[b] + 1];
+  for (std::size_t i = 0; i < n; ++i) pairs.row_start[i + 1] += pairs.row_start[i];
+  pairs.resize_pairs(nb);
+  for (std::size_t s = 0; s < nb; ++s) {
+    const auto b = order[s];
+    pairs.j[s] = bonds.j[b];
+    pairs.bond[s] = bonds.failure[b] == FailureMode::intact ? b : PairList<D>::broken_code(b);
+    pairs.interface_type[s] = bonds.interface_type[b];
+    pairs.shear_force_N[s] = Dim<D>::zero_shear();
+  }
+}
+
+template <int D>
+void Simulation<D>::update_neighbours() {
+  const double max_d = std::sqrt(max_displacement2_);  // measured by the integrator
+  if (2.0 * max_d > skin_m || max_d + wall_travel_since_rebuild_ > skin_m) {
+    rebuild_pairs();
+    const double limit = critical_dt();
+    if (dt_s > limit) {
+      if (!time_step.fixed_s) {
+        dt_s = time_step.safety_factor * limit;  // contacts were added: keep the stated safety factor
+      } else if (time_step.enforce_limit) {
+        std::ostringstream m;
+        m << "time step " << dt_s << " s is now above the stability limit " << limit
+          << " s of the current contact network (new contacts formed at step " << step
+          << "); use time_step.safety_factor instead of a fixed step, or a smaller fixed step";
+        throw SimulationAborted(m.str());
+      }
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::rebuild_pairs() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = particles.size();
+  const auto& x = particles.position;
+  const auto& r = particles.radius;
+  const auto& clump = particles.clump;
+  const bool rigid = has_rigid_clumps();
+  const double r_max = n ? *std::max_element(r.begin(), r.end()) : 0.0;
+  cells_.build(x, 2.0 * r_max + skin_m);
+
+  PairList<D> old;
+  std::swap(old, pairs);
+  const int nt = omp_get_max_threads();
+  if (static_cast<int>(row_buffers_.size()) < nt) row_buffers_.resize(nt);
+  pairs.row_start.assign(n + 1, 0);
+#pragma omp parallel num_threads(nt) if (n > kParallelMin)
+  {
+    const int t = omp_get_thread_num();
+    const int threads = omp_get_num_threads();
+    std::size_t b, e;
+    thread_range(n, t, threads, b, e);
+    RowBuffer& B = row_buffers_[t];
+    B.j.clear();
+    B.source.clear();
+    auto& cand = B.candidates;
+    // Pass 1: the new rows of this thread's particles, as (j, old pair or -1).
+    for (std::size_t i = b; i < e; ++i) {
+      cand.clear();
+      cells_.for_each_near(i, [&](std::int32_t j) {
+        if (static_cast<std::size_t>(j) <= i) return;
+        if (rigid && clump[i] >= 0 && clump[i] == clump[j]) return;  // one rigid body
+        const double reach = r[i] + r[j] + skin_m;
+        if ((x[j] - x[i]).squaredNorm() < reach * reach) cand.push_back(j);
+      });
+      std::sort(cand.begin(), cand.end());
+      // The old row in ascending j (a 3D row is two ascending runs, see pair_list.hpp).
+      auto& old_row = B.old_row;
+      old_row.clear();
+      if (!old.row_start.empty())
+        for (auto o = old.row_start[i]; o < old.row_start[i + 1]; ++o) old_row.push_back(o);
+      if constexpr (PairList<D>::kIntactBondsFirst)
+        std::sort(old_row.begin(), old_row.end(), [&](std::int32_t a, std::int32_t b) { return old.j[a] < old.j[b]; });
+      // Merge with the old row: keep the state of pairs that stay; keep bonds, intact or broken, at
+      // any distance (a broken bond's contact keeps its reference overlap). 3D rows take their
+      // intact bonds first and the other pairs after them, each part in ascending j (pair_list.hpp).
+      const std::size_t before = B.j.size();
+      B.tail_j.clear();
+      B.tail_source.clear();
+      auto emit = [&](std::int32_t j, std::int32_t o) {
+        const bool after_bonds = PairList<D>::kIntactBondsFirst && (o < 0 || old.bond[o] < 0);
+        (after_bonds ? B.tail_j : B.j).push_back(j);
+        (after_bonds ? B.tail_source : B.source).push_back(o);
+      };
+      std::size_t c = 0, k = 0;
+      while (c < cand.size() || k < old_row.size()) {
+        const std::int32_t jc = c < cand.size() ? cand[c] : INT32_MAX;
+        const std::int32_t o = k < old_row.size() ? old_row[k] : -1;
+        const std::int32_t jo = o >= 0 ? old.j[o] : INT32_MAX;
+        if (jo <= jc) {
+          if (jo == jc || old.bond[o] != PairList<D>::kNoBond) emit(jo, o);
+          if (jo == jc) ++c;
+          ++k;
+        } else {
+          emit(jc, -1);
+          ++c;
+        }
+      }
+      B.j.insert(B.j.end(), B.tail_j.begin(), B.tail_j.end());
+      B.source.insert(B.source.end(), B.tail_source.begin(), B.tail_source.end());
+      pairs.row_start[i + 1] = static_cast<std::int32_t>(B.j.size() - before);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) pairs.row_start[i + 1] += pairs.row_start[i];
+      pairs.resize_pairs(pairs.row_start[n]);
+    }
+    // Pass 2: write the rows in place, with the old state where the pair existed.
+    std::size_t at = b < n ? pairs.row_start[b] : 0;
+    for (std::size_t k = 0; k < B.j.size(); ++k, ++at) {
+      const auto o = B.source[k];
+      pairs.j[at] = B.j[k];
+      if (o >= 0) {
+        pairs.bond[at] = old.bond[o];
+        pairs.interface_type[at] = old.interface_type[o];
+        pairs.shear_force_N[at] = old.shear_force_N[o];
+      } else {
+        pairs.bond[at] = PairList<D>::kNoBond;
+        pairs.shear_force_N[at] = Dim<D>::zero_shear();
+      }
+    }
+    // Interfaces of new pairs need the row owner: resolve them per row.
+    for (std::size_t i = b; i < e; ++i)
+      for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p)
+        if (B.source[p - pairs.row_start[b]] < 0)
+          pairs.interface_type[p] = interfaces.resolve(particles.phase[i], particles.phase[pairs.j[p]],
+                                                       particles.clump[i], particles.clump[pairs.j[p]]);
+    // These two hold a whole pair list's j and origin (8 bytes a pair, 32 per sphere in 3D): given
+    // back, so that between rebuilds the engine holds one pair list.
+    std::vector<std::int32_t>().swap(B.j);
+    std::vector<std::int32_t>().swap(B.source);
+  }
+  build_force_blocks();
+
+  for (auto& w : walls) {
+    w.candidates.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double gap = (x[i] - w.point).dot(w.normal) - r[i];
+      if (gap < skin_m) w.candidates.push_back(static_cast<int>(i));
+      else if (w.frictional()) w.shear_force_N[i] = Dim<D>::zero_shear();
+    }
+  }
+  reference_position_ = x;
+  max_displacement2_ = 0.0;
+  wall_travel_since_rebuild_ = 0.0;
+  ++rebuilds;
+  rebuild_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <int D>
+void Simulation<D>::build_force_blocks() {
+  std::size_t gap = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p)  // 3D rows are two sorted runs
+      gap = std::max(gap, static_cast<std::size_t>(pairs.j[p]) - i);
+  force_blocks_.build(particles.size(), gap);
+}
+
+template void Simulation<2>::seed_pairs_from_bonds();
+template void Simulation<2>::update_neighbours();
+template void Simulation<2>::rebuild_pairs();
+template void Simulation<2>::build_force_blocks();
+template void Simulation<3>::seed_pairs_from_bonds();
+template void Simulation<3>::update_neighbours();
+template void Simulation<3>::rebuild_pairs();
+template void Simulation<3>::build_force_blocks();
+
+}  // namespace kolsky

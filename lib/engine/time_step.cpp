@@ -1,0 +1,121 @@
+// The stable time step (MODEL.md section 3): dt = s min_i sqrt(m_i / k_i) over the current contacts.
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace kolsky {
+
+// ---------------------------------------------------------------------------------------------
+// Time step (MODEL.md section 3)
+
+template <int D>
+void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vector<double>& ks_sum_of) const {
+  // Summed in the order of a serial loop over the pairs (rows ascending), whatever the thread count.
+  // A pair of force block b reaches blocks b and b + 1 only (force_blocks.hpp), and every pair of
+  // block b comes before any of b + 1. So first each block adds its pairs' shares for the next
+  // block's spheres, which start from zero; then each block adds the shares for its own spheres onto
+  // what the block before left there.
+  const std::size_t n = particles.size();
+  const auto& x = particles.position;
+  const auto& r = particles.radius;
+  kn_sum_of.assign(n, 0.0);
+  ks_sum_of.assign(n, 0.0);
+  auto stiffness = [&](std::int32_t p, std::size_t i, std::size_t j, double& kn, double& nu) {
+    const double rs = r[i] + r[j];
+    if (pairs.bond[p] < 0 && (x[j] - x[i]).squaredNorm() >= rs * rs) return false;  // not touching
+    const auto& ip = interfaces[pairs.interface_type[p]];
+    kn = ip.E_c_Pa * 2.0 * r[i] * r[j] / rs;
+    nu = ip.nu_c;
+    return true;
+  };
+  const long blocks = static_cast<long>(force_blocks_.count());
+#pragma omp parallel if (n > kParallelMin)
+  {
+#pragma omp for schedule(static)
+    for (long b = 0; b < blocks; ++b)  // shares for the next block's spheres
+      for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
+        for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+          const std::size_t j = pairs.j[p];
+          double kn, nu;
+          if (j < end || !stiffness(p, i, j, kn, nu)) continue;
+          kn_sum_of[j] += kn;
+          ks_sum_of[j] += nu * kn;
+        }
+    // implicit barrier
+#pragma omp for schedule(static)
+    for (long b = 0; b < blocks; ++b)  // shares for the block's own spheres
+      for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
+        for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+          const std::size_t j = pairs.j[p];
+          double kn, nu;
+          if (!stiffness(p, i, j, kn, nu)) continue;
+          kn_sum_of[i] += kn;
+          ks_sum_of[i] += nu * kn;
+          if (j < end) {
+            kn_sum_of[j] += kn;
+            ks_sum_of[j] += nu * kn;
+          }
+        }
+  }
+}
+
+template <int D>
+double Simulation<D>::critical_dt() const {
+  // dt_i = sqrt(m_i / k_i), k_i the sum of the normal stiffnesses acting on i (bonds, touching
+  // contacts, walls), and for rotation sqrt(I_i / sum K_s R^2) = sqrt(0.4 m_i / sum K_s). A particle
+  // that touches nothing gets the stiffness of one contact with an equal sphere of the stiffest
+  // interface, so that free particles still get a step that holds once they touch.
+  const std::size_t n = particles.size();
+  const auto& x = particles.position;
+  const auto& r = particles.radius;
+  double e_max = interfaces.max_modulus_Pa();
+  for (const auto& w : walls) e_max = std::max(e_max, w.E_c_Pa);
+  std::vector<double> kn_sum_of, ks_sum_of;
+  pair_stiffness_sums(kn_sum_of, ks_sum_of);
+  // Members of rigid clumps move with their body: the body's step replaces theirs.
+  double dt_min = has_rigid_clumps() ? clumps.critical_dt(kn_sum_of, particles, e_max) : INFINITY;
+  const double* im = particles.inv_mass.data();
+#pragma omp parallel for reduction(min : dt_min) schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (im[i] == 0.0) continue;
+    double kn_sum = kn_sum_of[i], ks_sum = ks_sum_of[i];
+    for (const auto& w : walls)
+      if ((x[i] - w.point).dot(w.normal) < r[i]) {
+        kn_sum += w.E_c_Pa * 2.0 * r[i];
+        ks_sum += w.nu_c * w.E_c_Pa * 2.0 * r[i];
+      }
+    kn_sum = std::max(kn_sum, e_max * r[i]);
+    const double m = particles.mass[i];
+    double dt_i = std::sqrt(m / kn_sum);
+    if (needs_rotation_ && ks_sum > 0.0) dt_i = std::min(dt_i, std::sqrt(0.4 * m / ks_sum));
+    dt_min = std::min(dt_min, dt_i);
+  }
+  return dt_min;
+}
+
+template <int D>
+void Simulation<D>::choose_time_step() {
+  const double limit = critical_dt();
+  if (time_step.fixed_s) {
+    dt_s = *time_step.fixed_s;
+    if (time_step.enforce_limit && dt_s > limit) {
+      std::ostringstream m;
+      m << "fixed time step " << dt_s << " s is above the stability limit " << limit
+        << " s (min sqrt(m/k) of the initial contact network)";
+      throw std::invalid_argument(m.str());
+    }
+  } else {
+    dt_s = time_step.safety_factor * limit;
+  }
+}
+
+template void Simulation<2>::pair_stiffness_sums(std::vector<double>&, std::vector<double>&) const;
+template double Simulation<2>::critical_dt() const;
+template void Simulation<2>::choose_time_step();
+template void Simulation<3>::pair_stiffness_sums(std::vector<double>&, std::vector<double>&) const;
+template double Simulation<3>::critical_dt() const;
+template void Simulation<3>::choose_time_step();
+
+}  // namespace kolsky

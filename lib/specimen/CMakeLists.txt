@@ -1,0 +1,13 @@
+find_package(PNG REQUIRED)
+add_library(kolsky_specimen
+  specimen_scene.cpp
+  specimen.cpp
+  packing.cpp
+  grading.cpp
+  inclusion.cpp
+  mesostructure.cpp
+  label_image.cpp
+  image_mesostructure.cpp
+  sphere_csv.cpp
+)
+target_link_libraries(kolsky_specimen PUBLIC kolsky_engine kolsky_io PRIVATE PNG::PNG)
