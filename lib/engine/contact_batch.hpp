@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <experimental/simd>
 
+#include "contact_formulas.hpp"
 #include "interface_table.hpp"
 
 namespace kolsky {
@@ -127,8 +128,8 @@ class TouchingPairQueue {
 
     // Normal part (eqs. 1, 3): the scalar law's operations in its order.
     const V r_sum = r_a + r_b;
-    const V kn = E * 2.0 * r_a * r_b / r_sum;
-    const V ks = nu * kn;
+    const V kn = contact::normal_stiffness(E, r_a, r_b, r_sum);
+    const V ks = contact::shear_stiffness(nu, kn);
     const V inv_d2 = 1.0 / d2;
     const V d = stdx::sqrt(d2);
     const V inv_d = d * inv_d2;
@@ -139,7 +140,7 @@ class TouchingPairQueue {
     M breaks(false);
     if constexpr (Bonds) {
       const V T([&](auto l) { return ifaces[it[l]].T_Pa; });
-      breaks = is_bond && fn < -T * r_min * r_min;  // eq. 6
+      breaks = is_bond && fn < -contact::tensile_strength(T, r_min);  // eq. 6
     }
 
     // The spring turned into the current tangent plane and twisted with the mean spin (Dim<3>).
@@ -164,11 +165,11 @@ class TouchingPairQueue {
 
     if constexpr (Bonds) {
       const V C([&](auto l) { return ifaces[it[l]].C_Pa; });
-      const V strength = C * r_min * r_min + fn * tan_mu;  // eq. 4
+      const V strength = contact::bond_shear_strength(C, r_min, fn, tan_mu);  // eq. 4
       breaks = breaks || (is_bond && (trial2 > strength * strength || strength < 0.0));
     }
     // Coulomb limit of a frictional contact (eq. 5).
-    const V limit = fn * tan_mu;
+    const V limit = contact::coulomb_limit(fn, tan_mu);
     const M slides = !is_bond && trial2 > limit * limit;
     V3 spring = trial;
     V friction = 0.0;
@@ -180,7 +181,7 @@ class TouchingPairQueue {
       stdx::where(slides, spring.y) = capped.y;
       stdx::where(slides, spring.z) = capped.z;
       // Trapezoidal work into the spring minus what it stores, as in the scalar law.
-      const V dissipated = 0.5 * dot(plus(fs_prev, spring), minus(trial, spring)) / ks;
+      const V dissipated = contact::slip_dissipation(dot(plus(fs_prev, spring), minus(trial, spring)), ks);
       stdx::where(slides && ks > 0.0, friction) = dissipated;
     }
 

@@ -1,11 +1,16 @@
 #pragma once
-// The cohesive-frictional contact law of MODEL.md section 2 (seed nitka-tejchman, eqs. 1-6; YADE
-// CohFrictMat), for one pair A-B. Template flags choose the variant once per run: without bonds there
-// is no breakage code, without shear no tangential spring and no torque.
+// The cohesive-frictional contact law of MODEL.md section 2 (eqs. 1-6; YADE's CohFrictMat), for one
+// pair A-B, in two parts as YADE splits it: the geometry of the contact (normal, overlap, the arms to
+// the contact point, the slip velocity there) and the law on it (normal force, bond failure, the
+// shear spring on the Coulomb cone). A sphere against a wall (wall_contacts.cpp) has a geometry of
+// its own and the same frictional law. The formulas both use are contact_formulas.hpp. Template
+// flags choose the variant once per run: without bonds there is no breakage code, without shear no
+// tangential spring and no torque.
 #include <algorithm>
 #include <cmath>
 
 #include "bond_table.hpp"
+#include "contact_formulas.hpp"
 #include "dimension.hpp"
 #include "interface_table.hpp"
 
@@ -38,6 +43,56 @@ struct PairForce {
   typename Dim<D>::Ang torque_b;
 };
 
+// The geometry of a touching pair: unit normal A -> B, overlap U = R_A + R_B - d (> 0 in
+// compression), and the arms l_a n and -l_b n from the centres to the contact point, the middle of
+// the overlap.
+template <int D>
+struct PairGeometry {
+  typename Dim<D>::Vec n;
+  double overlap, l_a, l_b;
+};
+
+// From the centre-to-centre vector dx (A to B), |dx|^2 and the radii.
+template <int D>
+[[gnu::always_inline]] inline PairGeometry<D> pair_geometry(const typename Dim<D>::Vec& dx, double d2, double r_a,
+                                                            double r_b, double r_sum) {
+  // 1/d2 and sqrt(d2) are independent, so the divider and the square-root unit work side by side
+  // instead of one after the other (this is on the critical path of every pair).
+  const double inv_d2 = 1.0 / d2;
+  const double d = std::sqrt(d2);
+  const double inv_d = d * inv_d2;
+  PairGeometry<D> g;
+  g.n = dx * inv_d;
+  g.overlap = r_sum - d;
+  g.l_a = r_a - 0.5 * g.overlap;
+  g.l_b = r_b - 0.5 * g.overlap;
+  return g;
+}
+
+// Eq. 2: the spring F_s,prev (already turned into the current tangent plane) loaded by the slip
+// increment at the contact point, F_s = F_s,prev + K_s dX_s with dX_s = -v_slip dt (v_slip: B's
+// velocity relative to A's at the contact point, tangential).
+template <int D>
+[[gnu::always_inline]] inline typename Dim<D>::Shear trial_spring(const typename Dim<D>::Shear& fs_prev, double ks,
+                                                                  double dt, const typename Dim<D>::Shear& v_slip) {
+  return fs_prev - (ks * dt) * v_slip;
+}
+
+// Eq. 5 on a frictional contact: the trial spring (|trial|^2 = trial2) scaled back to the cone of
+// radius `limit` when it is outside. Returns whether it slid; the heat of the slip is then
+// contact::slip_dissipation of (fs_prev + fs) . (trial - fs).
+template <int D>
+[[gnu::always_inline]] inline bool coulomb_slide(const typename Dim<D>::Shear& trial, double trial2, double limit,
+                                                 typename Dim<D>::Shear& fs) {
+  using S = Dim<D>;
+  if (trial2 > limit * limit) {
+    fs = trial2 > 0.0 ? typename S::Shear(trial * (limit / std::sqrt(trial2))) : S::zero_shear();
+    return true;
+  }
+  fs = trial;
+  return false;
+}
+
 // One pair, one step. `bonded` and `fs` are the pair's state and are updated in place. `u0` is the
 // bond's initial overlap U_0 for an intact bond, and for a frictional contact its stress-free
 // overlap: 0 for a new contact, max(U_0, 0) for the contact left by a broken bond, so that a bond
@@ -55,7 +110,6 @@ template <int D, bool Bonds, bool Shear>
   const double d2 = dx.squaredNorm();
   const double r_sum = k.r_a + k.r_b;
   const bool is_bond = Bonds && bonded;
-  auto normal_stiffness = [&] { return p.E_c_Pa * 2.0 * k.r_a * k.r_b / r_sum; };  // eq. 3
 
   const double u_ref = is_bond ? 0.0 : std::max(u0, 0.0);  // frictional reference
   if (!is_bond && d2 >= (r_sum - u_ref) * (r_sum - u_ref)) {
@@ -64,22 +118,18 @@ template <int D, bool Bonds, bool Shear>
     if constexpr (Shear) {
       const double fs2 = S::norm2(fs);
       if (fs2 > 0.0) {
-        const double ks = p.nu_c * normal_stiffness();
-        if (ks > 0.0) ev.friction_J += 0.5 * fs2 / ks;
+        const double ks = contact::shear_stiffness(p.nu_c, contact::normal_stiffness(p.E_c_Pa, k.r_a, k.r_b, r_sum));
+        if (ks > 0.0) ev.friction_J += contact::spring_energy_from_force(fs2, ks);
         fs = S::zero_shear();
       }
     }
     return false;
   }
-  const double kn = normal_stiffness();
-  const double ks = p.nu_c * kn;  // eq. 3
-  // 1/d2 and sqrt(d2) are independent, so the divider and the square-root unit work side by side
-  // instead of one after the other (this is on the critical path of every pair).
-  const double inv_d2 = 1.0 / d2;
-  const double d = std::sqrt(d2);
-  const double inv_d = d * inv_d2;
-  const Vec n = dx * inv_d;          // unit normal A -> B
-  const double overlap = r_sum - d;  // U > 0 in compression
+  const double kn = contact::normal_stiffness(p.E_c_Pa, k.r_a, k.r_b, r_sum);
+  const double ks = contact::shear_stiffness(p.nu_c, kn);
+  const PairGeometry<D> g = pair_geometry<D>(dx, d2, k.r_a, k.r_b, r_sum);
+  const Vec& n = g.n;
+  const double overlap = g.overlap;
   const double r_min = std::min(k.r_a, k.r_b);
   // Normal force, positive in compression: eq. 1 with U - U_0 for a bond.
   double fn = kn * (is_bond ? overlap - u0 : overlap - u_ref);
@@ -87,15 +137,15 @@ template <int D, bool Bonds, bool Shear>
 
   double stored_before = 0.0;  // elastic energy the bond held, for the ledger when it breaks
   if constexpr (Bonds) {
-    if (is_bond && fn < -p.T_Pa * r_min * r_min) {  // tensile failure, F_min^n = T R^2 (eq. 6)
+    if (is_bond && fn < -contact::tensile_strength(p.T_Pa, r_min)) {  // tensile failure (eq. 6)
       bonded = false;
       ev.broke = FailureMode::tensile;
-      stored_before = 0.5 * fn * fn / kn;
+      stored_before = contact::spring_energy_from_force(fn * fn, kn);
       fn = overlap > u_after ? kn * (overlap - u_after) : 0.0;  // continues as frictional, if touching
-      if constexpr (!Shear) ev.bond_release_J += stored_before - 0.5 * fn * fn / kn;
+      if constexpr (!Shear) ev.bond_release_J += stored_before - contact::spring_energy_from_force(fn * fn, kn);
       if (overlap <= u_after) {
         if constexpr (Shear) {
-          ev.bond_release_J += stored_before + (ks > 0.0 ? 0.5 * S::norm2(fs) / ks : 0.0);
+          ev.bond_release_J += stored_before + (ks > 0.0 ? contact::spring_energy_from_force(S::norm2(fs), ks) : 0.0);
           fs = S::zero_shear();
         }
         return false;
@@ -109,21 +159,19 @@ template <int D, bool Bonds, bool Shear>
     if constexpr (D == 3) w_mean = 0.5 * (k.w_a + k.w_b);
     else w_mean = 0.0;
     const auto fs_prev = S::rotate_shear(fs, n, w_mean, dt);
-    // Relative velocity at the contact point (middle of the overlap), rotations included; the arms
-    // from the centres to that point are l_a n and -l_b n.
-    const double l_a = k.r_a - 0.5 * overlap, l_b = k.r_b - 0.5 * overlap;
-    const auto v_t = S::contact_slip_velocity(k.v_b - k.v_a, k.w_a, k.w_b, l_a, l_b, n);
-    const typename S::Shear fs_trial = fs_prev - (ks * dt) * v_t;  // eq. 2: F_s = F_s,prev + K_s dX_s
+    const auto v_t = S::contact_slip_velocity(k.v_b - k.v_a, k.w_a, k.w_b, g.l_a, g.l_b, n);
+    const typename S::Shear fs_trial = trial_spring<D>(fs_prev, ks, dt, v_t);
     const double trial2 = S::norm2(fs_trial);
 
     bool frictional = !is_bond || ev.broke != FailureMode::intact;
     if (Bonds && !frictional) {
-      const double strength = p.C_Pa * r_min * r_min + fn * p.tan_mu;  // eq. 4
+      const double strength = contact::bond_shear_strength(p.C_Pa, r_min, fn, p.tan_mu);  // eq. 4
       if (trial2 > strength * strength || strength < 0.0) {
         // Shear failure: the bond breaks and the contact continues as frictional.
         bonded = false;
         ev.broke = FailureMode::shear;
-        stored_before = 0.5 * fn * fn / kn + (ks > 0.0 ? 0.5 * trial2 / ks : 0.0);
+        stored_before = contact::spring_energy_from_force(fn * fn, kn) +
+                        (ks > 0.0 ? contact::spring_energy_from_force(trial2, ks) : 0.0);
         fn = overlap > u_after ? kn * (overlap - u_after) : 0.0;
         f = fn * n;
         frictional = true;
@@ -137,27 +185,23 @@ template <int D, bool Bonds, bool Shear>
       }
     }
     if (frictional) {
-      const double limit = fn * p.tan_mu;  // eq. 5
-      if (trial2 > limit * limit) {
-        fs = trial2 > 0.0 ? typename S::Shear(fs_trial * (limit / std::sqrt(trial2))) : S::zero_shear();
-        // Trapezoidal work into the spring minus what it stores: exact for the leapfrog ledger.
-        if (ks > 0.0 && ev.broke == FailureMode::intact)
-          ev.friction_J += 0.5 * S::dot_shear(fs_prev + fs, fs_trial - fs) / ks;
-      } else {
-        fs = fs_trial;
-      }
+      const double limit = contact::coulomb_limit(fn, p.tan_mu);  // eq. 5
+      if (coulomb_slide<D>(fs_trial, trial2, limit, fs) && ks > 0.0 && ev.broke == FailureMode::intact)
+        ev.friction_J += contact::slip_dissipation(S::dot_shear(fs_prev + fs, fs_trial - fs), ks);
       if (ev.broke != FailureMode::intact) {
         // Released = what the bond held (its trial shear spring included) - what the contact keeps.
-        const double shear_held = ev.broke == FailureMode::tensile && ks > 0.0 ? 0.5 * trial2 / ks : 0.0;
-        const double kept = 0.5 * fn * fn / kn + (ks > 0.0 ? 0.5 * S::norm2(fs) / ks : 0.0);
+        const double shear_held =
+            ev.broke == FailureMode::tensile && ks > 0.0 ? contact::spring_energy_from_force(trial2, ks) : 0.0;
+        const double kept = contact::spring_energy_from_force(fn * fn, kn) +
+                            (ks > 0.0 ? contact::spring_energy_from_force(S::norm2(fs), ks) : 0.0);
         ev.bond_release_J += stored_before + shear_held - kept;
       }
     }
     f += S::shear_vector(fs, n);
     // Torques about each centre from the force at the contact point: arm x force.
     const auto nxf = S::normal_cross_shear(fs, n);
-    out.torque_a = -l_a * nxf;
-    out.torque_b = -l_b * nxf;
+    out.torque_a = -g.l_a * nxf;
+    out.torque_b = -g.l_b * nxf;
   }
   out.on_b = f;
   return true;

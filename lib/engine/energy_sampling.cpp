@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "block_reduce.hpp"
+#include "contact_formulas.hpp"
 #include "damped_leapfrog.hpp"
 
 namespace kolsky {
@@ -83,9 +84,11 @@ void Simulation<D>::sample_energy() {
               u = overlap - std::max(0.0, bonds.initial_overlap_m[PairList<D>::broken_index(code)]);
             if (code < 0 && u <= 0.0) continue;
             const auto& ip = interfaces[pairs.interface_type[p]];
-            const double kn = ip.E_c_Pa * 2.0 * P.radius[i] * P.radius[j] / rs;
-            acc.normal += 0.5 * kn * u * u;
-            if (shear && ip.nu_c > 0.0) acc.shear += 0.5 * Dim<D>::norm2(pairs.shear_force_N[p]) / (ip.nu_c * kn);
+            const double kn = contact::normal_stiffness(ip.E_c_Pa, P.radius[i], P.radius[j], rs);
+            acc.normal += contact::spring_energy(kn, u);
+            if (shear && ip.nu_c > 0.0)
+              acc.shear += contact::spring_energy_from_force(Dim<D>::norm2(pairs.shear_force_N[p]),
+                                                             contact::shear_stiffness(ip.nu_c, kn));
             acc.max_overlap = std::max(acc.max_overlap, u / std::min(P.radius[i], P.radius[j]));
           }
       },
@@ -99,9 +102,10 @@ void Simulation<D>::sample_energy() {
       const double r = P.radius[i];
       const double overlap = r - (P.position[i] - w.point).dot(w.normal);
       if (overlap <= 0.0) continue;
-      const double kn = 2.0 * w.E_c_Pa * r;
-      a.normal += 0.5 * kn * overlap * overlap;
-      if (w.frictional()) a.shear += 0.5 * Dim<D>::norm2(w.shear_force_N[i]) / (w.nu_c * kn);
+      const double kn = contact::wall_normal_stiffness(w.E_c_Pa, r);
+      a.normal += contact::spring_energy(kn, overlap);
+      if (w.frictional())
+        a.shear += contact::spring_energy_from_force(Dim<D>::norm2(w.shear_force_N[i]), contact::shear_stiffness(w.nu_c, kn));
       a.max_overlap = std::max(a.max_overlap, overlap / r);
     }
   }

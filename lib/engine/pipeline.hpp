@@ -14,11 +14,13 @@ namespace kolsky {
 
 enum class Hook { neighbours, forces, after_forces, damping, sample, integrate, after_integrate };
 
+using StageRun = std::function<void(std::int64_t step)>;
+
 struct Stage {
   std::string name;
   std::string reason;
   Hook hook = Hook::forces;
-  std::function<void(std::int64_t step)> run;
+  StageRun run;
   std::int64_t every = 1;  // runs on steps that are multiples of this
   double seconds = 0.0;
   std::int64_t calls = 0;

@@ -8,6 +8,7 @@
 
 #include "contact_batch.hpp"     // the lanes --explain names
 #include "damped_leapfrog.hpp"
+#include "effect_flags.hpp"
 
 namespace kolsky {
 
@@ -65,23 +66,17 @@ void Simulation<D>::initialise() {
                     (needs_shear_ ? "frictional contacts with shear springs" : "normal-only contacts (no shear stiffness)");
   if (D == 3 && needs_shear_)
     law += "; touching pairs " + std::to_string(TouchingPairQueue::kLanes) + " at a time on SIMD lanes";
-  if (b && needs_shear_)
-    pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<true, true>(); }});
-  else if (b)
-    pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<true, false>(); }});
-  else if (needs_shear_)
-    pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<false, true>(); }});
-  else
-    pipeline.add({"contact_forces", law, Hook::forces, [this](std::int64_t) { contact_forces<false, false>(); }});
+  pipeline.add({"contact_forces", law, Hook::forces, with_flags([this]<bool Bonds, bool Shear>() -> StageRun {
+                  return [this](std::int64_t) { contact_forces<Bonds, Shear>(); };
+                }, b, needs_shear_)});
   if (!walls.empty()) {
     std::string names;
     for (const auto& w : walls) names += (names.empty() ? "" : ", ") + w.name;
     std::string reason = std::to_string(walls.size()) + " wall(s): " + names +
                          (wall_friction ? " (frictional)" : " (frictionless)");
-    if (wall_friction)
-      pipeline.add({"wall_forces", reason, Hook::forces, [this](std::int64_t) { wall_forces<true>(); }});
-    else
-      pipeline.add({"wall_forces", reason, Hook::forces, [this](std::int64_t) { wall_forces<false>(); }});
+    pipeline.add({"wall_forces", reason, Hook::forces, with_flags([this]<bool Friction>() -> StageRun {
+                    return [this](std::int64_t) { wall_forces<Friction>(); };
+                  }, wall_friction)});
   }
   const bool gravity = gravity_m_s2.squaredNorm() > 0.0;
   if (gravity)
@@ -119,14 +114,10 @@ void Simulation<D>::initialise() {
                                ", " + std::to_string(kLeapfrogLanes) + " degrees of freedom at a time on SIMD lanes";
   const std::string damped = "Cundall damping alpha_d = " + num(damping_alpha) + " (eq. 7) and " + leapfrog +
                              ", in one pass over the particles";
-  if (damping_in_integrate_ && needs_rotation_)
-    pipeline.add({"damp_and_integrate", damped, Hook::integrate, [this](std::int64_t) { integrate<true, true>(); }});
-  else if (damping_in_integrate_)
-    pipeline.add({"damp_and_integrate", damped, Hook::integrate, [this](std::int64_t) { integrate<true, false>(); }});
-  else if (needs_rotation_)
-    pipeline.add({"integrate", leapfrog, Hook::integrate, [this](std::int64_t) { integrate<false, true>(); }});
-  else
-    pipeline.add({"integrate", leapfrog, Hook::integrate, [this](std::int64_t) { integrate<false, false>(); }});
+  pipeline.add({damping_in_integrate_ ? "damp_and_integrate" : "integrate", damping_in_integrate_ ? damped : leapfrog,
+                Hook::integrate, with_flags([this]<bool Damped, bool Rotation>() -> StageRun {
+                  return [this](std::int64_t) { integrate<Damped, Rotation>(); };
+                }, damping_in_integrate_, needs_rotation_)});
   if (rigid)
     pipeline.add({"rigid_clump_integrate", "leapfrog of the bodies (3D: quaternions), members placed with them",
                   Hook::integrate, [this](std::int64_t) { rigid_clump_integrate(); }});

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "contact_formulas.hpp"
+
 namespace kolsky {
 
 // ---------------------------------------------------------------------------------------------
@@ -26,7 +28,7 @@ void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vec
     const double rs = r[i] + r[j];
     if (pairs.bond[p] < 0 && (x[j] - x[i]).squaredNorm() >= rs * rs) return false;  // not touching
     const auto& ip = interfaces[pairs.interface_type[p]];
-    kn = ip.E_c_Pa * 2.0 * r[i] * r[j] / rs;
+    kn = contact::normal_stiffness(ip.E_c_Pa, r[i], r[j], rs);
     nu = ip.nu_c;
     return true;
   };
@@ -41,7 +43,7 @@ void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vec
           double kn, nu;
           if (j < end || !stiffness(p, i, j, kn, nu)) continue;
           kn_sum_of[j] += kn;
-          ks_sum_of[j] += nu * kn;
+          ks_sum_of[j] += contact::shear_stiffness(nu, kn);
         }
     // implicit barrier
 #pragma omp for schedule(static)
@@ -52,10 +54,10 @@ void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vec
           double kn, nu;
           if (!stiffness(p, i, j, kn, nu)) continue;
           kn_sum_of[i] += kn;
-          ks_sum_of[i] += nu * kn;
+          ks_sum_of[i] += contact::shear_stiffness(nu, kn);
           if (j < end) {
             kn_sum_of[j] += kn;
-            ks_sum_of[j] += nu * kn;
+            ks_sum_of[j] += contact::shear_stiffness(nu, kn);
           }
         }
   }
@@ -83,10 +85,11 @@ double Simulation<D>::critical_dt() const {
     double kn_sum = kn_sum_of[i], ks_sum = ks_sum_of[i];
     for (const auto& w : walls)
       if ((x[i] - w.point).dot(w.normal) < r[i]) {
-        kn_sum += w.E_c_Pa * 2.0 * r[i];
-        ks_sum += w.nu_c * w.E_c_Pa * 2.0 * r[i];
+        const double kn = contact::wall_normal_stiffness(w.E_c_Pa, r[i]);
+        kn_sum += kn;
+        ks_sum += contact::shear_stiffness(w.nu_c, kn);
       }
-    kn_sum = std::max(kn_sum, e_max * r[i]);
+    kn_sum = std::max(kn_sum, e_max * r[i]);  // K_n of eq. 3 for R_A = R_B = R: E_c R
     const double m = particles.mass[i];
     double dt_i = std::sqrt(m / kn_sum);
     if (needs_rotation_ && ks_sum > 0.0) dt_i = std::min(dt_i, std::sqrt(0.4 * m / ks_sum));

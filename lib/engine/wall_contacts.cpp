@@ -1,9 +1,13 @@
-// Spheres against planar walls (MODEL.md section 2: a plane is a sphere of infinite radius).
+// Spheres against planar walls (MODEL.md section 2): the wall's own geometry (a plane is the pair's
+// sphere A with an infinite radius, no spin and the wall's velocity: U = R - distance, the normal is
+// the wall's, the arm to the contact point -(R - U/2) n) under the pair law's frictional part
+// (contact_law.hpp: trial spring, Coulomb cone; contact_formulas.hpp: K_n = E_c,wall 2R).
 #include "simulation.hpp"
 
 #include <cmath>
 
 #include "block_reduce.hpp"
+#include "contact_law.hpp"
 
 namespace kolsky {
 
@@ -18,7 +22,6 @@ void Simulation<D>::wall_forces() {
       Vec force = Vec::Zero();
       double friction_J = 0.0;
     };
-    const double kn_per_r = 2.0 * w.E_c_Pa;  // K_n = E_c,wall 2R
     Acc acc = block_reduce<Acc>(
         cand.size(),
         [&](std::size_t b, std::size_t e, Acc& a) {
@@ -26,12 +29,12 @@ void Simulation<D>::wall_forces() {
             const int i = cand[c];
             const double r = P.radius[i];
             const double overlap = r - (P.position[i] - w.point).dot(w.normal);
-            const double kn = kn_per_r * r;
+            const double kn = contact::wall_normal_stiffness(w.E_c_Pa, r);
             if (overlap <= 0.0) {
               if constexpr (Friction) {
                 auto& fs = w.shear_force_N[i];
                 if (Dim<D>::norm2(fs) > 0.0) {
-                  a.friction_J += 0.5 * Dim<D>::norm2(fs) / (w.nu_c * kn);
+                  a.friction_J += contact::spring_energy_from_force(Dim<D>::norm2(fs), contact::shear_stiffness(w.nu_c, kn));
                   fs = Dim<D>::zero_shear();
                 }
               }
@@ -40,7 +43,7 @@ void Simulation<D>::wall_forces() {
             const double fn = kn * overlap;
             Vec f = fn * w.normal;
             if constexpr (Friction) {
-              const double ks = w.nu_c * kn;
+              const double ks = contact::shear_stiffness(w.nu_c, kn);
               Ang w_half;
               if constexpr (D == 3) w_half = 0.5 * P.angular_velocity[i];
               else w_half = 0.0;
@@ -49,15 +52,9 @@ void Simulation<D>::wall_forces() {
               const auto fs_prev = S::rotate_shear(fs, w.normal, w_half, dt);
               const Vec arm = -(r - 0.5 * overlap) * w.normal;
               const Vec v_rel = P.velocity[i] + Dim<D>::cross(P.angular_velocity[i], arm) - w.velocity_m_s;
-              const typename S::Shear trial = fs_prev - (ks * dt) * S::tangential(v_rel, w.normal);
-              const double limit = fn * w.tan_mu;
-              const double t2 = S::norm2(trial);
-              if (t2 > limit * limit) {
-                fs = trial * (limit / std::sqrt(t2));
-                a.friction_J += 0.5 * S::dot_shear(fs_prev + fs, trial - fs) / ks;
-              } else {
-                fs = trial;
-              }
+              const typename S::Shear trial = trial_spring<D>(fs_prev, ks, dt, S::tangential(v_rel, w.normal));
+              if (coulomb_slide<D>(trial, S::norm2(trial), contact::coulomb_limit(fn, w.tan_mu), fs))
+                a.friction_J += contact::slip_dissipation(S::dot_shear(fs_prev + fs, trial - fs), ks);
               const Vec fs_vec = S::shear_vector(fs, w.normal);
               f += fs_vec;
               P.torque[i] += Dim<D>::cross(arm, fs_vec);
