@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.22)
+cmake_minimum_required(VERSION 3.24)  # 3.24: $<LINK_LIBRARY:WHOLE_ARCHIVE> for the loadings
 project(kolsky VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
 
 set(CMAKE_CXX_STANDARD 20)
@@ -58,8 +58,15 @@ if(NOT KOLSKY_GIT_REVISION)
 endif()
 
 add_subdirectory(lib)
-add_subdirectory(compression)
-add_subdirectory(shpb)
+# The loadings. Each is a folder with a library kolsky_<folder> that registers itself with the run
+# layer (lib/run/loading_registry.hpp); it is linked whole, so that its registration is kept even
+# though nothing calls it by name. A new loading is its folder and its name in this list.
+set(KOLSKY_LOADINGS compression shpb)
+add_library(kolsky_loadings INTERFACE)
+foreach(loading IN LISTS KOLSKY_LOADINGS)
+  add_subdirectory(${loading})
+  target_link_libraries(kolsky_loadings INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,kolsky_${loading}>")
+endforeach()
 add_subdirectory(analysis)
 add_subdirectory(app)
 add_subdirectory(bench)

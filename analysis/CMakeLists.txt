@@ -1,4 +1,7 @@
-# Analysis of runs: uses lib/ types at most, never the other way round.
-add_library(kolsky_analysis stress_strain.cpp dif_codes.cpp run_summary.cpp dif_table.cpp fragments.cpp fragment_input.cpp sweep_plan.cpp vtk_export.cpp study_run.cpp accuracy_study.cpp calibration.cpp)
-target_include_directories(kolsky_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Analysis of run files: uses lib/ (it reads what runs wrote, whatever their loading), never a loading.
+add_library(kolsky_analysis dif_codes.cpp dif_table.cpp dif_command.cpp fragments.cpp fragment_input.cpp
+                            fragments_command.cpp vtk_export.cpp export_command.cpp report/report_command.cpp)
+target_include_directories(kolsky_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/report)
+target_compile_definitions(kolsky_analysis PRIVATE KOLSKY_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/kolsky_report.py")
 target_link_libraries(kolsky_analysis PUBLIC kolsky_run)
+add_subdirectory(studies)

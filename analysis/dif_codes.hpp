@@ -7,10 +7,11 @@
 // 300 1/s: a value above is an extrapolation of the last branch, and `code_extrapolated` says so.
 #include <string>
 
+#include "run/measurement.hpp"  // LoadKind
+
 namespace kolsky {
 
 enum class DifCode { mc1990, mc2010, malvar_ross };
-enum class LoadKind { compression, tension };
 
 double mc1990_compression_dif(double rate_per_s, double f_cm_Pa);
 double mc1990_tension_dif(double rate_per_s, double f_cm_Pa);

@@ -1,6 +1,7 @@
 #include "dif_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -18,33 +19,46 @@ std::string normalisation_name(DifNormalisation n) {
                                     : "reference (code DIF divided by its value at the reference rate)";
 }
 
+const RunSummary* default_reference(const std::vector<RunSummary>& runs) {
+  std::size_t tension = 0;
+  for (const auto& r : runs) tension += r.kind == LoadKind::tension;
+  const LoadKind kind = 2 * tension > runs.size() ? LoadKind::tension : LoadKind::compression;
+  const RunSummary* slowest = nullptr;
+  for (const auto& r : runs)
+    if (r.reference_candidate && r.kind == kind && r.completed() && (!slowest || r.rate() < slowest->rate())) slowest = &r;
+  return slowest;
+}
+
 DifTable make_dif_table(const std::vector<RunSummary>& runs, const RunSummary& ref, const DifOptions& o) {
-  if (!(ref.strength_Pa > 0.0)) throw std::invalid_argument("DIF table: the reference run has no strength (" + ref.path + ")");
+  if (!(ref.strength() > 0.0)) throw std::invalid_argument("DIF table: the reference run has no strength (" + ref.path + ")");
   if (!(o.band > 0.0)) throw std::invalid_argument("DIF table: the band must be positive");
-  DifTable t{o, ref, {}};
-  const double ref90 = mc1990_compression_dif(ref.rate_per_s, o.f_cm_Pa), ref10 = mc2010_compression_dif(ref.rate_per_s);
+  DifTable t{o, ref, {}, {}};
+  const LoadKind kind = ref.kind;
+  const double ref90 = code_dif(DifCode::mc1990, kind, ref.rate(), o.f_cm_Pa), ref10 = code_dif(DifCode::mc2010, kind, ref.rate(), o.f_cm_Pa);
   for (const auto& r : runs) {
-    if (r.test == "brazilian" || ref.test == "brazilian")
-      throw std::invalid_argument("DIF table: " + (r.test == "brazilian" ? r.path : ref.path) +
-                                  " is a Brazilian (tension) test; the table compares compressive strengths");
+    if (r.kind != kind) {
+      t.left_out.push_back(r.path + " (" + r.title + ": a " + load_kind_name(r.kind) + " strength; the reference's is " +
+                           load_kind_name(kind) + ")");
+      continue;
+    }
     DifRow row;
     row.run = r;
-    row.dif = r.strength_Pa / ref.strength_Pa;
-    row.mc1990 = mc1990_compression_dif(r.rate_per_s, o.f_cm_Pa);
-    row.mc2010 = mc2010_compression_dif(r.rate_per_s);
+    row.dif = r.strength() / ref.strength();
+    row.mc1990 = code_dif(DifCode::mc1990, kind, r.rate(), o.f_cm_Pa);
+    row.mc2010 = code_dif(DifCode::mc2010, kind, r.rate(), o.f_cm_Pa);
     if (o.normalisation == DifNormalisation::reference) {
       row.mc1990 /= ref90;
       row.mc2010 /= ref10;
     }
     row.ratio_mc1990 = row.dif / row.mc1990;
     row.ratio_mc2010 = row.dif / row.mc2010;
-    row.extrapolated = code_extrapolated(r.rate_per_s);
+    row.extrapolated = code_extrapolated(r.rate());
     auto outside = [&](double ratio) { return ratio > 1.0 + o.band || ratio < 1.0 / (1.0 + o.band); };
     row.outside_band = outside(row.ratio_mc1990) || outside(row.ratio_mc2010);
     t.rows.push_back(row);
   }
   std::stable_sort(t.rows.begin(), t.rows.end(), [](const DifRow& a, const DifRow& b) {
-    return a.run.loading != b.run.loading ? a.run.loading < b.run.loading : a.run.rate_per_s < b.run.rate_per_s;
+    return a.run.test != b.run.test ? a.run.test < b.run.test : a.run.rate() < b.run.rate();
   });
   return t;
 }
@@ -60,10 +74,11 @@ std::string opt(const std::optional<double>& v) {
 
 std::string header_lines(const DifTable& t) {
   std::ostringstream o;
-  o << "# DIF = strength / strength of the reference run: " << t.reference.label << " (" << t.reference.loading << ", "
-    << t.reference.rate_per_s << " 1/s, " << t.reference.strength_Pa / 1e6 << " MPa)\n"
-    << "# codes: CEB-FIP MC1990 compression with f_cm = " << t.options.f_cm_Pa / 1e6
-    << " MPa, fib MC2010 compression; normalisation " << normalisation_name(t.options.normalisation) << "\n"
+  const char* kind = load_kind_name(t.kind());
+  o << "# DIF = strength / strength of the reference run: " << t.reference.label << " (" << t.reference.title << ", "
+    << t.reference.rate() << " 1/s, " << t.reference.strength_symbol << " " << t.reference.strength() / 1e6 << " MPa)\n"
+    << "# codes: CEB-FIP MC1990 " << kind << " with f_cm = " << t.options.f_cm_Pa / 1e6 << " MPa, fib MC2010 " << kind
+    << "; normalisation " << normalisation_name(t.options.normalisation) << "\n"
     << "# outside_band: the ratio to either code is outside [1/(1+" << t.options.band << "), 1+" << t.options.band
     << "]; extrapolated: rate above the codes' 300 1/s\n";
   return o.str();
@@ -75,16 +90,16 @@ void write_dif_csv(const DifTable& t, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << header_lines(t);
-  f << "label,loading,status,rate_per_s,strength_MPa,dif,mc1990,mc2010,ratio_mc1990,ratio_mc2010,extrapolated,"
-       "outside_band,apparent,transits_before_peak,wave_stress_ratio,R_at_peak,strain_at_peak,E_GPa,path\n";
+  f << "label,test,status,rate_per_s,strength_MPa,dif,mc1990,mc2010,ratio_mc1990,ratio_mc2010,extrapolated,"
+       "outside_band,apparent,indicators,strain_at_peak,E_GPa,path\n";
   f.precision(6);
   for (const auto& r : t.rows) {
     const auto& s = r.run;
-    f << csv_field(s.label) << "," << s.loading << "," << csv_field(s.status) << "," << s.rate_per_s << ","
-      << s.strength_Pa / 1e6 << "," << r.dif << "," << r.mc1990 << "," << r.mc2010 << "," << r.ratio_mc1990 << ","
-      << r.ratio_mc2010 << "," << r.extrapolated << "," << r.outside_band << "," << s.apparent() << ","
-      << opt(s.transits_before_peak) << "," << opt(s.wave_stress_ratio) << "," << opt(s.R_at_peak) << ","
-      << opt(s.strain_at_peak) << "," << (s.E_Pa ? opt(*s.E_Pa / 1e9) : "") << "," << csv_field(s.path) << "\n";
+    f << csv_field(s.label) << "," << s.test << "," << csv_field(s.status) << "," << s.rate() << ","
+      << s.strength() / 1e6 << "," << r.dif << "," << r.mc1990 << "," << r.mc2010 << "," << r.ratio_mc1990 << ","
+      << r.ratio_mc2010 << "," << r.extrapolated << "," << r.outside_band << "," << s.apparent << ","
+      << csv_field(s.indicators) << "," << opt(s.strain_at_peak) << "," << (s.E_Pa ? opt(*s.E_Pa / 1e9) : "") << ","
+      << csv_field(s.path) << "\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path);
 }
@@ -97,9 +112,8 @@ void write_dif_h5(const DifTable& t, const std::string& path) {
     for (const auto& r : t.rows) v.push_back(get(r));
     return v;
   };
-  auto nan_if = [](const std::optional<double>& v) { return v.value_or(std::numeric_limits<double>::quiet_NaN()); };
-  f.write_doubles("/dif/rate", col([](const DifRow& r) { return r.run.rate_per_s; }), 1, "1/s");
-  f.write_doubles("/dif/strength", col([](const DifRow& r) { return r.run.strength_Pa; }), 1, "Pa");
+  f.write_doubles("/dif/rate", col([](const DifRow& r) { return r.run.rate(); }), 1, "1/s");
+  f.write_doubles("/dif/strength", col([](const DifRow& r) { return r.run.strength(); }), 1, "Pa");
   f.write_doubles("/dif/dif", col([](const DifRow& r) { return r.dif; }), 1, "");
   f.write_doubles("/dif/mc1990", col([](const DifRow& r) { return r.mc1990; }), 1, "");
   f.write_doubles("/dif/mc2010", col([](const DifRow& r) { return r.mc2010; }), 1, "");
@@ -107,22 +121,46 @@ void write_dif_h5(const DifTable& t, const std::string& path) {
   f.write_doubles("/dif/ratio_mc2010", col([](const DifRow& r) { return r.ratio_mc2010; }), 1, "");
   f.write_doubles("/dif/extrapolated", col([](const DifRow& r) { return r.extrapolated ? 1.0 : 0.0; }), 1, "");
   f.write_doubles("/dif/outside_band", col([](const DifRow& r) { return r.outside_band ? 1.0 : 0.0; }), 1, "");
-  f.write_doubles("/dif/apparent", col([](const DifRow& r) { return r.run.apparent() ? 1.0 : 0.0; }), 1, "");
-  f.write_doubles("/dif/transits_before_peak", col([&](const DifRow& r) { return nan_if(r.run.transits_before_peak); }), 1, "");
-  f.write_doubles("/dif/wave_stress_ratio", col([&](const DifRow& r) { return nan_if(r.run.wave_stress_ratio); }), 1, "");
-  f.write_doubles("/dif/R_at_peak", col([&](const DifRow& r) { return nan_if(r.run.R_at_peak); }), 1, "");
-  std::vector<std::string> labels, loadings, paths;
+  f.write_doubles("/dif/apparent", col([](const DifRow& r) { return r.run.apparent ? 1.0 : 0.0; }), 1, "");
+  std::vector<std::string> labels, tests, titles, reasons, indicators, paths;
   for (const auto& r : t.rows) {
     labels.push_back(r.run.label);
-    loadings.push_back(r.run.loading);
+    tests.push_back(r.run.test);
+    titles.push_back(r.run.title);
+    reasons.push_back(r.run.apparent_reason);
+    indicators.push_back(r.run.indicators);
     paths.push_back(r.run.path);
   }
   f.write_strings("/dif/label", labels);
-  f.write_strings("/dif/loading", loadings);
+  f.write_strings("/dif/test", tests);
+  f.write_strings("/dif/title", titles);
+  f.write_strings("/dif/apparent_reason", reasons);
+  f.write_strings("/dif/indicators", indicators);
   f.write_strings("/dif/path", paths);
+  // The code curves over the rates of the figure (1e-2 1/s, or below the slowest run, to 2000 1/s).
+  double lowest = 1e-2;
+  for (const auto& r : t.rows) lowest = std::min(lowest, 0.5 * r.run.rate());
+  std::vector<double> rate, mc90, mc10;
+  const double ref90 = code_dif(DifCode::mc1990, t.kind(), t.reference.rate(), t.options.f_cm_Pa);
+  const double ref10 = code_dif(DifCode::mc2010, t.kind(), t.reference.rate(), t.options.f_cm_Pa);
+  const bool normalised = t.options.normalisation == DifNormalisation::reference;
+  for (int k = 0; k <= 400; ++k) {
+    const double e = lowest * std::pow(2000.0 / lowest, k / 400.0);
+    rate.push_back(e);
+    mc90.push_back(code_dif(DifCode::mc1990, t.kind(), e, t.options.f_cm_Pa) / (normalised ? ref90 : 1.0));
+    mc10.push_back(code_dif(DifCode::mc2010, t.kind(), e, t.options.f_cm_Pa) / (normalised ? ref10 : 1.0));
+  }
+  f.write_doubles("/codes/rate", rate, 1, "1/s");
+  f.write_doubles("/codes/mc1990", mc90, 1, "");
+  f.write_doubles("/codes/mc2010", mc10, 1, "");
+  f.set_text_attribute("/codes/mc1990", "name", code_name(DifCode::mc1990, t.kind()));
+  f.set_text_attribute("/codes/mc2010", "name", code_name(DifCode::mc2010, t.kind()));
+  f.set_number_attribute("/codes/rate", "limit_per_s", kCodeRateLimit_per_s);
   f.set_text_attribute("/meta", "reference", t.reference.path);
-  f.set_number_attribute("/meta", "reference_rate_per_s", t.reference.rate_per_s);
-  f.set_number_attribute("/meta", "reference_strength_Pa", t.reference.strength_Pa);
+  f.set_text_attribute("/meta", "kind", load_kind_name(t.kind()));
+  f.set_text_attribute("/meta", "strength_symbol", t.reference.strength_symbol);
+  f.set_number_attribute("/meta", "reference_rate_per_s", t.reference.rate());
+  f.set_number_attribute("/meta", "reference_strength_Pa", t.reference.strength());
   f.set_number_attribute("/meta", "f_cm_Pa", t.options.f_cm_Pa);
   f.set_number_attribute("/meta", "band", t.options.band);
   f.set_text_attribute("/meta", "normalisation", t.options.normalisation == DifNormalisation::raw ? "raw" : "reference");
@@ -133,7 +171,7 @@ std::string format_dif_table(const DifTable& t) {
   std::ostringstream o;
   o << header_lines(t);
   char line[400];
-  std::snprintf(line, sizeof line, "%-7s %10s %9s %7s %7s %7s %8s %8s  %s\n", "loading", "rate[1/s]", "f[MPa]", "DIF",
+  std::snprintf(line, sizeof line, "%-9s %10s %9s %7s %7s %7s %8s %8s  %s\n", "test", "rate[1/s]", "f[MPa]", "DIF",
                 "MC1990", "MC2010", "/MC1990", "/MC2010", "flags, indicators");
   o << line;
   for (const auto& r : t.rows) {
@@ -141,11 +179,12 @@ std::string format_dif_table(const DifTable& t) {
     if (r.extrapolated) flags += "extrapolated (>300 1/s); ";
     if (r.outside_band) flags += "outside band; ";
     if (!r.run.completed()) flags += "run " + r.run.status + "; ";
-    std::snprintf(line, sizeof line, "%-7s %10.4g %9.4g %7.3f %7.3f %7.3f %8.3f %8.3f  %s%s\n", r.run.loading.c_str(),
-                  r.run.rate_per_s, r.run.strength_Pa / 1e6, r.dif, r.mc1990, r.mc2010, r.ratio_mc1990, r.ratio_mc2010,
-                  flags.c_str(), r.run.indicators().c_str());
+    std::snprintf(line, sizeof line, "%-9s %10.4g %9.4g %7.3f %7.3f %7.3f %8.3f %8.3f  %s%s\n", r.run.test.c_str(),
+                  r.run.rate(), r.run.strength() / 1e6, r.dif, r.mc1990, r.mc2010, r.ratio_mc1990, r.ratio_mc2010,
+                  flags.c_str(), r.run.indicators.c_str());
     o << line;
   }
+  for (const auto& l : t.left_out) o << "left out: " << l << "\n";
   return o.str();
 }
 

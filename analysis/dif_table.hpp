@@ -1,7 +1,8 @@
 #pragma once
-// The DIF table (issue 5; MODEL.md section 9): each run's strength divided by the strength of a
-// named reference run, next to the CEB-FIP MC1990 and fib MC2010 compression curves and the ratio to
-// each. The normalisation of the code values is explicit: `raw` is the code's own DIF at the run's
+// The DIF table (MODEL.md section 9): each run's strength divided by the strength of a named
+// reference run, next to the CEB-FIP MC1990 and fib MC2010 curves of the reference's kind of strength
+// (compression or tension, as its loading measured) and the ratio to each; runs of the other kind
+// are left out and listed. The normalisation of the code values is explicit: `raw` is the code's own DIF at the run's
 // rate (relative to the code's quasi-static 30e-6 1/s), `reference` divides it by the code's value at
 // the reference run's rate, so that both sides are relative to the same rate. Values above the codes'
 // 300 1/s are labelled extrapolated; each row keeps its inertia or equilibrium indicators, and a row
@@ -9,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "run_summary.hpp"
+#include "dif_codes.hpp"
+#include "run/run_summary.hpp"
 
 namespace kolsky {
 
@@ -33,8 +35,15 @@ struct DifRow {
 struct DifTable {
   DifOptions options;
   RunSummary reference;
-  std::vector<DifRow> rows;  // by loading, then by rate
+  std::vector<DifRow> rows;               // by test, then by rate
+  std::vector<std::string> left_out;      // runs of another kind of strength than the reference's
+  LoadKind kind() const { return reference.kind; }
 };
+
+// The reference a table takes when none is named: the slowest completed run of a loading that can
+// run quasi-statically (Measurement::reference_candidate), of the kind of strength most of the runs
+// measured; null if there is none.
+const RunSummary* default_reference(const std::vector<RunSummary>& runs);
 
 DifTable make_dif_table(const std::vector<RunSummary>& runs, const RunSummary& reference, const DifOptions& options);
 
@@ -42,7 +51,8 @@ std::string normalisation_name(DifNormalisation n);
 // CSV with a header of columns and units (cases/README.md documents them); '#' lines state the
 // reference, f_cm and the normalisation.
 void write_dif_csv(const DifTable& t, const std::string& path);
-// HDF5: /dif/<column> datasets and attributes for the reference and the options.
+// HDF5: /dif/<column> datasets, attributes for the reference and the options, and the two code
+// curves sampled over the rates (/codes), normalised as the rows, for the figures.
 void write_dif_h5(const DifTable& t, const std::string& path);
 std::string format_dif_table(const DifTable& t);  // for the console
 

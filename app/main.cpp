@@ -3,17 +3,17 @@
 #include <iostream>
 
 #include "calibrate_command.hpp"
-#include "design_command.hpp"
 #include "dif_command.hpp"
+#include "export_command.hpp"
 #include "fragments_command.hpp"
+#include "reduce_command.hpp"
 #include "report_command.hpp"
+#include "run/mesostructure_command.hpp"
+#include "run/run.hpp"
+#include "run/version.hpp"
+#include "shpb_design_command.hpp"
 #include "study_command.hpp"
 #include "sweep_command.hpp"
-#include "export_command.hpp"
-#include "mesostructure_command.hpp"
-#include "reduce_command.hpp"
-#include "run_command.hpp"
-#include "version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Kolsky: strain-rate dynamic fracture of concrete with DEM and a split Hopkinson bar emulation"};
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
                                         kolsky::kInstructionSet + ")");
   app.require_subcommand(1);
 
-  kolsky::RunOptions run;
+  kolsky::RunRequest run;
   auto* cmd = app.add_subcommand("run", "run a scene file: writes OUT/run.h5 and OUT/series.csv");
   cmd->add_option("scene", run.scene_path, "scene file (TOML, see cases/README.md)")->required();
   cmd->add_option("--set", run.overrides, "KEY=VALUE over the scene's value (repeatable), e.g. --set platen.strain_rate=\"100 1/s\"")
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;  // bad command line is bad input
   }
-  if (cmd->parsed()) return kolsky::run_command(run);
+  if (cmd->parsed()) return kolsky::run_scene(run, std::cout, std::cerr);
   if (mcmd->parsed()) return kolsky::mesostructure_command(meso);
   if (rcmd->parsed()) return kolsky::reduce_command(reduce);
   if (dcmd->parsed()) return kolsky::design_command(design);

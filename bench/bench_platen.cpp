@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 
 using namespace kolsky;
 

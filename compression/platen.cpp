@@ -7,8 +7,7 @@
 
 namespace kolsky {
 
-std::optional<PlatenSpec> read_platen_scene(SceneReader& r, int dimension) {
-  if (!r.has("platen")) return std::nullopt;
+PlatenSpec read_platen_scene(SceneReader& r, int dimension) {
   PlatenSpec s;
   s.strain_rate_per_s = r.quantity("platen.strain_rate", Unit::rate, {0.0, 1e6, true});
   if (r.has("platen.E_c")) s.E_c_Pa = r.quantity("platen.E_c", Unit::pressure, {0.0, 1e13, true});
@@ -99,7 +98,7 @@ std::optional<double> PlatenTest<D>::expected_steps(double dt_s) const {
 }
 
 template <int D>
-void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner) {
+void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::vector<StopCondition>& stops) {
   sim_ = &sim;
   sim.pipeline.add({"platen_monitor", "platen stress every step, for the peak f_c", Hook::after_forces,
                     [this](std::int64_t) {
@@ -146,13 +145,13 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& r
   rec.add({"stress_bottom", "Pa", "bottom platen force / area"}, [this] { return stress_bottom_Pa(); });
   rec.add({"stress", "Pa", "mean of top and bottom platen stresses (MODEL.md section 7)"}, [this] { return stress_Pa(); });
   if (spec_.stop_strain)
-    runner.stops.push_back({[this]() -> std::optional<std::string> {
+    stops.push_back({[this]() -> std::optional<std::string> {
                               if (strain() >= *spec_.stop_strain) return "strain reached " + num(*spec_.stop_strain);
                               return std::nullopt;
                             },
                             [this] { return strain() / *spec_.stop_strain; }});
   if (spec_.stop_post_peak_fraction)
-    runner.stops.push_back({[this]() -> std::optional<std::string> {
+    stops.push_back({[this]() -> std::optional<std::string> {
                               // Armed after the load crossed the specimen and came back; then after the
                               // peak, past 1.1 times its strain (so oscillations do not stop it).
                               if (!arrival_time_s_ || sim_->time_s < 2.0 * *arrival_time_s_) return std::nullopt;

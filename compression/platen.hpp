@@ -39,8 +39,8 @@ struct PlatenSpec {
   bool allow_above_inertial_limit = false;
 };
 
-// Reads [platen] and the platen's stop keys; nullopt if the scene has no [platen].
-std::optional<PlatenSpec> read_platen_scene(SceneReader& reader, int dimension);
+// Reads [platen], the platen's stop keys and the [mass_scaling] keys it judges the inertial number by.
+PlatenSpec read_platen_scene(SceneReader& reader, int dimension);
 
 struct PlatenPeak {
   double stress_Pa = 0.0, strain = 0.0, time_s = 0.0;
@@ -68,7 +68,7 @@ class PlatenTest {
   // Adds the two platens as walls; call before Simulation::initialise().
   void add_walls(Simulation<D>& sim);
   // Adds the monitor (and ramp) stages, series columns and stop conditions; after initialise().
-  void attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner);
+  void attach(Simulation<D>& sim, SeriesRecorder& rec, std::vector<StopCondition>& stops);
 
   double height_m() const { return height_m_; }
   double area_m2() const { return area_m2_; }

@@ -7,8 +7,7 @@
 
 namespace kolsky {
 
-std::optional<ShpbSpec> read_shpb_scene(SceneReader& r, int dimension) {
-  if (!r.has("shpb")) return std::nullopt;
+ShpbSpec read_shpb_scene(SceneReader& r, int dimension) {
   const std::string k = "shpb.";
   const Range positive{0.0, 1e300, true};
   ShpbSpec s;
@@ -129,7 +128,7 @@ void SplitHopkinsonBar<D>::advance_bars(double F_in, double F_tr, double& disp_i
 }
 
 template <int D>
-void SplitHopkinsonBar<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner) {
+void SplitHopkinsonBar<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::vector<StopCondition>& stops) {
   using Vec = typename Dim<D>::Vec;
   sim_ = &sim;
   // Bar cells: a whole number of bar steps per DEM step, cells no longer than max_cell.
@@ -199,7 +198,7 @@ void SplitHopkinsonBar<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, Runne
           [this] { return specimen_strain(); });
   rec.add({"shpb_bar_energy", "J", "kinetic + strain energy of striker and bars"}, [this] { return bar_energy_J(); });
   if (spec_.stop_strain)
-    runner.stops.push_back({[this]() -> std::optional<std::string> {
+    stops.push_back({[this]() -> std::optional<std::string> {
                               if (specimen_strain() >= *spec_.stop_strain) return "specimen strain reached " + num(*spec_.stop_strain);
                               return std::nullopt;
                             },

@@ -43,7 +43,8 @@ struct ShpbSpec {
   bool emulate_dispersion = false;
 };
 
-std::optional<ShpbSpec> read_shpb_scene(SceneReader& reader, int dimension);
+// Reads [shpb] and stop.strain.
+ShpbSpec read_shpb_scene(SceneReader& reader, int dimension);
 
 // Gauge signals, as an oscilloscope records them: strain (compression positive) at fixed intervals.
 struct GaugeRecord {
@@ -58,7 +59,7 @@ class SplitHopkinsonBar {
   void add_walls(Simulation<D>& sim);
   // Builds the bars for the simulation's step, runs them until the pulse is about to arrive, and adds
   // the coupling stage, series columns and stop condition; after initialise().
-  void attach(Simulation<D>& sim, SeriesRecorder& rec, Runner<D>& runner);
+  void attach(Simulation<D>& sim, SeriesRecorder& rec, std::vector<StopCondition>& stops);
 
   const ElasticBar& striker() const { return *striker_; }
   const ElasticBar& incident() const { return *incident_; }

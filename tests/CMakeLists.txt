@@ -34,9 +34,10 @@ add_executable(kolsky_tests
   test_study.cpp
   test_calibrate.cpp
   test_brazilian.cpp
+  test_loading_registry.cpp
 )
 find_package(PNG REQUIRED)
-target_link_libraries(kolsky_tests PRIVATE kolsky_app kolsky_shpb Catch2::Catch2 PNG::PNG)
+target_link_libraries(kolsky_tests PRIVATE kolsky_loadings kolsky_studies Catch2::Catch2 PNG::PNG)
 target_compile_definitions(kolsky_tests PRIVATE KOLSKY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                KOLSKY_BINARY="$<TARGET_FILE:kolsky>")
 add_dependencies(kolsky_tests kolsky)

@@ -90,7 +90,10 @@ inline std::string platen_scene(int dimension, double side_mm, const std::string
 #include <iostream>
 #include <sstream>
 
-#include "run_command.hpp"
+#include "platen_loading.hpp"
+#include "run/run.hpp"
+#include "run/scene_run.hpp"
+#include "shpb_loading.hpp"
 
 namespace kolsky::test {
 
@@ -99,22 +102,19 @@ struct CommandResult {
   std::string out, err;
 };
 
-// Runs `kolsky run` in-process with stdout and stderr captured.
+// Runs `kolsky run` in-process (the run layer's run_scene) with its output and errors captured.
 inline CommandResult run_kolsky(const std::string& scene, const std::string& out_dir, int threads = 0,
-                                const std::vector<std::string>& overrides = {}) {
+                                const std::vector<std::string>& overrides = {}, bool explain = false) {
   std::ostringstream o, e;
-  auto* old_out = std::cout.rdbuf(o.rdbuf());
-  auto* old_err = std::cerr.rdbuf(e.rdbuf());
-  RunOptions opt;
-  opt.scene_path = scene;
-  opt.output_dir = out_dir;
-  opt.threads = threads;
-  opt.overrides = overrides;
-  opt.quiet = true;
+  RunRequest request;
+  request.scene_path = scene;
+  request.output_dir = out_dir;
+  request.threads = threads;
+  request.overrides = overrides;
+  request.quiet = true;
+  request.explain = explain;
   CommandResult r;
-  r.status = run_command(opt);
-  std::cout.rdbuf(old_out);
-  std::cerr.rdbuf(old_err);
+  r.status = run_scene(request, o, e);
   r.out = o.str();
   r.err = e.str();
   return r;
@@ -128,6 +128,24 @@ inline std::string run_plate_at_three_rates(const std::string& dir, const std::s
   for (const char* rate : {"1", "100", "1000"})
     REQUIRE(run_kolsky(scene, dir + "/rate-" + rate, 0, {std::string("platen.strain_rate=") + rate}).status == 0);
   return scene;
+}
+
+// The loadings of a built run, as their own types (a failed REQUIRE if the scene has another).
+template <int D>
+const PlatenLoading<D>& platen_loading_of(const SceneRun<D>& run) {
+  const auto* l = run.template loading_as<PlatenLoading<D>>();
+  REQUIRE(l != nullptr);
+  return *l;
+}
+template <int D>
+const PlatenTest<D>& platen_of(const SceneRun<D>& run) {
+  return platen_loading_of(run).test();
+}
+template <int D>
+const SplitHopkinsonBar<D>& shpb_of(const SceneRun<D>& run) {
+  const auto* l = run.template loading_as<ShpbLoading<D>>();
+  REQUIRE(l != nullptr);
+  return l->bar();
 }
 
 inline std::string temp_dir(const std::string& stem) {

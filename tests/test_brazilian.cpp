@@ -7,8 +7,8 @@
 
 #include "dif_table.hpp"
 #include "io/run_file_reader.hpp"
-#include "run_summary.hpp"
-#include "scene_run.hpp"
+#include "run/run_summary.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -53,17 +53,30 @@ TEST_CASE("a disc between soft bearing strips splits through its centre, and f_t
   CHECK(f.number("/meta", "brazilian_split_through_centre") == 1.0);
   const auto s = read_run_summary(dir + "/soft/run.h5");
   CHECK(s.test == "brazilian");
-  CHECK(s.strength_Pa == f.number("/meta", "splitting_tensile_strength_Pa"));
-  CHECK_FALSE(s.apparent());
+  CHECK(s.strength() == f.number("/meta", "splitting_tensile_strength_Pa"));
+  CHECK(s.kind == LoadKind::tension);
+  CHECK(s.strength_symbol == "f_t");
+  CHECK_FALSE(s.apparent);
 
   // Platens as stiff as the mortar: the disc fails under a platen first, and the run says so.
   REQUIRE(test::run_kolsky(kDisc, dir + "/stiff", 0, {"platen.E_c=11.2 GPa"}).status == 0);
   const auto stiff = read_run_summary(dir + "/stiff/run.h5");
-  CHECK(stiff.split_through_centre == std::optional<bool>(false));
-  CHECK(stiff.apparent());
-  CHECK_THAT(stiff.indicators(), Catch::Contains("NOT split through the centre"));
-  // A DIF table compares compressive strengths: a Brazilian run is refused.
-  CHECK_THROWS_WITH(make_dif_table({s}, s, DifOptions{}), Catch::Contains("Brazilian"));
+  CHECK(f.number("/meta", "brazilian_split_through_centre") == 1.0);
+  CHECK(RunFileReader(dir + "/stiff/run.h5").number("/meta", "brazilian_split_through_centre") == 0.0);
+  CHECK(stiff.apparent);
+  CHECK_THAT(stiff.apparent_reason, Catch::Contains("not split through the centre"));
+  CHECK_THAT(stiff.indicators, Catch::Contains("NOT split through the centre"));
+  // A DIF table compares strengths of one kind: against a tension reference it takes the tension
+  // codes, and a compression run is left out (named), not divided by a tensile strength.
+  REQUIRE(test::run_kolsky(kDisc, dir + "/compression", 0, {"platen.test=compression"}).status == 0);
+  const auto compression = read_run_summary(dir + "/compression/run.h5");
+  const auto t = make_dif_table({s, compression}, s, DifOptions{});
+  REQUIRE(t.rows.size() == 1);
+  CHECK(t.rows[0].run.path == s.path);
+  REQUIRE(t.left_out.size() == 1);
+  CHECK_THAT(t.left_out[0], Catch::Contains(compression.path) && Catch::Contains("compression"));
+  // MC2010 tension at the reference's own rate, normalised by itself: 1 (and so the ratio is the DIF).
+  CHECK(t.rows[0].mc2010 == Approx(1.0));
 }
 
 TEST_CASE("a Brazilian test on a box or with flats off the platen axis is refused", "[brazilian][input]") {

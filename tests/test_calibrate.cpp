@@ -12,7 +12,7 @@
 
 #include "calibrate_command.hpp"
 #include "calibration.hpp"
-#include "run_summary.hpp"
+#include "run/run_summary.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -128,12 +128,12 @@ TEST_CASE("calibrating a mortar plate to E and f_c 25 % higher lands on factors 
   REQUIRE(test::run_kolsky(scene, dir + "/plain").status == 0);
   const auto plain = read_run_summary(dir + "/plain/run.h5");
   REQUIRE(plain.E_Pa);
-  REQUIRE_FALSE(plain.apparent());
+  REQUIRE_FALSE(plain.apparent);
 
   CalibrateOptions o;
   o.scene_path = scene;
   o.E = pascals(1.25 * *plain.E_Pa);
-  o.f_c = pascals(1.25 * plain.strength_Pa);
+  o.f_c = pascals(1.25 * plain.strength());
   o.tolerance = 0.03;  // above the plate's round-off noise (~2 % on f_c); below it no calibration converges
   o.output_dir = dir + "/cal";
   int rows = 0;
@@ -167,13 +167,14 @@ TEST_CASE("calibrating with a Brazilian disc: E, f_c and f_t all 25 % higher lan
   REQUIRE(test::run_kolsky(disc, dir + "/disc").status == 0);
   const auto plain = read_run_summary(dir + "/plain/run.h5"), split = read_run_summary(dir + "/disc/run.h5");
   REQUIRE(plain.E_Pa);
-  REQUIRE(split.split_through_centre == std::optional<bool>(true));
+  REQUIRE(split.test == "brazilian");
+  REQUIRE_FALSE(split.apparent);  // split through the centre, and not wave dominated
   CalibrateOptions o;
   o.scene_path = scene;
   o.tension_scene = disc;
   o.E = pascals(1.25 * *plain.E_Pa);
-  o.f_c = pascals(1.25 * plain.strength_Pa);
-  o.f_t = pascals(1.25 * split.strength_Pa);
+  o.f_c = pascals(1.25 * plain.strength());
+  o.f_t = pascals(1.25 * split.strength());
   o.tolerance = 0.06;  // the plate's f_c moves by up to 5 % for a 1 % change of the factors (round-off noise)
   o.output_dir = dir + "/cal";
   int rows = 0;
@@ -206,7 +207,7 @@ TEST_CASE("calibrating the small concrete sets the mortar, and aggregate and ITZ
   o.scene_path = scene;
   o.overrides = set;
   o.E = pascals(1.2 * *plain.E_Pa);
-  o.f_c = pascals(1.2 * plain.strength_Pa);
+  o.f_c = pascals(1.2 * plain.strength());
   o.tolerance = 0.05;  // the concrete's f_c noise at this size (study: a few %)
   o.output_dir = dir + "/cal";
   int rows = 0;

@@ -8,7 +8,8 @@
 #include <catch2/catch.hpp>
 #include <map>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
+#include "support.hpp"
 #include "stress_strain.hpp"
 
 using namespace kolsky;
@@ -29,7 +30,7 @@ StudyRun run_small(const std::vector<std::string>& overrides) {
   INFO(res.status);
   REQUIRE_FALSE(res.aborted());
   StudyRun s;
-  const auto& pl = *run.platen;
+  const auto& pl = test::platen_of(run);
   REQUIRE(pl.arrival_time_s());
   s.f_c = pl.peak().stress_Pa;
   const auto m = stress_strain_metrics(pl.curve_strain(), pl.curve_stress_Pa(), 0.1, 0.4, pl.curve_arrival_index());

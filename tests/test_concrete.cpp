@@ -6,7 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
+#include "support.hpp"
 #include "stress_strain.hpp"
 
 using namespace kolsky;
@@ -92,15 +93,15 @@ TEST_CASE("a platen starting at full speed is not stopped by its impact transien
   SceneRun<2> run(parsed);
   run.runner.progress = false;
   run.runner.run();
-  REQUIRE(run.platen->arrival_time_s());
-  const auto m = stress_strain_metrics(run.platen->curve_strain(), run.platen->curve_stress_Pa());
+  REQUIRE(test::platen_of(run).arrival_time_s());
+  const auto m = stress_strain_metrics(test::platen_of(run).curve_strain(), test::platen_of(run).curve_stress_Pa());
   // A concrete-like curve: the peak after several transits and at a strain far beyond the transient
   // (about 1e-5 when the transient stopped it), with a positive secant modulus.
-  CHECK(run.platen->inertia().transits_before_peak > 2.0);
+  CHECK(test::platen_of(run).inertia().transits_before_peak > 2.0);
   CHECK(m.strain_at_f_c > 5e-4);
   REQUIRE(m.E_Pa);
   CHECK(*m.E_Pa > 0.0);
-  CHECK(m.f_c_Pa == Approx(run.platen->peak().stress_Pa).epsilon(0.05));
+  CHECK(m.f_c_Pa == Approx(test::platen_of(run).peak().stress_Pa).epsilon(0.05));
 }
 
 TEST_CASE("stress-strain metrics of a curve with known answers", "[analysis]") {
@@ -194,7 +195,7 @@ TEST_CASE("a 3D cylinder specimen: carved from the packing, aggregates inside, s
     r_reach = std::max(r_reach, rho + P.radius[i]);
   }
   CHECK(rep.cylinder_radius_m == Approx(r_reach));
-  CHECK(run.platen->area_m2() == Approx(M_PI * r_reach * r_reach));
+  CHECK(test::platen_of(run).area_m2() == Approx(M_PI * r_reach * r_reach));
   // Aggregates were placed inside the cylinder: their fraction is of its volume, and the aggregate
   // spheres' share of the sphere volume follows it.
   CHECK(rep.aggregates > 0);

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

@@ -12,7 +12,7 @@
 
 #include "specimen/image_mesostructure.hpp"
 #include "io/scene_reader.hpp"
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

@@ -9,7 +9,7 @@
 #include <vector>
 #include <sstream>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "io/run_file_reader.hpp"
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -41,10 +41,10 @@ TEST_CASE("a slow platen test is in equilibrium and linear elastic before damage
   CHECK(secant_end > 0.0);
   // The peak tracked every step is at least every stress sampled after the load's arrival (f_c), and
   // the transient's peak at least every one before it.
-  REQUIRE(run.platen->arrival_time_s());
+  REQUIRE(test::platen_of(run).arrival_time_s());
   for (const auto& r : rows) {
-    if (r[c_time] >= *run.platen->arrival_time_s()) CHECK(run.platen->peak().stress_Pa >= r[c_stress]);
-    else CHECK(run.platen->transient_peak().stress_Pa >= r[c_stress]);
+    if (r[c_time] >= *test::platen_of(run).arrival_time_s()) CHECK(test::platen_of(run).peak().stress_Pa >= r[c_stress]);
+    else CHECK(test::platen_of(run).transient_peak().stress_Pa >= r[c_stress]);
   }
 }
 
@@ -55,7 +55,7 @@ TEST_CASE("a platen ramp-in raises the speed linearly to rate * H0", "[platen]")
   SceneRun<2> run(parsed);
   run.runner.progress = false;
   CHECK(run.sim.pipeline.has("platen_ramp"));
-  const double v_full = run.platen->platen_speed_m_s();
+  const double v_full = test::platen_of(run).platen_speed_m_s();
   auto& top = run.sim.walls[1];
   REQUIRE(top.name == "top");
   while (run.sim.time_s < 10e-6) run.sim.advance();
@@ -105,7 +105,7 @@ TEST_CASE("the paper's time step rule and mass scaling with its inertial number 
       volume += 4.0 / 3.0 * M_PI * std::pow(a.sim.particles.radius[i], 3);
     }
     const double expected = 0.1 * b.specimen.mean_diameter_m * std::sqrt(mass / volume * 400 / 4e6);
-    CHECK(b.prior_inertial_number() == Approx(expected).epsilon(1e-12));
+    CHECK(test::platen_loading_of(b).prior_inertial_number() == Approx(expected).epsilon(1e-12));
     // A factor that would not be quasi-static is refused, naming the key and the number.
     const auto r = test::run_kolsky(
         test::write_scene(at_rate("0.1 1/s", "[mass_scaling]\nfactor = 1e5\nreference_stress = \"4 MPa\"\n"), "ms_big"),

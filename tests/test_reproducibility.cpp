@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cstring>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

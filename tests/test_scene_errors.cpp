@@ -6,7 +6,7 @@
 #include <map>
 #include <regex>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -73,18 +73,10 @@ TEST_CASE("every scene shipped in cases/ parses, builds and explains", "[input]"
     if (entry.path().extension() != ".toml") continue;
     if (entry.path().parent_path().filename() == "sweeps") continue;  // sweep files: test_sweep.cpp
     INFO(entry.path().string());
-    RunOptions opt;
-    opt.scene_path = entry.path().string();
-    opt.explain = true;
-    std::ostringstream o, e;
-    auto* old_out = std::cout.rdbuf(o.rdbuf());
-    auto* old_err = std::cerr.rdbuf(e.rdbuf());
-    const int status = run_command(opt);
-    std::cout.rdbuf(old_out);
-    std::cerr.rdbuf(old_err);
-    INFO(e.str());
-    CHECK(status == 0);
-    CHECK_THAT(o.str(), Catch::Contains("pipeline (") && Catch::Contains("specimen:"));
+    const auto r = test::run_kolsky(entry.path().string(), "", 0, {}, true);
+    INFO(r.err);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("pipeline (") && Catch::Contains("specimen:"));
     ++seen;
   }
   CHECK(seen >= 4);  // quickstart, block3d, compression/small-2d, compression/full-2d
@@ -94,8 +86,9 @@ TEST_CASE("scene values can be overridden with --set, and a bad override is name
   const std::string scene = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml";
   const auto parsed = parse_scene(scene, {"platen.strain_rate=\"100 1/s\"", "concrete.aggregates=rigid",
                                           "mesostructure.grading.d_max=\"6 mm\"", "damping.alpha=0"});
-  REQUIRE(parsed.platen);
-  CHECK(parsed.platen->strain_rate_per_s == 100.0);
+  REQUIRE(parsed.loading);
+  CHECK(parsed.loading_name == "platen");
+  CHECK(parsed.loading->prescribed_strain_rate_per_s() == 100.0);
   CHECK(parsed.engine.interfaces.clumps_rigid());
   CHECK(parsed.engine.mesostructure->grading->sizes_m().back() == Approx(6e-3));
   CHECK(parsed.engine.damping_alpha == 0.0);

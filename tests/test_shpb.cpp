@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "reduce_command.hpp"
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "shpb_design.hpp"
 #include "wave_reduction.hpp"
 #include "support.hpp"
@@ -62,7 +62,7 @@ TEST_CASE("SHPB coupling: striker energy = bar waves + work on the specimen, gau
   const auto res = run.runner.run();
   INFO(res.status);
   REQUIRE_FALSE(res.aborted());
-  const auto& b = *run.shpb;
+  const auto& b = test::shpb_of(run);
   const auto& L = run.sim.ledger;
   // Energy: what the striker had is in the bars or went into the specimen through the faces (the
   // issue's bound 1 %; measured 1e-5: the faces' work and the bars' end flux use the same forces and
@@ -135,7 +135,7 @@ TEST_CASE("SHPB on an elastic, unbreakable specimen: modulus, equilibrium, 1- an
   SceneRun<2> a(qs);
   a.runner.progress = false;
   REQUIRE_FALSE(a.runner.run().aborted());
-  const auto& pl = *a.platen;
+  const auto& pl = test::platen_of(a);
   const double E_qs = slope_between(pl.curve_strain(), pl.curve_stress_Pa(), 0.2 * pl.peak().stress_Pa,
                                     0.9 * pl.peak().stress_Pa);
 
@@ -146,7 +146,7 @@ TEST_CASE("SHPB on an elastic, unbreakable specimen: modulus, equilibrium, 1- an
   SceneRun<2> run(parsed);
   run.runner.progress = false;
   REQUIRE_FALSE(run.runner.run().aborted());
-  const auto& b = *run.shpb;
+  const auto& b = test::shpb_of(run);
   std::int64_t broken = 0;
   for (auto k : run.sim.broken) broken += k;
   REQUIRE(broken == 0);
@@ -206,7 +206,7 @@ TEST_CASE("kolsky reduce: a lab's CSV of bridge voltages gives the run's own red
   REQUIRE(test::run_kolsky(scene, out).status == 0);
   const auto parsed = parse_scene(scene);
   SceneRun<2> run(parsed);  // the same bars and specimen, to read their geometry
-  const auto& b = *run.shpb;
+  const auto& b = test::shpb_of(run);
   ReduceOptions own{out + "/run.h5", out + "/own.csv"};
   std::ostringstream o;
   auto* old = std::cout.rdbuf(o.rdbuf());
@@ -305,7 +305,7 @@ TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieve
   const auto path = test::write_scene(text, "design");
   const auto parsed = parse_scene(path);
   SceneRun<2> probe(parsed);
-  const auto& b = *probe.shpb;
+  const auto& b = test::shpb_of(probe);
   ShpbDesignInput e = b.design_input();
   e.target_rate_per_s = 300.0;
   e.specimen_wave_speed_m_s = 1700.0;
@@ -317,7 +317,7 @@ TEST_CASE("the SHPB design helper: 1D estimates, and the rate a run then achieve
   SceneRun<2> run(designed);
   run.runner.progress = false;
   REQUIRE_FALSE(run.runner.run().aborted());
-  const auto& rb = *run.shpb;
+  const auto& rb = test::shpb_of(run);
   const auto red = reduce_shpb(rb.recorded_signals(), rb.reduction_setup());
   INFO("striker " << plan.striker_velocity_m_s << " m/s, " << plan.striker_length_m << " m: plateau " << red.plateau_rate
                   << " 1/s for a target of 300");
@@ -333,7 +333,7 @@ TEST_CASE("emulated gauge dispersion is undone by the reduction's Pochhammer-Chr
   SceneRun<2> run(parsed);
   run.runner.progress = false;
   REQUIRE_FALSE(run.runner.run().aborted());
-  const auto& b = *run.shpb;
+  const auto& b = test::shpb_of(run);
   ReductionSetup setup = b.reduction_setup();  // the correction on, as the run sets it
   REQUIRE(setup.correct_dispersion);
   setup.correct_dispersion = false;
@@ -372,7 +372,7 @@ TEST_CASE("a pulse shaper sized by the design helper brings the small concrete i
   const std::string scene = std::string(KOLSKY_SOURCE_DIR) + "/cases/shpb/small-2d.toml";
   const auto parsed = parse_scene(scene);
   SceneRun<2> probe(parsed);
-  ShpbDesignInput in = probe.shpb->design_input();
+  ShpbDesignInput in = test::shpb_of(probe).design_input();
   in.target_rate_per_s = 50.0;
   in.specimen_wave_speed_m_s = 2000.0;
   in.strength_Pa = 9.3e6;
@@ -387,7 +387,7 @@ TEST_CASE("a pulse shaper sized by the design helper brings the small concrete i
     SceneRun<2> run(parse_scene(scene, overrides));
     run.runner.progress = false;
     REQUIRE_FALSE(run.runner.run().aborted());
-    return reduce_shpb(run.shpb->recorded_signals(), run.shpb->reduction_setup());
+    return reduce_shpb(test::shpb_of(run).recorded_signals(), test::shpb_of(run).reduction_setup());
   };
   const auto step = reduce(sets);
   sets.push_back("shpb.pulse_shaper.diameter=" + std::to_string(plan.shaper.diameter_m));

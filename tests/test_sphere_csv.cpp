@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <fstream>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "specimen/sphere_csv.hpp"
 #include "support.hpp"
 

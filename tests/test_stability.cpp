@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -141,8 +141,8 @@ HardCase run_hard_case(const std::vector<std::string>& overrides) {
   const auto res = run.runner.run();
   INFO(res.status);
   h.completed = !res.aborted();
-  h.platen_speed = run.platen->platen_speed_m_s();
-  h.f_c = run.platen->peak().stress_Pa;
+  h.platen_speed = test::platen_of(run).platen_speed_m_s();
+  h.f_c = test::platen_of(run).peak().stress_Pa;
   for (auto b : sim.broken) h.broken += b;
   return h;
 }
@@ -222,7 +222,7 @@ TEST_CASE("SHPB at a high striker speed fragments the concrete and stays stable"
   INFO(res.status);
   REQUIRE_FALSE(res.aborted());
   const auto& sim = run.sim;
-  const auto& b = *run.shpb;
+  const auto& b = test::shpb_of(run);
   for (const auto& v : sim.particles.velocity) REQUIRE(v.allFinite());
   const double rate = b.specimen_strain() / sim.time_s;
   std::int64_t broken = 0;

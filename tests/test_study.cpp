@@ -17,9 +17,15 @@ using namespace kolsky;
 
 namespace {
 
+// The knobs a loading adds, from a scene of it, for a base run at step dt.
+std::vector<Knob> loading_knobs(const std::string& scene_path, double dt_s, std::vector<VaryKey>* vary = nullptr) {
+  const auto parsed = parse_scene(scene_path);
+  if (vary) *vary = parsed.loading->vary_keys();
+  return parsed.loading->study_knobs(StudyBase{dt_s, 0.5, false});
+}
+
 StudyFacts platen_facts() {
   StudyFacts f;
-  f.loading = "platen";
   f.generated = true;
   f.r_min_m = 0.3e-3;
   f.r_max_m = 0.6e-3;
@@ -27,7 +33,9 @@ StudyFacts platen_facts() {
   f.damping_alpha = 0.05;
   f.safety_factor = 0.5;
   f.stable_dt_s = 4.3e-8;
-  f.platen_rate_per_s = 10.0;
+  f.prescribed_rate_per_s = 10.0;
+  f.loading_knobs = loading_knobs(test::write_scene(test::platen_scene(2, 6.0, ""), "study-facts"), f.stable_dt_s,
+                                  &f.loading_vary_keys);
   return f;
 }
 
@@ -84,7 +92,7 @@ TEST_CASE("the study's ladders run coarse to fine with the finest as the referen
 
   // At 100 1/s the paper's 1e-10 s is ~430 x; at 1 1/s (1e-8 s) it is 4.3 x and joins the ladder by its step.
   auto slow = platen_facts();
-  slow.platen_rate_per_s = 1.0;
+  slow.prescribed_rate_per_s = 1.0;
   const auto slow_knobs = default_knobs(slow, {"dt"});
   const auto& dt_slow = knob(slow_knobs, "dt");
   REQUIRE(dt_slow.values.size() == 5);
@@ -104,9 +112,12 @@ TEST_CASE("the study's ladders run coarse to fine with the finest as the referen
   CHECK(knob(ks, "noise").values.size() == 4);
   for (const auto& k : ks) CHECK(k.name != "bars");  // a platen case has no bars
 
+  // An SHPB scene (steel bars, c_0 = sqrt(210 GPa / 7850 kg/m^3) = 5172 m/s; c_0 dt = 0.22 mm, so the
+  // default 1 mm cell is n = 1) adds its bars and no mass scaling.
   auto shpb = platen_facts();
-  shpb.loading = "shpb";
-  shpb.bar_wave_speed_m_s = 5172.0;  // steel; c_0 dt = 0.22 mm, so the default 1 mm cell is n = 1
+  shpb.prescribed_rate_per_s.reset();
+  shpb.loading_knobs = loading_knobs(std::string(KOLSKY_SOURCE_DIR) + "/cases/shpb/small-2d.toml", shpb.stable_dt_s,
+                                     &shpb.loading_vary_keys);
   const auto sk = default_knobs(shpb);
   const auto& bars = knob(sk, "bars");
   REQUIRE(bars.values.size() == 3);  // n = 4, 2, 1: Courant 1 is exact and the reference
@@ -114,7 +125,9 @@ TEST_CASE("the study's ladders run coarse to fine with the finest as the referen
   CHECK(bars.values.back().reference);
   CHECK(bars.values.back().overrides.empty());
   REQUIRE(bars.values.front().overrides.size() == 1);
-  CHECK_THAT(bars.values.front().overrides[0], Catch::StartsWith("shpb.max_cell=5.5599"));  // c_0 dt / 4
+  const double c0 = std::sqrt(210e9 / 7850.0), cell = c0 * shpb.stable_dt_s / 4.0;  // n = 4: c_0 dt / 4
+  CHECK_THAT(bars.values.front().overrides[0], Catch::StartsWith("shpb.max_cell="));
+  CHECK(std::stod(bars.values.front().overrides[0].substr(14)) == Approx(cell).epsilon(1e-5));
   for (const auto& k : sk) CHECK(k.name != "mass_scaling");
 
   // --vary: known keys ordered coarse to fine; an unknown key keeps the given order, first = reference.
@@ -203,7 +216,7 @@ TEST_CASE("the study refuses what it cannot do, with exit status 2", "[study]") 
   o.rates = {"100"};
   std::string log;
   CHECK(study_quiet(o, &log) == 2);
-  CHECK(log.find("SHPB scene") != std::string::npos);
+  CHECK(log.find("its rate is the striker's") != std::string::npos);
   o.rates.clear();
   o.knobs = {"timestep"};
   CHECK(study_quiet(o, &log) == 2);

@@ -10,7 +10,7 @@
 
 #include "io/run_file_reader.hpp"
 #include "io/scene_reader.hpp"
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 #include "sweep_command.hpp"
 #include "sweep_plan.hpp"

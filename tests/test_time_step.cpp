@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "support.hpp"
 
 using namespace kolsky;

@@ -1,14 +1,18 @@
 #!/usr/bin/python3
-"""Figures of `kolsky report` (issue 5): reads the manifest the command wrote (report.json: the runs,
-the DIF table, the fragment files) and the HDF5 files it names, and writes PNG and SVG figures:
-stress-strain curves, DIF against log rate with the code curves and the paper's DEM points, broken
-bonds per interface against strain, crack maps (aggregate red, ITZ blue, mortar green, as in the
-paper), fragment size distributions, SHPB gauge signals with R(t).
+"""Figures of `kolsky report`: reads the manifest the command wrote (report.json: the runs with what
+each measured, the DIF table, the fragment files) and the HDF5 files it names, and writes PNG and SVG
+figures: stress-strain curves, DIF against log rate with the code curves and the paper's DEM points,
+broken bonds per interface against strain, crack maps (aggregate red, ITZ blue, mortar green, as in
+the paper), fragment size distributions, and each loading's own figures (the `figure_script` of a
+run: a Python file whose figures(run, out_dir, name, written, save) draws them).
+
+Nothing here knows a loading by name: a run says which of its datasets are its stress-strain curve
+and its strain, and a DIF table carries its code curves.
 
 Run by `kolsky report`; needs Debian's python3-matplotlib and python3-h5py.
 """
+import importlib.util
 import json
-import math
 import os
 import sys
 
@@ -39,40 +43,52 @@ def series(f, name):
     return np.asarray(f["series"][name][()]) if name in f["series"] else None
 
 
-def texts(dataset):
+def texts(ds):
     """A string dataset as a list of str (a one-element one is stored as a scalar)."""
-    return [n.decode() if isinstance(n, bytes) else str(n) for n in np.atleast_1d(dataset[()])]
+    return [n.decode() if isinstance(n, bytes) else str(n) for n in np.atleast_1d(ds[()])]
+
+
+def text(attribute):
+    return attribute.decode() if isinstance(attribute, bytes) else str(attribute)
 
 
 def interface_colour(name):
     return INTERFACE_COLOURS.get(name.lower(), "tab:gray")
 
 
+def dataset(f, path):
+    """A dataset of the run file by its path ("/series/strain"), or None."""
+    path = path.lstrip("/")
+    return np.asarray(f[path][()]) if path and path in f else None
+
+
 def stress_strain(runs, out_dir, written):
-    """Platen runs below 500 1/s, platen runs at 500 1/s and above (wave dominated: a scale of their
-    own), SHPB runs with the back-face (1-wave) and front-face (2-wave) stresses."""
-    slow = [r for r in runs if r["loading"] == "platen" and r["rate_per_s"] < 500]
-    fast = [r for r in runs if r["loading"] == "platen" and r["rate_per_s"] >= 500]
-    shpb = [r for r in runs if r["loading"] == "shpb"]
-    panels = [(g, t) for g, t in ((slow, "platen"), (fast, "platen, >= 500 1/s"),
-                                  (shpb, "SHPB: 3-wave strain; back face (1-wave) solid, front face (2-wave) dashed"))
-              if g]
+    """One panel per test, in the order the runs came; a test's runs stronger than 3x its weakest (the
+    wave-dominated fast runs) get a panel of their own scale. The second stress of a run (e.g. the
+    SHPB's front face), if it names one, is dashed."""
+    drawn = [r for r in runs if r.get("curve_stress")]
+    panels = []
+    for title in dict.fromkeys(r["title"] for r in drawn):
+        group = [r for r in drawn if r["title"] == title]
+        weakest = min(r["strength_Pa"] for r in group)
+        note = group[0].get("curve_note") or ""
+        panels.append(([r for r in group if r["strength_Pa"] <= 3 * weakest], title + (f": {note}" if note else "")))
+        strong = [r for r in group if r["strength_Pa"] > 3 * weakest]
+        if strong:
+            panels.append((strong, f"{title}, the strongest runs (a scale of their own)"))
     if not panels:
         return
     fig, axes = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 4.5), squeeze=False)
     for ax, (group, title) in zip(axes[0], panels):
         for r in sorted(group, key=lambda r: r["rate_per_s"]):
             with h5py.File(r["path"], "r") as f:
-                if r["loading"] == "platen":
-                    x, y, y2 = series(f, "strain"), series(f, "stress"), None
-                else:
-                    red = f["shpb/reduced"]
-                    x, y, y2 = red["strain_3wave"][()], red["stress_1wave"][()], red["stress_2wave"][()]
+                x, y = dataset(f, r["curve_strain"]), dataset(f, r["curve_stress"])
+                y2 = dataset(f, r.get("curve_stress_alt") or "")
             if x is None or y is None or len(x) == 0:
                 continue
-            line, = ax.plot(100.0 * np.asarray(x), np.asarray(y) / 1e6, label=f"{r['rate_per_s']:.3g} 1/s")
+            line, = ax.plot(100.0 * x, y / 1e6, label=f"{r['rate_per_s']:.3g} 1/s")
             if y2 is not None:
-                ax.plot(100.0 * np.asarray(x), np.asarray(y2) / 1e6, "--", color=line.get_color(), lw=0.8)
+                ax.plot(100.0 * x, y2 / 1e6, "--", color=line.get_color(), lw=0.8)
         ax.set_title(f"Stress-strain, {title}", fontsize=9)
         ax.set_xlabel("strain [%]")
         ax.set_ylabel("stress [MPa]")
@@ -82,62 +98,52 @@ def stress_strain(runs, out_dir, written):
     save(fig, out_dir, "stress_strain", written)
 
 
+MARKERS = [("o", "tab:orange"), ("s", "tab:purple"), ("^", "tab:green"), ("D", "tab:brown"), ("v", "tab:cyan")]
+
+
 def dif_figure(dif_path, out_dir, written):
     with h5py.File(dif_path, "r") as f:
         d = f["dif"]
         rate, dif = d["rate"][()], d["dif"][()]
         apparent = d["apparent"][()] > 0.5
-        loading = texts(d["loading"])
+        tests, titles, reasons = texts(d["test"]), texts(d["title"]), texts(d["apparent_reason"])
         meta = f["meta"].attrs
         ref_rate = float(meta["reference_rate_per_s"])
-        f_cm = float(meta["f_cm_Pa"])
-        norm = meta["normalisation"]
-        norm = norm.decode() if isinstance(norm, bytes) else str(norm)
-    fcm_mpa = f_cm / 1e6
-
-    def mc1990(e):
-        a = 1.0 / (5.0 + 9.0 * fcm_mpa / 10.0)
-        x = e / 30e-6
-        return np.where(e <= 30.0, x ** (1.026 * a), 10 ** (6.156 * a - 2.0) * np.cbrt(x))
-
-    def mc2010(e):
-        x = e / 30e-6
-        return np.where(e <= 30.0, x ** 0.014, 0.012 * np.cbrt(x))
-
-    lo = min(1e-2, rate.min() / 2)
-    e = np.logspace(math.log10(lo), 3.3, 400)
+        kind = text(meta["kind"])
+        symbol = text(meta["strength_symbol"])
+        norm = text(meta["normalisation"])
+        fcm_mpa = float(meta["f_cm_Pa"]) / 1e6
+        codes = f["codes"]
+        e = codes["rate"][()]
+        limit = float(codes["rate"].attrs["limit_per_s"])
+        curves = [(text(codes[c].attrs["name"]), codes[c][()], style) for c, style in (("mc1990", "-"), ("mc2010", "--"))]
     fig, ax = plt.subplots(figsize=(7, 5))
-    for code, fn, style in (("CEB-FIP MC1990", mc1990, "-"), ("fib MC2010", mc2010, "--")):
-        y = fn(e)
-        if norm == "reference":
-            y = y / fn(np.array(ref_rate))
-        valid = e <= 300.0
+    for name, y, style in curves:
+        valid = e <= limit
         line, = ax.plot(e[valid], y[valid], style, color="k" if style == "-" else "0.4",
-                        label=f"{code} compression" + (f" (f_cm {fcm_mpa:g} MPa)" if "1990" in code else ""))
+                        label=name + (f" (f_cm {fcm_mpa:g} MPa)" if "1990" in name else ""))
         ax.plot(e[~valid], y[~valid], style, color=line.get_color(), alpha=0.35)  # extrapolated
-    ax.axvline(300.0, color="0.7", lw=0.8)
-    ax.text(310.0, ax.get_ylim()[0] * 1.05 if ax.get_ylim()[0] > 0 else 1.0, "codes' limit 300 1/s", fontsize=7,
-            color="0.4", rotation=90, va="bottom")
-    markers = {"platen": ("o", "tab:orange", "platen", "wave dominated"),
-               "shpb": ("s", "tab:purple", "SHPB", "not in equilibrium, R > 0.05")}
-    for kind, (m, c, name, why) in markers.items():
-        sel = np.array([l == kind for l in loading])
-        if not sel.any():
-            continue
-        ok = sel & ~apparent
-        bad = sel & apparent
+    ax.axvline(limit, color="0.7", lw=0.8)
+    ax.text(limit * 1.03, ax.get_ylim()[0] * 1.05 if ax.get_ylim()[0] > 0 else 1.0, f"codes' limit {limit:g} 1/s",
+            fontsize=7, color="0.4", rotation=90, va="bottom")
+    for k, test in enumerate(dict.fromkeys(tests)):
+        m, c = MARKERS[k % len(MARKERS)]
+        sel = np.array([t == test for t in tests])
+        name = titles[tests.index(test)]
+        why = next((reasons[i] for i in range(len(tests)) if sel[i] and apparent[i] and reasons[i]), "")
+        ok, bad = sel & ~apparent, sel & apparent
         if ok.any():
             ax.plot(rate[ok], dif[ok], m, color=c, ms=8, label=f"this lab, {name}")
         if bad.any():
-            ax.plot(rate[bad], dif[bad], m, mfc="none", color=c, ms=8,
-                    label=f"this lab, {name}: apparent ({why})")
-    pr, pd = zip(*PAPER_DEM_DIF)
-    ax.plot(pr, pd, "x", color="tab:red", ms=8, mew=2, label="Nitka & Tejchman DEM (platen, 2x aggregate)")
+            ax.plot(rate[bad], dif[bad], m, mfc="none", color=c, ms=8, label=f"this lab, {name}: apparent ({why})")
+    if kind == "compression":
+        pr, pd = zip(*PAPER_DEM_DIF)
+        ax.plot(pr, pd, "x", color="tab:red", ms=8, mew=2, label="Nitka & Tejchman DEM (platen, 2x aggregate)")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("strain rate [1/s]")
-    ax.set_ylabel("DIF = f_c / f_c(reference) [-]")
-    ax.set_title(f"DIF against strain rate (reference {ref_rate:g} 1/s; code curves: {norm} normalisation)",
+    ax.set_ylabel(f"DIF = {symbol} / {symbol}(reference) [-]")
+    ax.set_title(f"DIF in {kind} against strain rate (reference {ref_rate:g} 1/s; code curves: {norm} normalisation)",
                  fontsize=9)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7, loc="upper left")
@@ -146,7 +152,7 @@ def dif_figure(dif_path, out_dir, written):
 
 def broken_bonds(r, out_dir, name, written):
     with h5py.File(r["path"], "r") as f:
-        strain = series(f, "strain") if r["loading"] == "platen" else series(f, "shpb_specimen_strain")
+        strain = series(f, r.get("strain_series") or "")
         if strain is None:
             return
         names = texts(f["bonds/interface_names"])
@@ -244,29 +250,15 @@ def fragment_sizes(r, out_dir, name, written):
     save(fig, out_dir, f"fragments_{name}", written)
 
 
-def shpb_signals(r, out_dir, name, written):
-    with h5py.File(r["path"], "r") as f:
-        g = f["shpb/gauges"]
-        t, ei, et = g["time"][()], g["incident_strain"][()], g["transmitted_strain"][()]
-        red = f["shpb/reduced"]
-        tr, R = red["time"][()], red["R"][()]
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 6), sharex=False)
-    a1.plot(1e6 * t, 1e6 * ei, label="incident bar gauge")
-    a1.plot(1e6 * t, 1e6 * et, label="transmitted bar gauge")
-    a1.set_xlabel("time [us]")
-    a1.set_ylabel("strain [1e-6], compression +")
-    a1.set_title(f"SHPB gauge signals, {r['label']}", fontsize=9)
-    a1.grid(alpha=0.3)
-    a1.legend(fontsize=8)
-    a2.plot(1e6 * tr, R, color="tab:purple")
-    a2.axhline(0.05, color="0.5", ls="--", lw=0.8, label="equilibrium criterion R = 0.05")
-    a2.set_xlabel("time at the specimen faces [us]")
-    a2.set_ylabel("R(t) = 2 |F_in - F_tr| / (F_in + F_tr) [-]")
-    a2.set_ylim(0, min(2.0, max(0.2, float(np.nanmax(R)) if len(R) else 1.0)))
-    a2.grid(alpha=0.3)
-    a2.legend(fontsize=8)
-    fig.tight_layout()
-    save(fig, out_dir, f"shpb_{name}", written)
+def loading_figures(r, out_dir, name, written):
+    """The figures a run's loading draws itself (its figure_script)."""
+    script = r.get("figure_script")
+    if not script:
+        return
+    spec = importlib.util.spec_from_file_location(f"kolsky_figures_{r['test']}", script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    module.figures(r, out_dir, name, written, save)
 
 
 def main():
@@ -286,8 +278,7 @@ def main():
         broken_bonds(r, out_dir, name, written)
         crack_map(r, out_dir, name, written, m.get("snapshot", "end"))
         fragment_sizes(r, out_dir, name, written)
-        if r["loading"] == "shpb":
-            shpb_signals(r, out_dir, name, written)
+        loading_figures(r, out_dir, name, written)
     pngs = [p for p in written if p.endswith(".png")]
     print(f"{len(pngs)} figures (PNG and SVG) in {out_dir}: " + ", ".join(os.path.basename(p) for p in pngs[:3]) +
           (", ..." if len(pngs) > 3 else ""))

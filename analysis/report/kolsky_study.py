@@ -1,8 +1,11 @@
 #!/usr/bin/python3
-"""Figures of `kolsky study accuracy` (issue 6): reads the study's study.csv and writes, per rate,
-study-<rate>.png and .svg beside it: the error of f_c, strain at f_c, E and broken bonds (SHPB: the
-dynamic strength, plateau rate, broken bonds and fragment x50) against wall time, log-log, one line per knob from coarse to fine, each point labelled
-with its value, hollow where the error is within twice its standard error over the seeds; the noise floor (the base run against steps 1-3 ppm longer) as a grey band.
+"""Figures of `kolsky study accuracy`: reads the study's study.csv and writes, per rate, study-<rate>.png
+and .svg beside it: the error of f_c, strain at f_c, E and broken bonds (where the loading measures its
+rate, as a bar does: the dynamic strength, plateau rate, broken bonds and fragment x50) against wall
+time, log-log, one line per knob from coarse to fine, each point labelled with its value, hollow where
+the error is within twice its standard error over the seeds; the noise floor (the base run against
+steps 1-3 ppm longer) as a grey band. A rate label that is not a number is the test's name (its rate
+is measured, not prescribed).
 
 Usage: kolsky_study.py STUDY.csv [TITLE]. Needs Debian's python3-matplotlib.
 """
@@ -41,8 +44,8 @@ def main():
             rates.append(r["rate_per_s"])
     for rate in rates:
         mine = [r for r in rows if r["rate_per_s"] == rate]
-        shpb = any(number(r.get("error_plateau_rate")) is not None for r in mine) or rate == "shpb"
-        if shpb:
+        measured = any(number(r.get("error_plateau_rate")) is not None for r in mine) or number(rate) is None
+        if measured:
             panels = [("f_c", "dynamic strength (1-wave peak)"), ("plateau_rate", "plateau strain rate"),
                       ("broken_fraction", "broken bonds at the end"), ("x50", "fragment size x50 at the end")]
         else:
@@ -93,7 +96,7 @@ def main():
             ax.set_ylabel(f"|error| of {label} [%]")
             ax.grid(True, which="both", alpha=0.3)
         axes.flat[0].legend(fontsize=8)
-        where = "SHPB" if rate == "shpb" else f"platen {rate} 1/s"
+        where = rate if number(rate) is None else f"{rate} 1/s"
         fig.suptitle(f"What accuracy costs: {title} ({where}); error against each knob's finest value\n"
                      f"hollow: within 2 standard errors over the seeds; on the floor ({FLOOR:g} %): identical results",
                      fontsize=10)

@@ -179,6 +179,8 @@ void RunFile::write_strings(const std::string& name, const std::vector<std::stri
   H5Tclose(type);
 }
 
+void RunFile::create_group(const std::string& path) { H5Gclose(ensure_group(path)); }
+
 void RunFile::set_text_attribute(const std::string& object, const std::string& name, const std::string& value) {
   hid_t o = H5Oopen(file_, object.c_str(), H5P_DEFAULT);
   attr_text(o, name, value);

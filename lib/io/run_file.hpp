@@ -35,6 +35,8 @@ class RunFile {
                      const std::string& unit = "");
   void write_ints(const std::string& name, const std::vector<std::int64_t>& data, std::size_t cols = 1);
   void write_strings(const std::string& name, const std::vector<std::string>& data);
+  // Makes sure a group exists (for attributes of a group that holds no dataset).
+  void create_group(const std::string& path);
   void set_text_attribute(const std::string& object, const std::string& name, const std::string& value);
   void set_number_attribute(const std::string& object, const std::string& name, double value);
   void close();

@@ -1,2 +1,13 @@
-add_library(kolsky_run engine_scene.cpp snapshot.cpp)
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
+add_library(kolsky_run
+  engine_scene.cpp
+  snapshot.cpp
+  loading_registry.cpp
+  scene_run.cpp
+  run.cpp
+  run_output.cpp
+  run_summary.cpp
+  mesostructure_command.cpp
+)
+target_include_directories(kolsky_run PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/..)  # the generated run/version.hpp
 target_link_libraries(kolsky_run PUBLIC kolsky_specimen kolsky_engine kolsky_io)

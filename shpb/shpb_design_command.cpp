@@ -1,9 +1,10 @@
-#include "design_command.hpp"
+#include "shpb_design_command.hpp"
 
 #include <iostream>
 
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "shpb_design.hpp"
+#include "shpb_loading.hpp"
 
 namespace kolsky {
 
@@ -18,12 +19,12 @@ int design_command(const DesignOptions& o) {
     if (!(o.rate_per_s > 0.0) || !(o.failure_strain > 0.0))
       throw InputError("--rate and --failure-strain: expected positive numbers");
     const auto parsed = parse_scene(o.scene_path, o.overrides);
-    if (!parsed.shpb) throw InputError(o.scene_path + ": the scene has no [shpb] section (bars) to design for");
+    if (parsed.loading_name != "shpb") throw InputError(o.scene_path + ": the scene has no [shpb] section (bars) to design for");
     const auto& e = parsed.engine;
     auto run = [&](auto dim) {
       constexpr int D = decltype(dim)::value;
       SceneRun<D> r(parsed);
-      const auto& b = *r.shpb;
+      const auto& b = r.template loading_as<ShpbLoading<D>>()->bar();
       ShpbDesignInput in = b.design_input();
       in.target_rate_per_s = o.rate_per_s;
       in.specimen_wave_speed_m_s = *c_s;

@@ -67,7 +67,7 @@ std::string recommend(const std::vector<const StudyRow*>& rows, const std::map<s
 
 int write_study_results(const std::vector<StudyRow>& rows, const std::vector<SweepCase>& cases,
                         const std::vector<Knob>& knobs, const std::vector<std::pair<std::string, std::string>>& rates,
-                        const std::string& loading, int seeds, const StudyOptions& o, const std::string& out) {
+                        bool rate_measured, int seeds, const StudyOptions& o, const std::string& out) {
   std::ofstream csv(out + "/study.csv");
   csv << "rate_per_s,knob,value,reference,case,seeds,status,wall_seconds,steps,balance_error,wave_dominated";
   for (const auto& q : study_quantities())
@@ -131,9 +131,9 @@ int write_study_results(const std::vector<StudyRow>& rows, const std::vector<Swe
   for (const auto& [rate, unused] : rates) {
     (void)unused;
     std::printf("\nrate %s%s (errors in %%%s)\n%-13s %-8s %9s %10s %9s %11s %11s %11s %11s %11s\n", rate.c_str(),
-                loading == "platen" ? " 1/s" : "", seeds > 1 ? ", +- the standard error over the seeds" : "", "knob",
+                rate_measured ? "" : " 1/s", seeds > 1 ? ", +- the standard error over the seeds" : "", "knob",
                 "value", "wall[s]", "steps", "f_c[MPa]", "f_c", "eps at f_c", "E", "DIF",
-                loading == "shpb" ? "rate" : "broken");
+                rate_measured ? "rate" : "broken");
     // The noise floor of each quantity: the largest difference of the perturbed runs from the base.
     std::map<std::string, double> noise;
     for (const auto& r : rows)
@@ -162,7 +162,7 @@ int write_study_results(const std::vector<StudyRow>& rows, const std::vector<Swe
         std::printf("%-13s %-8s %9.3g %10.0f %9s %11s %11s %11s %11s %11s%s\n", k.name.c_str(), r->value->label.c_str(),
                     r->run.wall_seconds, r->run.steps, fmt(r->run.strength_Pa, 1e-6).c_str(), pct("f_c").c_str(),
                     pct("strain_at_f_c").c_str(), pct("E").c_str(), pct("dif").c_str(),
-                    pct(loading == "shpb" ? "plateau_rate" : "broken_fraction").c_str(),
+                    pct(rate_measured ? "plateau_rate" : "broken_fraction").c_str(),
                     r->run.status == "completed" ? "" : ("  " + r->run.status).c_str());
       }
       if (!k.note.empty()) std::printf("%-13s note: %s\n", k.name.c_str(), k.note.c_str());

@@ -6,7 +6,7 @@
 #include "fragment_input.hpp"
 #include "fragments.hpp"
 #include "io/run_file_reader.hpp"
-#include "run_summary.hpp"
+#include "run/run_summary.hpp"
 #include "io/scene_reader.hpp"
 
 namespace kolsky {
@@ -71,8 +71,8 @@ StudyRun read_study_run(const std::string& path) {
     r.strength_Pa = s.strength_Pa;
     r.strain_at_peak = s.strain_at_peak;
     r.E_Pa = s.E_Pa;
-    if (s.loading == "shpb") r.plateau_rate_per_s = s.rate_per_s;
-    r.wave_dominated = s.wave_dominated();
+    if (s.rate_measured) r.plateau_rate_per_s = s.rate_per_s;
+    r.wave_dominated = s.E_apparent;
   } catch (const InputError&) {
     // A run stopped before its loading finished has no strength: the row says so by its status.
   }

@@ -1,29 +1,28 @@
 #pragma once
-// One run of a scene, assembled: specimen, loading, pipeline, recorder, stop conditions. The CLI and
-// the tests both use it, so what is tested is what `kolsky run` does.
+// One run of a scene, assembled: scene -> specimen -> loading -> simulation (pipeline, recorder,
+// stop conditions). `kolsky run`, the tests and the benchmarks all build their runs here, so what
+// is tested and measured is what the command runs.
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "run/engine_series.hpp"
-#include "platen.hpp"
-#include "split_hopkinson_bar.hpp"
-#include "run/runner.hpp"
-#include "run/engine_scene.hpp"
+#include "engine/simulation.hpp"
+#include "engine_scene.hpp"
 #include "io/scene_reader.hpp"
 #include "io/series_recorder.hpp"
-#include "engine/simulation.hpp"
+#include "loading.hpp"
+#include "runner.hpp"
 #include "specimen/specimen.hpp"
 
 namespace kolsky {
 
-// A parsed scene: the engine part and the loading sections, after SceneReader::finish().
+// A parsed scene: the engine's part and the loading's section, after SceneReader::finish().
 struct ParsedScene {
   std::unique_ptr<SceneReader> reader;
   EngineScene engine;
-  std::optional<PlatenSpec> platen;
-  std::optional<ShpbSpec> shpb;
+  std::string loading_name = "none";    // the registered section of its loading
+  std::unique_ptr<LoadingScene> loading;  // null: a scene without a loading (walls, gravity, ...)
 };
 
 // Parses and validates a scene file; throws InputError (exit status 2) for anything wrong.
@@ -35,18 +34,18 @@ class SceneRun {
   explicit SceneRun(const ParsedScene& scene);
   Simulation<D> sim;
   SpecimenReport specimen;
-  std::optional<PlatenTest<D>> platen;
-  std::optional<SplitHopkinsonBar<D>> shpb;
+  std::unique_ptr<Loading<D>> loading;  // null without a loading section
   SeriesRecorder recorder;
   Runner<D> runner{sim, recorder};
   // Text shown before a run and by --explain: specimen, time step, loading.
   std::string header() const;
-  double prior_inertial_number() const { return prior_inertial_number_; }
+  // The loading as its own type (tests and the loading's own commands), or null.
+  template <class L>
+  L* loading_as() const {
+    return dynamic_cast<L*>(loading.get());
+  }
 
  private:
-  double prior_inertial_number_ = 0.0;
-  double platen_limit_ = 0.0;
-  double scene_striker_velocity_ = 0.0;
   std::string time_step_rule_;
 };
 

@@ -47,12 +47,12 @@ int dif_command(const DifCommandOptions& o) {
     if (!o.reference.empty()) {
       ref = read_run_summary(o.reference);
     } else {
-      const RunSummary* slowest = nullptr;
-      for (const auto& r : runs)
-        if (r.loading == "platen" && r.completed() && (!slowest || r.rate_per_s < slowest->rate_per_s)) slowest = &r;
-      if (!slowest) throw InputError("no completed platen run to take as the reference: name one with --reference");
+      const RunSummary* slowest = default_reference(runs);
+      if (!slowest)
+        throw InputError("no completed run of a loading that can run quasi-statically (at a prescribed rate) to take as "
+                         "the reference: name one with --reference");
       ref = *slowest;
-      std::cout << "reference (the slowest completed platen run): " << ref.path << "\n";
+      std::cout << "reference (the slowest completed " << ref.title << " run): " << ref.path << "\n";
     }
     DifOptions opt;
     opt.f_cm_Pa = *f_cm;

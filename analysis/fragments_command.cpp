@@ -8,7 +8,7 @@
 #include "fragment_input.hpp"
 #include "io/run_file.hpp"
 #include "io/run_file_reader.hpp"
-#include "run_summary.hpp"
+#include "run/run_summary.hpp"
 #include "io/scene_reader.hpp"
 
 namespace kolsky {
@@ -96,12 +96,15 @@ int fragments_command(const FragmentsOptions& o) {
     if (piece_fit.valid()) std::cout << " (x50 " << piece_fit.x50_m * 1e3 << " mm, n " << piece_fit.n << ")";
     std::cout << "\n";
 
-    // Grady's estimate where the run states density, wave speed and rate (platen runs do).
+    // Grady's estimate where the run's loading measured the density and wave speed.
     const RunFileReader rf(o.run);
-    const auto rho = rf.number_if("/meta", "density_kg_m3"), c = rf.number_if("/meta", "wave_speed_m_s");
+    std::optional<double> rho, c;
     double rate = 0.0;
     try {
-      rate = read_run_summary(o.run).rate_per_s;
+      const RunSummary summary = read_run_summary(o.run);
+      rho = summary.density_kg_m3;
+      c = summary.wave_speed_m_s;
+      rate = summary.rate();
     } catch (const InputError&) {
     }
     double grady = 0.0;

@@ -1,7 +1,7 @@
 #pragma once
 // `kolsky report RUNS... -o DIR`: the tables and figures a researcher looks at for a set of runs: the
-// DIF table (if a platen reference exists), each run's fragments, and the figures drawn by
-// analysis/report/kolsky_report.py with matplotlib (PNG and SVG).
+// DIF table (if a quasi-static reference exists), each run's fragments, and the figures drawn by
+// kolsky_report.py with matplotlib (PNG and SVG), each loading adding its own (its figure script).
 #include <string>
 #include <vector>
 

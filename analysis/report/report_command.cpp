@@ -12,7 +12,8 @@
 #include "dif_table.hpp"
 #include "fragment_input.hpp"
 #include "fragments_command.hpp"
-#include "run_summary.hpp"
+#include "run/loading_registry.hpp"
+#include "run/run_summary.hpp"
 #include "io/scene_reader.hpp"
 
 #ifndef KOLSKY_REPORT_SCRIPT
@@ -33,14 +34,14 @@ std::string json_string(const std::string& s) {
   return o + "\"";
 }
 
-// A short file-name-safe name for a run: its number, its scene's name, loading and rate.
+// A short file-name-safe name for a run: its number, its scene's name, test and rate.
 std::string run_name(std::size_t k, const RunSummary& r) {
   std::string stem;
   for (char c : r.label.substr(0, r.label.find(' ')))
     stem += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ? c : '_';
   char rate[32];
-  std::snprintf(rate, sizeof rate, "%g", r.rate_per_s);
-  return std::to_string(k) + "-" + stem + "-" + r.loading + "-" + rate;
+  std::snprintf(rate, sizeof rate, "%g", r.rate());
+  return std::to_string(k) + "-" + stem + "-" + r.test + "-" + rate;
 }
 
 }  // namespace
@@ -73,13 +74,11 @@ int report_command(const ReportOptions& o) {
       d.reference = o.reference;
       d.f_cm = o.f_cm;
       d.output = (fs::path(o.output_dir) / "dif").string();
-      bool has_platen = !o.reference.empty();
-      for (const auto& r : runs) has_platen = has_platen || (r.loading == "platen" && r.completed());
-      if (has_platen && files.size() >= 1) {
+      if (!o.reference.empty() || default_reference(runs)) {
         if (dif_command(d) != 0) return 2;
         dif_h5 = d.output + ".h5";
       } else {
-        std::cout << "no DIF table: no completed platen run to be the reference (name one with --reference)\n";
+        std::cout << "no DIF table: no completed run that can be the quasi-static reference (name one with --reference)\n";
       }
     }
 
@@ -108,10 +107,16 @@ int report_command(const ReportOptions& o) {
           std::cout << "fragments of " << name << ":" << q.substr(a, q.find('\n', a) - a) << "\n";
         }
       }
+      const auto* registration = loading_registry().find(r.loading);
       m << "    {\"name\": " << json_string(name) << ", \"label\": " << json_string(r.label) << ", \"path\": "
-        << json_string(fs::absolute(r.path).string()) << ", \"loading\": " << json_string(r.loading)
-        << ", \"rate_per_s\": " << r.rate_per_s << ", \"fragments\": " << json_string(frag) << "}"
-        << (k + 1 < runs.size() ? "," : "") << "\n";
+        << json_string(fs::absolute(r.path).string()) << ", \"test\": " << json_string(r.test)
+        << ", \"title\": " << json_string(r.title) << ", \"rate_per_s\": " << r.rate()
+        << ", \"strength_Pa\": " << r.strength() << ", \"apparent\": " << (r.apparent ? "true" : "false")
+        << ", \"apparent_reason\": " << json_string(r.apparent_reason) << ", \"curve_strain\": " << json_string(r.curve_strain)
+        << ", \"curve_stress\": " << json_string(r.curve_stress) << ", \"curve_stress_alt\": " << json_string(r.curve_stress_alt)
+        << ", \"curve_note\": " << json_string(r.curve_note) << ", \"strain_series\": " << json_string(r.strain_series)
+        << ", \"figure_script\": " << json_string(registration ? registration->figure_script : "")
+        << ", \"fragments\": " << json_string(frag) << "}" << (k + 1 < runs.size() ? "," : "") << "\n";
     }
     m << "  ]\n}\n";
     m.close();

@@ -65,8 +65,10 @@ bool run_completed(const std::string& dir, const SweepCase& c) {
   if (!fs::exists(h5)) return false;
   try {
     const RunFileReader f(h5);
+    // A run with a loading is done when its account of what it measured (/summary) is there too.
+    const bool measured = f.text_or("/meta", "loading", "none") == "none" || f.has_attribute("/summary", "test");
     return f.text_or("/meta", "status", "") == "completed" && f.text_or("/meta", "scene_path", "") == c.scene &&
-           f.text_or("/meta", "overrides", "") == join_overrides(c.overrides);
+           f.text_or("/meta", "overrides", "") == join_overrides(c.overrides) && measured;
   } catch (const InputError&) {
     return false;  // unreadable: run it again
   }

@@ -1,6 +1,6 @@
 #pragma once
 // One run of a study as the study compares it: cost (wall time, steps) and the quantities a user reads,
-// from the run's run.h5. Shared by the accuracy study and, later, calibration.
+// from the run's run.h5 (its /summary: any loading).
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,7 +14,7 @@ struct StudyRun {
   double steps = 0.0;
   std::optional<double> strength_Pa, strain_at_peak, E_Pa, broken_fraction, x50_m, plateau_rate_per_s;
   std::optional<double> balance_error, dif;
-  bool wave_dominated = false;  // platen: N_tr < 2 or rho c v / f_c > 0.5 (E then is the impact, not a modulus)
+  bool wave_dominated = false;  // the rising branch is a wave transient (E then is the impact, not a modulus)
   int seeds = 1;                // runs averaged into this one
 };
 

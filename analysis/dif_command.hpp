@@ -1,6 +1,6 @@
 #pragma once
 // `kolsky dif RUNS... [--reference RUN]`: the DIF table of finished runs against CEB-FIP MC1990 and
-// fib MC2010 (analysis/dif_table.hpp), printed and written as CSV and HDF5.
+// fib MC2010 (dif_table.hpp), printed and written as CSV and HDF5.
 #include <string>
 #include <vector>
 
@@ -8,7 +8,7 @@ namespace kolsky {
 
 struct DifCommandOptions {
   std::vector<std::string> inputs;  // run.h5 files, or directories searched for run.h5
-  std::string reference;            // default: the slowest completed platen run
+  std::string reference;            // default: dif_table.hpp default_reference
   std::string f_cm = "45 MPa";
   std::string normalisation = "reference";
   double band = 0.25;

@@ -12,8 +12,8 @@
 #include "case_pool.hpp"
 #include "io/csv_field.hpp"
 #include "run/interrupt.hpp"
-#include "run_summary.hpp"
-#include "scene_run.hpp"
+#include "run/run_summary.hpp"
+#include "run/scene_run.hpp"
 
 namespace kolsky {
 
@@ -21,8 +21,13 @@ int calibrate_command(const CalibrateOptions& o) {
   namespace fs = std::filesystem;
   try {
     const ParsedScene base = parse_scene(o.scene_path, o.overrides);
-    if (!base.platen || base.platen->test != "compression")
-      throw InputError(o.scene_path + ": calibration needs a [platen] compression scene (a quasi-static compression test)");
+    // A compression test that measures E at a rate it prescribes (it can run quasi-statically).
+    const auto base_measures = base.loading ? std::optional<Measurement>(base.loading->measures()) : std::nullopt;
+    if (!base_measures || base_measures->kind != LoadKind::compression || !base_measures->measures_modulus ||
+        !base_measures->reference_candidate)
+      throw InputError(o.scene_path + ": calibration needs a quasi-static compression test that measures E and f_c "
+                       "(a [platen] scene with test = \"compression\"), found " +
+                       (base_measures ? "a " + base_measures->title + " scene" : std::string("no loading")));
     CalibrationTarget target;
     const auto E = parse_quantity(o.E, Unit::pressure), f = parse_quantity(o.f_c, Unit::pressure);
     if (!E || *E <= 0.0) throw InputError("--E: expected a modulus > 0 such as \"3.5 GPa\", found \"" + o.E + "\"");
@@ -37,8 +42,12 @@ int calibrate_command(const CalibrateOptions& o) {
       if (!t || *t <= 0.0) throw InputError("--f-t: expected a strength > 0 such as \"1 MPa\", found \"" + o.f_t + "\"");
       if (o.tension_scene.empty()) throw InputError("--f-t needs --tension-scene: a Brazilian scene of the same material");
       const ParsedScene tension = parse_scene(o.tension_scene, o.overrides);
-      if (!tension.platen || tension.platen->test != "brazilian")
-        throw InputError(o.tension_scene + ": --tension-scene needs a Brazilian test (platen.test = \"brazilian\")");
+      const auto tension_measures =
+          tension.loading ? std::optional<Measurement>(tension.loading->measures()) : std::nullopt;
+      if (!tension_measures || tension_measures->kind != LoadKind::tension)
+        throw InputError(o.tension_scene + ": --tension-scene needs a test that measures a tensile strength (a Brazilian "
+                         "disc: platen.test = \"brazilian\"), found " +
+                         (tension_measures ? "a " + tension_measures->title + " scene" : std::string("no loading")));
       // The factors go to interfaces by name: the tension scene must have the same ones.
       for (const auto& ip : base.engine.interfaces.interfaces()) {
         bool found = false;
@@ -98,13 +107,13 @@ int calibrate_command(const CalibrateOptions& o) {
       // A run that stopped before its peak measured no f_c (or f_t): NaN in the table, and it ends below.
       const double eE = step.E_Pa.value_or(NAN) / target.E_Pa - 1.0, ef = step.f_c_Pa.value_or(NAN) / target.f_c_Pa - 1.0;
       const double et = target.f_t_Pa ? step.f_t_Pa.value_or(NAN) / *target.f_t_Pa - 1.0 : NAN;
-      const bool apparent = s.apparent() || (t && t->apparent());
+      const bool apparent = s.apparent || (t && t->apparent);
       std::printf("%4d %11.6g %11.6g %9.4g %9.5g %9.5g %9.5g %7.3g%% %7.3g%% %7.3g%%%s\n", it, step.stiffness_factor,
                   step.strength_factor, step.tension_ratio, step.E_Pa.value_or(NAN) / 1e9, step.f_c_Pa.value_or(NAN) / 1e6,
                   step.f_t_Pa.value_or(NAN) / 1e6, 100.0 * eE, 100.0 * ef, 100.0 * et,
-                  s.apparent()   ? "  (compression wave dominated: not quasi-static; lower the rate)"
-                  : t && t->apparent() ? "  (tension: not a split through the centre, see its log)"
-                                       : "");
+                  s.apparent   ? ("  (compression " + s.apparent_reason + ": not quasi-static; lower the rate)").c_str()
+                  : t && t->apparent ? ("  (tension: " + t->apparent_reason + ", see its log)").c_str()
+                                     : "");
       std::fflush(stdout);
       csv << it << "," << step.stiffness_factor << "," << step.strength_factor << "," << step.tension_ratio << ","
           << step.E_Pa.value_or(NAN) << "," << step.f_c_Pa.value_or(NAN) << "," << step.f_t_Pa.value_or(NAN) << "," << eE << "," << ef
@@ -114,9 +123,9 @@ int calibrate_command(const CalibrateOptions& o) {
         std::printf("iteration %d stopped (%s): calibration ends here\n", it, (s.completed() ? t->status : s.status).c_str());
         break;
       }
-      if (t && t->apparent()) {
-        std::printf("the Brazilian disc did not split through its centre: its f_t is not a tensile strength, calibration "
-                    "ends here (soften its platens, platen.E_c, or widen the flats)\n");
+      if (t && t->apparent) {
+        std::printf("the tension run's %s is apparent (%s): it is not a tensile strength, calibration ends here\n",
+                    t->strength_symbol.c_str(), t->apparent_reason.c_str());
         break;
       }
       if (step.converged(target)) {

@@ -21,8 +21,8 @@
 #include "report_command.hpp"
 #include "io/run_file.hpp"
 #include "io/run_file_reader.hpp"
-#include "run_summary.hpp"
-#include "scene_run.hpp"
+#include "run/run_summary.hpp"
+#include "run/scene_run.hpp"
 #include "sweep_plan.hpp"
 
 namespace kolsky {
@@ -68,7 +68,7 @@ void finish_ranks(const Ranks& r) {
 }
 
 // The sweep's tables: one row per case with its summary and, per group, its DIF against the group's
-// slowest completed platen run.
+// default reference (dif_table.hpp: the slowest completed run that can be quasi-static).
 int write_tables(const SweepPlan& plan) {
   struct Row {
     const SweepCase* c = nullptr;
@@ -96,14 +96,10 @@ int write_tables(const SweepPlan& plan) {
   std::map<std::string, std::vector<std::size_t>> groups;
   for (std::size_t k = 0; k < rows.size(); ++k) groups[rows[k].c->group].push_back(k);
   for (const auto& [g, members] : groups) {
-    const RunSummary* ref = nullptr;
     std::vector<RunSummary> runs;
     for (auto k : members)
-      if (rows[k].s) {
-        runs.push_back(*rows[k].s);
-        if (rows[k].s->loading == "platen" && rows[k].s->completed() && (!ref || rows[k].s->rate_per_s < ref->rate_per_s))
-          ref = &*rows[k].s;
-      }
+      if (rows[k].s) runs.push_back(*rows[k].s);
+    const RunSummary* ref = default_reference(runs);
     if (!ref) continue;
     DifOptions o;
     o.f_cm_Pa = f_cm.value_or(45e6);
@@ -120,14 +116,14 @@ int write_tables(const SweepPlan& plan) {
   }
   // CSV and HDF5 of the case table.
   std::ofstream csv(plan.output_dir + "/sweep.csv");
-  csv << "case,group,scene,overrides,status,loading,rate_per_s,strength_MPa,dif,mc1990,mc2010,apparent,indicators,"
+  csv << "case,group,scene,overrides,status,test,rate_per_s,strength_MPa,dif,mc1990,mc2010,apparent,indicators,"
          "wall_seconds,reference\n";
   csv.precision(6);
   const auto q = csv_field;
   RunFile h5;
   h5.create_tables(plan.output_dir + "/sweep.h5", "sweep");
   h5.set_text_attribute("/meta", "sweep_file", plan.path);
-  std::vector<std::string> names, statuses, groups_col, overrides_col, loading;
+  std::vector<std::string> names, statuses, groups_col, overrides_col, tests;
   std::vector<double> rate, strength, dif, mc90, mc10, apparent, wall;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   int unfinished = 0;
@@ -136,32 +132,32 @@ int write_tables(const SweepPlan& plan) {
     const bool has = r.s.has_value();
     unfinished += !(has && r.s->completed());
     csv << q(r.c->name) << "," << q(r.c->group) << "," << q(r.c->scene) << "," << q(ov) << "," << q(r.status) << ","
-        << (has ? r.s->loading : "") << ",";
-    if (has) csv << r.s->rate_per_s << "," << r.s->strength_Pa / 1e6;
+        << (has ? r.s->test : "") << ",";
+    if (has) csv << r.s->rate() << "," << r.s->strength() / 1e6;
     else csv << ",";
     csv << ",";
     if (r.dif) csv << r.dif->dif << "," << r.dif->mc1990 << "," << r.dif->mc2010;
     else csv << ",,";
-    csv << "," << (has ? std::to_string(r.s->apparent()) : "") << "," << q(has ? r.s->indicators() : "") << ","
+    csv << "," << (has ? std::to_string(r.s->apparent) : "") << "," << q(has ? r.s->indicators : "") << ","
         << (has ? r.s->wall_seconds : 0.0) << "," << q(r.reference) << "\n";
     names.push_back(r.c->name);
     statuses.push_back(r.status);
     groups_col.push_back(r.c->group);
     overrides_col.push_back(ov);
-    loading.push_back(has ? r.s->loading : "");
-    rate.push_back(has ? r.s->rate_per_s : nan);
-    strength.push_back(has ? r.s->strength_Pa : nan);
+    tests.push_back(has ? r.s->test : "");
+    rate.push_back(has ? r.s->rate() : nan);
+    strength.push_back(has ? r.s->strength() : nan);
     dif.push_back(r.dif ? r.dif->dif : nan);
     mc90.push_back(r.dif ? r.dif->mc1990 : nan);
     mc10.push_back(r.dif ? r.dif->mc2010 : nan);
-    apparent.push_back(has ? (r.s->apparent() ? 1.0 : 0.0) : nan);
+    apparent.push_back(has ? (r.s->apparent ? 1.0 : 0.0) : nan);
     wall.push_back(has ? r.s->wall_seconds : nan);
   }
   h5.write_strings("/cases/name", names);
   h5.write_strings("/cases/status", statuses);
   h5.write_strings("/cases/group", groups_col);
   h5.write_strings("/cases/overrides", overrides_col);
-  h5.write_strings("/cases/loading", loading);
+  h5.write_strings("/cases/test", tests);
   h5.write_doubles("/cases/rate", rate, 1, "1/s");
   h5.write_doubles("/cases/strength", strength, 1, "Pa");
   h5.write_doubles("/cases/dif", dif, 1, "");
@@ -176,8 +172,8 @@ int write_tables(const SweepPlan& plan) {
   for (const auto& r : rows) {
     if (r.s)
       std::printf("%-40s %-10s %10.4g %9.4g %7s  %s\n", r.c->name.c_str(), r.s->completed() ? "completed" : "STOPPED",
-                  r.s->rate_per_s, r.s->strength_Pa / 1e6, r.dif ? std::to_string(r.dif->dif).substr(0, 6).c_str() : "-",
-                  r.s->indicators().c_str());
+                  r.s->rate(), r.s->strength() / 1e6, r.dif ? std::to_string(r.dif->dif).substr(0, 6).c_str() : "-",
+                  r.s->indicators.c_str());
     else
       std::printf("%-40s %-10s\n", r.c->name.c_str(), r.status.c_str());
   }
@@ -238,7 +234,7 @@ int sweep_command(const SweepOptions& o) {
           ro.output_dir = plan.output_dir + "/report" + (group.empty() ? "" : "/" + group);
           ro.f_cm = plan.f_cm;
           std::cout << "report" << (group.empty() ? " of all cases" : " of group " + group)
-                    << " (DIF against its slowest completed platen run): " << ro.output_dir << "\n"
+                    << " (DIF against its slowest completed quasi-static run): " << ro.output_dir << "\n"
                     << std::flush;
           if (report_command(ro) != 0) std::cout << "the report was not completed (see above); the tables are written\n";
         }

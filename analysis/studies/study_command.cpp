@@ -12,7 +12,7 @@
 #include "io/csv_field.hpp"
 #include "run/interrupt.hpp"
 #include "report_command.hpp"
-#include "scene_run.hpp"
+#include "run/scene_run.hpp"
 #include "study_results.hpp"
 #include "study_run.hpp"
 #include "sweep_plan.hpp"
@@ -36,7 +36,6 @@ double base_time_step(const ParsedScene& p) {
 StudyFacts read_facts(const ParsedScene& p) {
   const EngineScene& e = p.engine;
   StudyFacts f;
-  f.loading = p.shpb ? "shpb" : p.platen ? "platen" : "";
   f.dimension = e.dimension;
   f.generated = e.particles.kind == "generate";
   f.r_min_m = e.particles.r_min_m;
@@ -47,13 +46,11 @@ StudyFacts read_facts(const ParsedScene& p) {
   f.safety_factor = e.time_step.safety_factor;
   f.skin_m = e.skin_m;
   f.fixed_step = e.time_step.fixed_s.has_value() || e.time_step_rule == "paper";
-  if (p.platen) f.platen_rate_per_s = p.platen->strain_rate_per_s;
+  f.prescribed_rate_per_s = p.loading->prescribed_strain_rate_per_s();
   f.sample_every_given = e.sample_every.has_value();
   f.samples = static_cast<long>(e.samples);
-  if (p.shpb) {
-    f.bar_max_cell_m = p.shpb->max_cell_m;
-    f.bar_wave_speed_m_s = p.shpb->bar.wave_speed();
-  }
+  f.loading_knobs = p.loading->study_knobs(StudyBase{f.stable_dt_s, f.safety_factor, f.fixed_step});
+  f.loading_vary_keys = p.loading->vary_keys();
   return f;
 }
 
@@ -62,10 +59,11 @@ StudyFacts read_facts(const ParsedScene& p) {
 int study_command(const StudyOptions& o) {
   try {
     const ParsedScene base = parse_scene(o.scene_path, o.overrides);
+    if (!base.loading) throw InputError(o.scene_path + ": the study needs a scene with a loading (it compares what the loading measures)");
+    const std::string rate_key = base.loading->rate_key();
+    if (!o.rates.empty() && rate_key.empty())
+      throw InputError("--rates: " + o.scene_path + ": " + base.loading->rate_hint());
     StudyFacts facts = read_facts(base);
-    if (facts.loading.empty()) throw InputError(o.scene_path + ": the study needs a [platen] or [shpb] scene");
-    if (!o.rates.empty() && facts.loading != "platen")
-      throw InputError("--rates: " + o.scene_path + " is an SHPB scene; its rate is the striker's (vary shpb.striker.velocity)");
     // The knobs, and every case they need (one per distinct set of overrides, per rate). Names and
     // ladders are checked before the specimen is built for the base step (which the dt knob needs).
     std::vector<Knob> knobs;
@@ -76,6 +74,7 @@ int study_command(const StudyOptions& o) {
       throw InputError(e.what());
     }
     facts.stable_dt_s = base.engine.dimension == 2 ? base_time_step<2>(base) : base_time_step<3>(base);
+    facts.loading_knobs = base.loading->study_knobs(StudyBase{facts.stable_dt_s, facts.safety_factor, facts.fixed_step});
     try {
       if (!o.knobs.empty() || o.vary.empty()) knobs = default_knobs(facts, o.knobs);
       for (const auto& v : o.vary) knobs.push_back(knob_from_vary(v, facts));
@@ -87,16 +86,17 @@ int study_command(const StudyOptions& o) {
       knobs.erase(std::remove_if(knobs.begin(), knobs.end(), [](const Knob& k) { return k.name == "noise"; }), knobs.end());
     std::vector<std::pair<std::string, std::string>> rates;  // (label, override or "")
     if (o.rates.empty()) {
+      // A prescribed rate labels the rows; a measured one is the loading's test name.
       char b[32];
-      std::snprintf(b, sizeof b, "%g", facts.platen_rate_per_s);
-      rates.push_back({facts.loading == "platen" ? b : "shpb", ""});
+      std::snprintf(b, sizeof b, "%g", facts.prescribed_rate_per_s.value_or(0.0));
+      rates.push_back({facts.prescribed_rate_per_s ? b : base.loading->measures().test, ""});
     }
     for (const auto& r : o.rates) {
       const auto v = parse_quantity(r, Unit::rate);
       if (!v || *v <= 0.0) throw InputError("--rates: \"" + r + "\" is not a strain rate > 0 (e.g. 100 or \"100 1/s\")");
       char b[32];
       std::snprintf(b, sizeof b, "%g", *v);
-      rates.push_back({b, std::string("platen.strain_rate=") + b + " 1/s"});
+      rates.push_back({b, rate_key + "=" + b + " 1/s"});
     }
     const std::string out = o.output_dir.empty() ? "out/study-" + fs::path(o.scene_path).stem().string() : o.output_dir;
     std::vector<SweepCase> cases;
@@ -208,7 +208,8 @@ int study_command(const StudyOptions& o) {
       }
     }
 
-    const int unfinished = write_study_results(rows, cases, knobs, rates, facts.loading, seeds, o, out);
+    const int unfinished =
+        write_study_results(rows, cases, knobs, rates, base.loading->measures().rate_measured, seeds, o, out);
     std::fflush(stdout);
     if (o.figures) {
       const std::string python = find_figure_python();

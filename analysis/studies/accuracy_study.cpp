@@ -55,18 +55,12 @@ std::vector<std::string> resolution_overrides(double factor, const StudyFacts& f
   return o;
 }
 
-std::vector<std::string> mass_overrides(double factor) {
-  // The inertial number is judged after the run, from the measured peak (the table's note), not before.
-  return {"mass_scaling.factor=" + num(factor), "mass_scaling.reference_stress=1 MPa",
-          "mass_scaling.allow_above_limit=true"};
-}
-
 Knob dt_knob(const StudyFacts& f) {
   if (f.fixed_step) return {"dt", "time-step safety factor", {}, "the scene fixes the step (time_step.fixed or rule = \"paper\")"};
   Knob k = numeric_knob("dt", "time-step safety factor s (dt = s x the stability limit)", "time_step.safety_factor",
                    {0.9, 0.5, 0.2, 0.1}, f.safety_factor, true);
-  if (f.loading == "platen" && f.platen_rate_per_s > 0.0 && f.stable_dt_s > 0.0) {
-    const double paper = 1e-8 / f.platen_rate_per_s;
+  if (f.prescribed_rate_per_s && *f.prescribed_rate_per_s > 0.0 && f.stable_dt_s > 0.0) {
+    const double paper = 1e-8 / *f.prescribed_rate_per_s;
     const double limit = f.stable_dt_s / f.safety_factor;
     const double more_steps = f.stable_dt_s / paper;
     if (paper > limit) {
@@ -89,14 +83,17 @@ Knob dt_knob(const StudyFacts& f) {
 }  // namespace
 
 std::vector<Knob> default_knobs(const StudyFacts& f, const std::vector<std::string>& only) {
-  static const std::vector<std::string> names = {"dt", "resolution", "damping", "skin", "bars", "mass_scaling", "samples", "noise"};
+  std::vector<std::string> names = {"dt", "resolution", "damping", "skin"};
+  for (const auto& k : f.loading_knobs) names.push_back(k.name);
+  names.push_back("samples");
+  names.push_back("noise");
   for (const auto& n : only)
     if (std::find(names.begin(), names.end(), n) == names.end()) {
       std::string list;
       for (const auto& m : names) list += (list.empty() ? "" : ", ") + m;
-      throw std::invalid_argument("unknown knob \"" + n + "\"; the knobs are " + list);
+      throw std::invalid_argument("unknown knob \"" + n + "\"; the knobs of this scene are " + list);
     }
-  auto wanted = [&](const char* n) { return only.empty() || std::find(only.begin(), only.end(), n) != only.end(); };
+  auto wanted = [&](const std::string& n) { return only.empty() || std::find(only.begin(), only.end(), n) != only.end(); };
   std::vector<Knob> k;
   if (wanted("dt")) k.push_back(dt_knob(f));
   if (wanted("resolution")) {
@@ -123,35 +120,8 @@ std::vector<Knob> default_knobs(const StudyFacts& f, const std::vector<std::stri
     else
       k.push_back({"skin", "neighbour skin / mean radius", {}, "imported particles: mean radius unknown before the run"});
   }
-  if (wanted("bars") && f.loading == "shpb") {
-    // The bars step n times per DEM step with cells c_0 dt / n. At n = 1 (Courant number 1) the
-    // leapfrog bar is the exact solution of the 1D wave equation; more steps per DEM step only add
-    // numerical dispersion, so n = 1 is the reference and the ladder measures what finer costs.
-    Knob b{"bars", "bar steps per DEM step n (cells c_0 dt / n; n = 1 is exact)", {}, ""};
-    const double courant_cell = f.bar_wave_speed_m_s * f.stable_dt_s;
-    if (courant_cell <= 0.0) {
-      b.note = "bar wave speed or step unknown";
-    } else {
-      const int base_n = static_cast<int>(std::max(1.0, std::ceil(courant_cell / f.bar_max_cell_m)));
-      std::vector<int> ns = {4, 2, 1};
-      if (std::find(ns.begin(), ns.end(), base_n) == ns.end()) ns.push_back(base_n);
-      std::sort(ns.rbegin(), ns.rend());
-      for (int n : ns)
-        b.values.push_back({std::to_string(n),
-                            n == base_n ? std::vector<std::string>{}
-                                        : std::vector<std::string>{"shpb.max_cell=" + metres(courant_cell / n * (1.0 + 1e-6))},
-                            n == 1});
-    }
-    k.push_back(b);
-  }
-  if (wanted("mass_scaling") && f.loading == "platen") {
-    Knob m{"mass_scaling", "mass scaling factor", {}, ""};
-    const std::vector<double> factors = {1000.0, 100.0, 10.0, 1.0};
-    for (std::size_t i = 0; i < factors.size(); ++i)
-      m.values.push_back({num(factors[i]), factors[i] == 1.0 ? std::vector<std::string>{} : mass_overrides(factors[i]),
-                          i + 1 == factors.size()});
-    k.push_back(m);
-  }
+  for (const auto& own : f.loading_knobs)
+    if (wanted(own.name)) k.push_back(own);
   if (wanted("samples")) {
     if (f.sample_every_given)
       k.push_back({"samples", "series rows", {}, "the scene fixes output.sample_every"});
@@ -208,16 +178,12 @@ std::pair<std::string, std::vector<std::string>> split_vary(const std::string& s
 
 Knob knob_from_vary(const std::string& spec, const StudyFacts& f) {
   const auto [key, texts] = split_vary(spec);
-  struct Known {
-    const char* key;
-    Unit unit;
-    bool finest_smallest;
-  };
-  static const Known known[] = {{"time_step.safety_factor", Unit::none, true}, {"damping.alpha", Unit::none, true},
-                                {"neighbours.skin", Unit::length, true},       {"shpb.max_cell", Unit::length, false},
-                                {"mass_scaling.factor", Unit::none, true},     {"resolution", Unit::none, true},
-                                {"output.samples", Unit::none, false}};
-  const Known* k = nullptr;
+  // The engine's keys with a known reference, then the loading's.
+  std::vector<VaryKey> known = {{"time_step.safety_factor", Unit::none, true, {}}, {"damping.alpha", Unit::none, true, {}},
+                                {"neighbours.skin", Unit::length, true, {}},       {"resolution", Unit::none, true, {}},
+                                {"output.samples", Unit::none, false, {}}};
+  known.insert(known.end(), f.loading_vary_keys.begin(), f.loading_vary_keys.end());
+  const VaryKey* k = nullptr;
   for (const auto& c : known)
     if (key == c.key) k = &c;
   if (key == "resolution" && !f.generated)
@@ -242,8 +208,8 @@ Knob knob_from_vary(const std::string& spec, const StudyFacts& f) {
     KnobValue kv{t, {}, k ? i + 1 == order.size() : i == 0};
     if (key == "resolution") {
       if (v != 1.0) kv.overrides = resolution_overrides(v, f);
-    } else if (key == "mass_scaling.factor") {
-      kv.overrides = mass_overrides(v);
+    } else if (k && k->overrides) {
+      kv.overrides = k->overrides(v, t);
     } else {
       kv.overrides = {key + "=" + t};
     }

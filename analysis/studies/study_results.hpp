@@ -15,7 +15,7 @@
 namespace kolsky {
 
 struct StudyRow {
-  std::string rate;  // label of the rate ("shpb" for an SHPB scene)
+  std::string rate;  // the prescribed rate's label, or the test's name where the loading measures its rate
   const Knob* knob = nullptr;
   const KnobValue* value = nullptr;
   std::vector<std::size_t> case_index;  // one per seed
@@ -25,9 +25,9 @@ struct StudyRow {
 };
 
 // Writes the tables and the recommendations, prints the console table; returns the number of rows
-// whose runs did not all complete.
+// whose runs did not all complete. rate_measured: the loading measures its rate (a column of its own).
 int write_study_results(const std::vector<StudyRow>& rows, const std::vector<SweepCase>& cases,
                         const std::vector<Knob>& knobs, const std::vector<std::pair<std::string, std::string>>& rates,
-                        const std::string& loading, int seeds, const StudyOptions& options, const std::string& out);
+                        bool rate_measured, int seeds, const StudyOptions& options, const std::string& out);
 
 }  // namespace kolsky

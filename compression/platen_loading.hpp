@@ -1,0 +1,262 @@
+#pragma once
+// The loadings of the [platen] section: uniaxial compression (test = "compression") and the Brazilian
+// splitting test of a disc (test = "brazilian"), both on the platen mechanics of platen.hpp. They
+// tell the run layer what they measured (lib/run/loading.hpp) and write it to /meta (docs/output.md).
+// Registered under [platen] by platen_loading.cpp.
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "brazilian_check.hpp"
+#include "inertial_number.hpp"
+#include "platen.hpp"
+#include "run/loading.hpp"
+#include "stress_strain.hpp"
+
+namespace kolsky {
+
+template <int D>
+class PlatenLoading : public Loading<D> {
+ public:
+  PlatenLoading(const PlatenSpec& spec, const LoadingContext& c)
+      : spec_(spec), test_(spec, c.specimen), specimen_(c.specimen), reader_(&c.reader), mass_scale_(c.scene.mass_scale) {}
+
+  void add_to(Simulation<D>& sim) override {
+    test_.add_walls(sim);
+    if (mass_scale_ == 1.0) return;
+    // Refuse a mass-scaled run that would not be quasi-static, before it starts.
+    double d = 0.0, rho = 0.0;
+    grain_size_and_density(sim.particles, d, rho);
+    prior_inertial_number_ =
+        inertial_number(spec_.strain_rate_per_s, d, rho * mass_scale_, *spec_.mass_scaling_reference_stress_Pa);
+    if (prior_inertial_number_ > spec_.inertial_number_limit && !spec_.allow_above_inertial_limit) {
+      std::ostringstream m;
+      m << "an inertial number I = rate d sqrt(rho f / p) <= " << spec_.inertial_number_limit << " (with d = " << d * 1e3
+        << " mm, rho = " << rho << " kg/m^3, p = reference_stress), or mass_scaling.allow_above_limit = true";
+      reader_->fail("mass_scaling.factor", m.str(), "I = " + num(prior_inertial_number_) + " at factor " + num(mass_scale_));
+    }
+  }
+
+  void attach(Simulation<D>& sim, SeriesRecorder& recorder, std::vector<StopCondition>& stops) override {
+    sim_ = &sim;
+    test_.attach(sim, recorder, stops);
+  }
+
+  std::optional<double> expected_steps(double dt_s) const override { return test_.expected_steps(dt_s); }
+
+  std::string header() const override {
+    std::ostringstream o;
+    o << "platen: strain rate " << test_.platen_speed_m_s() / test_.height_m() << " 1/s, H0 = " << test_.height_m() * 1e3
+      << " mm, speed " << test_.platen_speed_m_s() << " m/s, loaded area " << test_.area_m2() << " m^2\n";
+    return o.str();
+  }
+
+  std::string mass_scaling_note() const override {
+    return "; inertial number before the run I = " + num(prior_inertial_number_) +
+           " (at the reference stress; the limit is " + num(spec_.inertial_number_limit) + ")";
+  }
+
+  std::vector<std::pair<std::string, double>> start_attributes() const override {
+    return {{"platen_strain_rate_per_s", spec_.strain_rate_per_s}};
+  }
+
+  std::vector<std::pair<std::string, double>> end_attributes() const override {
+    return {{"strain", test_.strain()}, {"stress_Pa", test_.stress_Pa()}};
+  }
+
+  std::vector<std::pair<std::string, const Snapshot*>> snapshots() const override {
+    std::vector<std::pair<std::string, const Snapshot*>> s;
+    if (test_.peak_snapshot()) s.emplace_back("peak", &*test_.peak_snapshot());
+    for (const auto& [name, snap] : test_.strain_snapshots()) s.emplace_back(name, &snap);
+    return s;
+  }
+
+  Measurement finish(RunFile& file, const RunEnd& end, std::vector<std::string>& lines) override {
+    const auto metrics =
+        stress_strain_metrics(test_.curve_strain(), test_.curve_stress_Pa(), 0.1, 0.4, test_.curve_arrival_index());
+    const InertiaIndicators in = test_.inertia();
+    const auto& peak = test_.peak();
+    file.set_number_attribute("/meta", "peak_stress_Pa", peak.stress_Pa);
+    file.set_text_attribute("/meta", "test", spec_.test);
+    file.set_number_attribute("/meta", "strain_at_peak", peak.strain);
+    file.set_number_attribute("/meta", "transient_peak_stress_Pa", test_.transient_peak().stress_Pa);
+    if (metrics.E_Pa) file.set_number_attribute("/meta", "E_secant_10_40_Pa", *metrics.E_Pa);
+    file.set_number_attribute("/meta", "post_peak_energy_J_m3", metrics.post_peak_energy_J_m3);
+    if (metrics.softening_slope_Pa) file.set_number_attribute("/meta", "softening_slope_Pa", *metrics.softening_slope_Pa);
+    file.set_number_attribute("/meta", "density_kg_m3", in.density_kg_m3);
+    file.set_number_attribute("/meta", "wave_speed_m_s", in.wave_speed_m_s);
+    file.set_number_attribute("/meta", "wave_stress_ratio", in.wave_stress_ratio);
+    file.set_number_attribute("/meta", "transits_before_peak", in.transits_before_peak);
+    file.set_number_attribute("/meta", "inertial_number_at_peak", in.inertial_number);
+    file.set_number_attribute("/meta", "mass_scale", sim_->mass_scale);
+
+    std::ostringstream o;
+    // A stopped run may not have reached its peak: its highest stress is not shown as an f_c.
+    o << (end.aborted ? "  highest stress before the stop (not a confirmed f_c) = " : "  peak stress f_c = ")
+      << peak.stress_Pa / 1e6 << " MPa at strain " << peak.strain << " (alpha_d = " << sim_->damping_alpha << ")";
+    lines.push_back(o.str());
+    const auto& tp = test_.transient_peak();
+    if (test_.arrival_time_s() && tp.stress_Pa > 0.5 * peak.stress_Pa) {
+      o.str("");
+      o << "  impact transient before the load reached the bottom platen: mean stress " << tp.stress_Pa / 1e6
+        << " MPa at strain " << tp.strain << " (not counted as f_c)";
+      lines.push_back(o.str());
+    }
+    const bool quasi_static_branch = in.wave_speed_m_s > 0.0 && in.transits_before_peak >= 2.0;
+    o.str("");
+    o << "  E = " << (metrics.E_Pa ? std::to_string(*metrics.E_Pa / 1e9) + " GPa" : std::string("n/a"))
+      << " (secant of the rising branch between 10 % and 40 % of f_c)";
+    if (metrics.E_Pa && !quasi_static_branch)
+      o << " -- apparent: fewer than 2 wave transits before the peak, the branch is a wave transient";
+    lines.push_back(o.str());
+    o.str("");
+    o << "  after the peak: " << metrics.post_peak_energy_J_m3 / 1e3 << " kJ/m^3 to the end of the curve; softening slope "
+      << (metrics.softening_slope_Pa ? std::to_string(*metrics.softening_slope_Pa / 1e9) + " GPa" : std::string("n/a"))
+      << " (secant from the peak to 70 % of it)";
+    lines.push_back(o.str());
+    o.str("");
+    o << "  inertia: rho c v / f_c = " << in.wave_stress_ratio << ", " << in.transits_before_peak
+      << " wave transits before the peak (c = " << in.wave_speed_m_s << " m/s measured from the load's arrival"
+      << " at the bottom platen, rho = " << in.density_kg_m3 << " kg/m^3)";
+    if (in.wave_speed_m_s == 0.0) o << " -- the load never reached the bottom platen";
+    else if (in.transits_before_peak < 2.0 || in.wave_stress_ratio > 0.5)
+      o << " -- wave dominated (N_tr < 2 or rho c v > f_c / 2): f_c is apparent";
+    lines.push_back(o.str());
+    o.str("");
+    o << "  inertial number at the peak I = " << in.inertial_number << " (rate d sqrt(rho / f_c)";
+    if (sim_->mass_scale != 1.0) {
+      o << ", masses x " << sim_->mass_scale << ")";
+      if (in.inertial_number > spec_.inertial_number_limit) o << " -- above the limit " << spec_.inertial_number_limit << ": not quasi-static";
+    } else {
+      o << ")";
+    }
+    lines.push_back(o.str());
+
+    Measurement m = measures(spec_);
+    m.strength_Pa = peak.stress_Pa;
+    m.rate_per_s = spec_.strain_rate_per_s;
+    m.strain_at_peak = peak.strain;
+    m.E_Pa = metrics.E_Pa;
+    // Wave dominated (N_tr < 2 or rho c v / f_c > 0.5, REFERENCES 6.2 in docs/model.md): the strength is
+    // apparent, and the secant is the impact, not a modulus.
+    wave_dominated_ = in.transits_before_peak < 2.0 || in.wave_stress_ratio > 0.5;
+    m.E_apparent = wave_dominated_;
+    m.apparent = wave_dominated_;
+    m.apparent_reason = wave_dominated_ ? "wave dominated" : "";
+    o.str("");
+    o.precision(3);
+    o << "N_tr " << in.transits_before_peak << ", rho c v/f_c " << in.wave_stress_ratio;
+    indicators_ = o.str();
+    m.indicators = indicators_ + (wave_dominated_ ? " (wave dominated)" : "");
+    m.curve_strain = "/series/strain";
+    m.curve_stress = "/series/stress";
+    m.strain_series = "strain";
+    m.density_kg_m3 = in.density_kg_m3;
+    m.wave_speed_m_s = in.wave_speed_m_s;
+    return m;
+  }
+
+  // The platen mechanics (stress, strain, peak), for tests and tools of this folder.
+  const PlatenTest<D>& test() const { return test_; }
+  // The inertial number a mass-scaled run was judged by before it started (0 without mass scaling).
+  double prior_inertial_number() const { return prior_inertial_number_; }
+
+  static Measurement measures(const PlatenSpec&) {
+    Measurement m;
+    m.test = "platen";
+    m.title = "platen compression";
+    m.strength_symbol = "f_c";
+    m.kind = LoadKind::compression;
+    m.measures_modulus = true;
+    m.reference_candidate = true;
+    return m;
+  }
+
+ protected:
+  PlatenSpec spec_;
+  PlatenTest<D> test_;
+  SpecimenReport specimen_;
+  const SceneReader* reader_;  // used while the run is built (add_to) only
+  double mass_scale_ = 1.0;
+  double prior_inertial_number_ = 0.0;
+  Simulation<D>* sim_ = nullptr;
+  bool wave_dominated_ = false;
+  std::string indicators_;
+};
+
+// The Brazilian test: a disc (2D) split between the platens; f_t = k 2 P / (pi D t), valid only if
+// the disc split along the loaded diameter (brazilian_check.hpp).
+template <int D>
+class BrazilianLoading final : public PlatenLoading<D> {
+ public:
+  using PlatenLoading<D>::PlatenLoading;
+
+  Measurement finish(RunFile& file, const RunEnd& end, std::vector<std::string>& lines) override {
+    auto& test = this->test_;
+    const auto& rep = this->specimen_;
+    std::optional<SplitCheck> split;  // did the disc split through its centre?
+    if (test.peak_snapshot()) {
+      const int load = this->spec_.axis, cyl = rep.cylinder_axis;
+      const int across = D == 2 ? 1 - load : 3 - load - cyl;
+      std::vector<double> centre(3, 0.0);
+      for (int k = 0; k < D; ++k) centre[k] = 0.5 * (rep.box_min[k] + rep.box_max[k]);
+      split = check_split(*test.peak_snapshot(), this->sim_->bonds, this->sim_->particles.id, centre, rep.cylinder_radius_m,
+                          load, across);
+    }
+    const std::size_t first_own_line = lines.size();
+    Measurement m = PlatenLoading<D>::finish(file, end, lines);
+    file.set_number_attribute("/meta", "splitting_tensile_strength_Pa", test.splitting_tensile_strength_Pa());
+    if (split) {
+      file.set_number_attribute("/meta", "brazilian_bonds_broken_at_peak", static_cast<double>(split->broken));
+      file.set_number_attribute("/meta", "brazilian_bonds_in_band", static_cast<double>(split->in_band));
+      file.set_number_attribute("/meta", "brazilian_split_through_centre", split->valid() ? 1.0 : 0.0);
+    }
+    const bool valid = split && split->valid();
+    std::ostringstream o;
+    o << "  Brazilian test: splitting tensile strength f_t = k 2 P / (pi D t) = " << test.splitting_tensile_strength_Pa() / 1e6
+      << " MPa (the peak stress above is P / (D t)); "
+      << (valid ? "the disc split through its centre"
+                : "NOT a splitting failure: the bonds broken by the peak are not along the loaded diameter "
+                  "(a contact failure under a platen; soften the platens, platen.E_c, or widen the flats)")
+      << " (" << (split ? split->in_band : 0) << " of " << (split ? split->broken : 0)
+      << " bonds broken by the peak within R/4 of the loaded diameter, " << (split ? split->in_centre : 0)
+      << " of them within R/2 of the centre)";
+    lines.insert(lines.begin() + static_cast<long>(first_own_line) + 1, o.str());
+
+    const Measurement kind = measures(this->spec_);
+    m.test = kind.test;
+    m.title = kind.title;
+    m.strength_symbol = kind.strength_symbol;
+    m.kind = kind.kind;
+    m.measures_modulus = kind.measures_modulus;
+    m.strength_Pa = test.splitting_tensile_strength_Pa();
+    m.apparent = this->wave_dominated_ || !valid;
+    m.apparent_reason = !valid ? "not split through the centre: a contact failure under a platen (soften the platens, "
+                                 "platen.E_c, or widen the flats)"
+                               : m.apparent_reason;
+    // A non-split is apparent too, but says so in the indicators: the parenthesis names only the wave question.
+    m.indicators = this->indicators_ + (valid ? ", split through the centre" : ", NOT split through the centre") +
+                   (this->wave_dominated_ ? " (wave dominated)" : "");
+    m.curve_note = "P / (D t)";
+    return m;
+  }
+
+  static Measurement measures(const PlatenSpec& spec) {
+    Measurement m = PlatenLoading<D>::measures(spec);
+    m.test = "brazilian";
+    m.title = "Brazilian splitting";
+    m.strength_symbol = "f_t";
+    m.kind = LoadKind::tension;
+    m.measures_modulus = false;
+    return m;
+  }
+};
+
+extern template class PlatenLoading<2>;
+extern template class PlatenLoading<3>;
+extern template class BrazilianLoading<2>;
+extern template class BrazilianLoading<3>;
+
+}  // namespace kolsky

@@ -1,0 +1,126 @@
+#include "run.hpp"
+
+#include <omp.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "interrupt.hpp"
+#include "io/csv_field.hpp"  // join_overrides: a run names the variant it was
+#include "io/run_file.hpp"
+#include "run_output.hpp"
+#include "run_summary.hpp"
+#include "scene_run.hpp"
+#include "run/version.hpp"
+
+namespace kolsky {
+
+namespace {
+
+template <int D>
+int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ostream& out, std::ostream& err) {
+  const EngineScene& scene = parsed.engine;
+  SceneRun<D> run(parsed);
+  auto& sim = run.sim;
+  auto& rec = run.recorder;
+  const auto& rep = run.specimen;
+  Loading<D>* loading = run.loading.get();
+  run.runner.progress = !request.quiet;
+  if (request.explain) {
+    out << run.header() << sim.pipeline.explain();
+    return 0;
+  }
+
+  std::filesystem::path dir = request.output_dir;
+  if (dir.empty()) dir = scene.output_directory;
+  if (dir.empty()) dir = std::filesystem::path("out") / std::filesystem::path(scene.path).stem();
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError("output directory " + dir.string() + ": cannot be created (" + ec.message() + ")");
+  const std::string h5 = (dir / "run.h5").string(), csv = (dir / "series.csv").string();
+  RunFile file;
+  std::vector<std::pair<std::string, double>> numbers = {
+      {"seed", static_cast<double>(scene.seed)}, {"threads", static_cast<double>(omp_get_max_threads())},
+      {"dt", sim.dt_s}, {"damping_alpha", sim.damping_alpha}, {"sample_every", static_cast<double>(sim.sample_every)},
+      {"depth", rep.depth_m}, {"particles", static_cast<double>(rep.particles)},
+      {"bonds", static_cast<double>(rep.bonds)}, {"coordination", rep.coordination}, {"porosity", rep.porosity}};
+  if (loading)
+    for (const auto& a : loading->start_attributes()) numbers.push_back(a);
+  file.create(h5,
+              {{"version", kVersion}, {"git_revision", kGitRevision}, {"instruction_set", kInstructionSet},
+               {"scene_path", scene.path}, {"dimension", std::to_string(D)}, {"loading", parsed.loading_name},
+               {"overrides", join_overrides(request.overrides)}},
+              numbers, scene.text, rec.columns());
+  rec.open(&file, csv);
+  if (!request.quiet) err << run.header() << std::flush;
+
+  // The state before loading, kept in memory (the file is in series mode until the end): the
+  // reference for displacement fields and the first frame of a ParaView series.
+  const Snapshot initial = take_snapshot(sim);
+  const RunResult res = run.runner.run();
+  rec.close(res.status);
+  file.close_series();
+  // A state with non-finite values is not written: it could pass for a result.
+  bool finite = true;
+  for (std::size_t i = 0; i < sim.particles.size() && finite; ++i)
+    finite = sim.particles.position[i].allFinite() && sim.particles.velocity[i].allFinite();
+  if (finite) {
+    write_final_state(file, sim);
+    Snapshot end = take_snapshot(sim);
+    if (loading) end.attributes = loading->end_attributes();
+    write_snapshot(file, "initial", initial);
+    write_snapshot(file, "end", end);
+    if (loading)
+      for (const auto& [name, snap] : loading->snapshots()) write_snapshot(file, name, *snap);
+  } else {
+    file.set_text_attribute("/meta", "final_state", "not written: non-finite positions or velocities");
+  }
+  file.set_text_attribute("/meta", "stop_reason", res.stop_reason);
+  file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
+  file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
+  std::vector<std::string> lines;
+  if (loading) write_summary(file, loading->finish(file, RunEnd{res.aborted(), res.wall_seconds}, lines));
+  file.set_text_attribute("/meta", "status", res.status);
+  file.close();
+
+  out << (res.aborted() ? "run STOPPED: " + res.status.substr(9) : "run completed: " + res.stop_reason) << "\n";
+  out << "  " << sim.step << " steps in " << res.wall_seconds << " s ("
+      << (res.wall_seconds > 0 ? sim.step * static_cast<double>(sim.particles.size()) / res.wall_seconds / 1e6 : 0.0)
+      << " M particle-steps/s, " << omp_get_max_threads() << " threads), simulated time " << sim.time_s << " s\n";
+  for (const auto& l : lines) out << l << "\n";
+  out << broken_fractions_line(sim) << "\n";
+  std::int64_t nb = 0;
+  for (auto b : sim.broken) nb += b;
+  out << "  broken bonds " << nb << " of " << sim.bonds.size() << ", energy balance error " << sim.ledger.sampled_error
+      << " (relative, at the last sample, step " << sim.ledger.sampled_step << ")\n";
+  out << "  output: " << h5 << " and " << csv << "\n";
+  out << sim.pipeline.timing_table(res.wall_seconds);
+  return res.aborted() ? 3 : 0;
+}
+
+}  // namespace
+
+int run_scene(const RunRequest& request, std::ostream& out, std::ostream& err) {
+  try {
+    if (request.threads > 0) omp_set_num_threads(request.threads);
+    install_interrupt_handlers();  // Ctrl-C or a batch system's SIGTERM ends the run with its output kept
+    const ParsedScene parsed = parse_scene(request.scene_path, request.overrides);
+    return parsed.engine.dimension == 2 ? run_dimension<2>(parsed, request, out, err)
+                                        : run_dimension<3>(parsed, request, out, err);
+  } catch (const InputError& e) {
+    err << "kolsky: " << e.what() << "\n";
+    return 2;
+  } catch (const SimulationAborted& e) {
+    // Stopped while setting up (e.g. the SHPB bars' run before the pulse reaches the specimen):
+    // nothing was recorded yet, so nothing is written.
+    out << "run STOPPED before the specimen was loaded: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    // Output failures (disk full, file removed): what was flushed stays readable.
+    err << "kolsky: run failed: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace kolsky

@@ -1,0 +1,24 @@
+#pragma once
+// A whole run of a scene, as `kolsky run` does it: parse and build (scene_run.hpp), write
+// OUT/run.h5 and OUT/series.csv while it runs, then the final state, the snapshots, the loading's
+// results and /summary; the console account goes to `out`, progress and the header to `err`.
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace kolsky {
+
+struct RunRequest {
+  std::string scene_path;
+  std::vector<std::string> overrides;  // --set KEY=VALUE
+  std::string output_dir;              // empty: the scene's [output] directory, else out/<scene name>
+  int threads = 0;                     // 0: OpenMP's default
+  bool explain = false;                // print the specimen, time step and pipeline, and stop
+  bool quiet = false;                  // no progress line
+};
+
+// Exit status: 0 completed, 1 output failed (disk full, ...), 2 bad input (nothing written),
+// 3 stopped (watchdog or interrupt: what was recorded is kept).
+int run_scene(const RunRequest& request, std::ostream& out, std::ostream& err);
+
+}  // namespace kolsky

@@ -1,0 +1,151 @@
+#pragma once
+// The [shpb] loading: the specimen between the emulated bars (split_hopkinson_bar.hpp), and at the
+// end the lab's data reduction on the recorded gauge signals (wave_reduction.hpp): the dynamic
+// strength (1-wave), the plateau strain rate (3-wave) and the equilibrium R(t), written to /shpb and
+// /meta (docs/output.md). Registered under [shpb] by shpb_loading.cpp.
+#include <algorithm>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run/loading.hpp"
+#include "split_hopkinson_bar.hpp"
+#include "wave_reduction.hpp"
+
+namespace kolsky {
+
+template <int D>
+class ShpbLoading final : public Loading<D> {
+ public:
+  ShpbLoading(const ShpbSpec& spec, const LoadingContext& c) : spec_(spec), bar_(spec, c.specimen) {}
+
+  void add_to(Simulation<D>& sim) override { bar_.add_walls(sim); }
+
+  void attach(Simulation<D>& sim, SeriesRecorder& recorder, std::vector<StopCondition>& stops) override {
+    sim_ = &sim;
+    bar_.attach(sim, recorder, stops);
+  }
+
+  std::string header() const override {
+    const auto& b = bar_;
+    std::ostringstream o;
+    o << "shpb: striker " << b.striker().length_m() << " m at " << spec_.striker_velocity_m_s << " m/s, incident "
+      << b.incident().length_m() << " m and transmitted " << b.transmitted().length_m() << " m bars (c_0 "
+      << b.incident().wave_speed() << " m/s, bar area " << b.bar_area_m2() << " m^2, specimen area "
+      << b.specimen_area_m2() << " m^2, L_s " << b.specimen_length_m() * 1e3 << " mm), " << b.bar_steps_per_dem_step()
+      << " bar step(s) per DEM step; the pulse reached the specimen after " << b.time_offset_s()
+      << " s of bar time (the bars ran alone until then)\n";
+    return o.str();
+  }
+
+  Measurement finish(RunFile& file, const RunEnd& end, std::vector<std::string>& lines) override {
+    const auto& b = bar_;
+    // The lab's data reduction on the emulated gauge signals.
+    std::optional<ReducedCurves> reduced;
+    std::string problem;
+    try {
+      reduced = reduce_shpb(b.recorded_signals(), b.reduction_setup());
+    } catch (const std::invalid_argument& e) {
+      problem = e.what();
+    }
+    const GaugeRecord g = b.recorded_gauges();  // as a real (dispersive) gauge would show them, if emulated
+    if (b.emulates_dispersion()) {
+      file.write_doubles("/shpb/gauges_nondispersive/incident_strain", b.gauges().incident_strain, 1, "");
+      file.write_doubles("/shpb/gauges_nondispersive/transmitted_strain", b.gauges().transmitted_strain, 1, "");
+    }
+    file.write_doubles("/shpb/gauges/time", g.time_s, 1, "s");
+    file.write_doubles("/shpb/gauges/incident_strain", g.incident_strain, 1, "");
+    file.write_doubles("/shpb/gauges/transmitted_strain", g.transmitted_strain, 1, "");
+    file.set_number_attribute("/shpb/gauges/time", "incident_gauge_from_face_m", b.incident_gauge_m());
+    file.set_number_attribute("/shpb/gauges/time", "transmitted_gauge_from_face_m", b.transmitted_gauge_m());
+    file.set_number_attribute("/meta", "shpb_bar_wave_speed_m_s", b.incident().wave_speed());
+    file.set_number_attribute("/meta", "shpb_bar_area_m2", b.bar_area_m2());
+    file.set_number_attribute("/meta", "shpb_bar_E_Pa", b.incident().material().E_Pa);
+    file.set_number_attribute("/meta", "shpb_specimen_area_m2", b.specimen_area_m2());
+    file.set_number_attribute("/meta", "shpb_specimen_length_m", b.specimen_length_m());
+    file.set_number_attribute("/meta", "shpb_time_offset_s", b.time_offset_s());
+    file.set_number_attribute("/meta", "shpb_bar_diameter_m", b.bar_diameter_m());
+    file.set_number_attribute("/meta", "shpb_bar_poisson", b.incident().material().poisson);
+    file.set_number_attribute("/meta", "shpb_gauges_dispersive", b.emulates_dispersion() ? 1.0 : 0.0);
+    if (reduced) {
+      const auto& r = *reduced;
+      file.write_doubles("/shpb/reduced/time", r.time_s, 1, "s");
+      file.write_doubles("/shpb/reduced/eps_i", r.eps_i, 1, "");
+      file.write_doubles("/shpb/reduced/eps_r", r.eps_r, 1, "");
+      file.write_doubles("/shpb/reduced/eps_t", r.eps_t, 1, "");
+      file.write_doubles("/shpb/reduced/stress_1wave", r.stress_1wave_Pa, 1, "Pa");
+      file.write_doubles("/shpb/reduced/stress_2wave", r.stress_2wave_Pa, 1, "Pa");
+      file.write_doubles("/shpb/reduced/rate_1wave", r.rate_1wave, 1, "1/s");
+      file.write_doubles("/shpb/reduced/rate_3wave", r.rate_3wave, 1, "1/s");
+      file.write_doubles("/shpb/reduced/strain_1wave", r.strain_1wave, 1, "");
+      file.write_doubles("/shpb/reduced/strain_3wave", r.strain_3wave, 1, "");
+      file.write_doubles("/shpb/reduced/R", r.R, 1, "");
+      file.set_number_attribute("/meta", "shpb_plateau_rate_per_s", r.plateau_rate);
+      file.set_number_attribute("/meta", "shpb_peak_stress_Pa", r.peak_stress_Pa);
+      file.set_number_attribute("/meta", "shpb_R_at_peak", r.R_at_peak);
+    }
+
+    const double through = b.striker_energy_J();
+    const double err = (through - b.bar_energy_J() - b.pulse_shaper_work_J() - sim_->ledger.work_walls_J) / through;
+    std::ostringstream o;
+    o << "  shpb: specimen strain " << b.specimen_strain() << ", " << b.gauges().time_s.size()
+      << " gauge samples; striker energy " << through << " J = bars " << b.bar_energy_J() << " J + work on the specimen "
+      << sim_->ledger.work_walls_J << " J"
+      << (b.pulse_shaper() ? " + pulse shaper " + num(b.pulse_shaper_work_J()) + " J" : std::string())
+      << " (coupling error " << err << "); bars took " << b.bar_seconds() << " s ("
+      << 100.0 * b.bar_seconds() / std::max(end.wall_seconds, 1e-9) << " % of the run)";
+    lines.push_back(o.str());
+    Measurement m = measures();
+    if (reduced) {
+      const auto& r = *reduced;
+      o.str("");
+      o << "  shpb reduction (gauges shifted to the faces): plateau strain rate " << r.plateau_rate
+        << " 1/s (3-wave), dynamic strength " << r.peak_stress_Pa / 1e6 << " MPa (1-wave) at " << r.peak_time_s * 1e6
+        << " us, R = " << r.R_at_peak << " at the peak" << (r.R_at_peak > 0.05 ? " -- not in equilibrium (R > 0.05)" : "");
+      lines.push_back(o.str());
+      lines.push_back("  gauge signals: " + file.path() + " /shpb/gauges; reduced curves: /shpb/reduced");
+      m.strength_Pa = r.peak_stress_Pa;
+      m.rate_per_s = r.plateau_rate;
+      // Equilibrium (MODEL.md section 8): R = 2 |F_1 - F_2| / (F_1 + F_2) below 0.05 at the peak.
+      m.apparent = !(r.R_at_peak <= 0.05);
+      m.apparent_reason = m.apparent ? "not in equilibrium, R > 0.05" : "";
+      o.str("");
+      o.precision(3);
+      o << "R at peak " << r.R_at_peak << (m.apparent ? " (not in equilibrium)" : "");
+      m.indicators = o.str();
+    } else {
+      lines.push_back("  shpb reduction not possible: " + problem);
+      m.problem = "no reduction: " + problem;
+    }
+    return m;
+  }
+
+  static Measurement measures() {
+    Measurement m;
+    m.test = "shpb";
+    m.title = "SHPB compression";
+    m.strength_symbol = "f_c";
+    m.kind = LoadKind::compression;
+    m.rate_measured = true;
+    m.curve_strain = "/shpb/reduced/strain_3wave";
+    m.curve_stress = "/shpb/reduced/stress_1wave";
+    m.curve_stress_alt = "/shpb/reduced/stress_2wave";
+    m.curve_note = "3-wave strain; back face (1-wave) solid, front face (2-wave) dashed";
+    m.strain_series = "shpb_specimen_strain";
+    return m;
+  }
+
+  // The apparatus, for tests and this folder's commands (shpb-design, reduce).
+  const SplitHopkinsonBar<D>& bar() const { return bar_; }
+
+ private:
+  ShpbSpec spec_;
+  SplitHopkinsonBar<D> bar_;
+  Simulation<D>* sim_ = nullptr;
+};
+
+extern template class ShpbLoading<2>;
+extern template class ShpbLoading<3>;
+
+}  // namespace kolsky
