@@ -106,3 +106,34 @@ TEST_CASE("scene values can be overridden with --set, and a bad override is name
   expect({"platen.strain_rate"}, {"--set platen.strain_rate", "KEY=VALUE"});
   expect({"seed.x=1"}, {"'seed' is a value", "not a table"});
 }
+
+TEST_CASE("an interface table gives each pair of phases one interface, and between_clumps one more", "[input]") {
+  const std::string head = "dimension = 2\n[materials.mortar]\ndensity = 2400\n[materials.aggregate]\ndensity = 2600\n";
+  auto iface = [](const std::string& name, const std::string& phases, const std::string& extra = "") {
+    return "[interfaces." + name + "]\nphases = " + phases + "\nE_c = \"11.2 GPa\"\nnu_c = 0.2\nmu_c = 18\nC = \"48 MPa\"\nT = \"24 MPa\"\n" + extra;
+  };
+  const std::string rest =
+      "[particles]\nsource = \"generate\"\n[particles.generate]\nsize = [\"4 mm\", \"4 mm\"]\nr_min = \"0.2 mm\"\n"
+      "r_max = \"0.3 mm\"\nphase = \"mortar\"\n[stop]\nsteps = 10\n";
+  const std::string mm = "[\"mortar\", \"mortar\"]", aa = "[\"aggregate\", \"aggregate\"]", ma = "[\"mortar\", \"aggregate\"]";
+  // A pair claimed by two interfaces: refused, naming both (else the later in the file would win).
+  auto twice = test::write_scene(head + iface("mortar", mm) + iface("agg", aa) + iface("itz", ma) + iface("more_itz", "[\"aggregate\", \"mortar\"]") + rest);
+  CHECK_THROWS_WITH(parse_scene(twice), Catch::Contains("interfaces.more_itz.phases") && Catch::Contains("'itz' already"));
+  auto twice_between = test::write_scene(head + iface("mortar", mm) + iface("agg", aa, "between_clumps = " + aa + "\n") +
+                                         iface("itz", ma, "between_clumps = " + aa + "\n") + rest);
+  CHECK_THROWS_WITH(parse_scene(twice_between), Catch::Contains("interfaces.itz.between_clumps") && Catch::Contains("'agg' already"));
+  // A pair of phases with no interface: refused before any contact could form without parameters.
+  auto missing = test::write_scene(head + iface("mortar", mm) + iface("agg", aa) + rest);
+  CHECK_THROWS_WITH(parse_scene(missing), Catch::Contains("key 'interfaces'") &&
+                                              Catch::Contains("none for [\"mortar\", \"aggregate\"]"));
+  // The precedence, for a table that has both: two spheres of two different clumps take the
+  // between-clumps interface, two of one (breakable) clump and two without a clump the phases'.
+  const auto ok = parse_scene(test::write_scene(head + iface("mortar", mm) + iface("agg", aa) +
+                                                iface("itz", ma, "between_clumps = " + aa + "\n") + rest));
+  const auto& t = ok.engine.interfaces;
+  const auto agg = static_cast<std::uint8_t>(t.phase_index("aggregate"));
+  CHECK(t[t.resolve(agg, agg, 3, 4)].name == "itz");
+  CHECK(t[t.resolve(agg, agg, 3, 3)].name == "agg");
+  CHECK(t[t.resolve(agg, agg, -1, -1)].name == "agg");
+  CHECK(t[t.resolve(agg, agg, 3, -1)].name == "agg");
+}

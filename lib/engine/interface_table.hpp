@@ -36,6 +36,12 @@ class InterfaceTable {
   // aggregates touching: ITZ in MODEL.md section 4); without such a rule the phase rule applies.
   void set_rule_between_clumps(std::uint8_t phase_a, std::uint8_t phase_b, std::uint8_t interface_index);
 
+  // The rules as set (kNone where none is), for checks of a table.
+  std::uint8_t rule(std::uint8_t phase_a, std::uint8_t phase_b) const { return rule_[phase_a * kMaxPhases + phase_b]; }
+  std::uint8_t rule_between_clumps(std::uint8_t phase_a, std::uint8_t phase_b) const {
+    return between_clumps_[phase_a * kMaxPhases + phase_b];
+  }
+
   // Interface of a pair of particles. Resolved once per new contact, not in the force loop.
   std::uint8_t resolve(std::uint8_t phase_a, std::uint8_t phase_b) const {
     return rule_[phase_a * kMaxPhases + phase_b];
@@ -44,7 +50,9 @@ class InterfaceTable {
   void set_clumps_rigid(bool rigid) { clumps_rigid_ = rigid; }
   bool clumps_rigid() const { return clumps_rigid_; }
 
-  // With clump ids (-1: no clump).
+  // With clump ids (-1: no clump). Precedence: two spheres of one rigid clump have none; two spheres
+  // of two different clumps take the between-clumps rule of their phases if there is one; every
+  // other pair takes the rule of its phases.
   std::uint8_t resolve(std::uint8_t phase_a, std::uint8_t phase_b, std::int32_t clump_a, std::int32_t clump_b) const {
     if (clumps_rigid_ && clump_a >= 0 && clump_a == clump_b) return kNone;
     if (clump_a >= 0 && clump_b >= 0 && clump_a != clump_b) {

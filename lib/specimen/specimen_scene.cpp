@@ -37,23 +37,43 @@ std::uint8_t phase_named(SceneReader& r, const SpecimenScene& s, const std::stri
   return static_cast<std::uint8_t>(k);
 }
 
+// Each pair of phases has one interface, and two spheres of two different clumps may have one of
+// their own (between_clumps; the ITZ between two aggregates): a pair claimed twice is refused (the
+// later would silently win), and so is a pair of phases with no interface at all.
 void read_interface_table(SceneReader& r, SpecimenScene& s) {
   for (const auto& name : r.subtables("materials")) {
     const double rho = r.quantity("materials." + name + ".density", Unit::density, {1.0, 1e5});
     s.interfaces.add_phase({name, rho});
   }
+  auto& t = s.interfaces;
+  auto pair_text = [&](std::uint8_t a, std::uint8_t b) {
+    return "[\"" + t.phases()[a].name + "\", \"" + t.phases()[b].name + "\"]";
+  };
   for (const auto& name : r.subtables("interfaces")) {
     const std::string k = "interfaces." + name + ".";
-    const auto idx = s.interfaces.add_interface(read_interface_params(r, k, name, nullptr));
+    const auto idx = t.add_interface(read_interface_params(r, k, name, nullptr));
     const auto phases = r.string_list(k + "phases", 2);
-    s.interfaces.set_rule(phase_named(r, s, k + "phases", phases[0]), phase_named(r, s, k + "phases", phases[1]), idx);
+    const auto a = phase_named(r, s, k + "phases", phases[0]), b = phase_named(r, s, k + "phases", phases[1]);
+    if (t.rule(a, b) != InterfaceTable::kNone)
+      r.fail(k + "phases", "a pair of phases no other interface has (one interface per pair; two different clumps touching: between_clumps)",
+             pair_text(a, b) + ", the pair of interface '" + t[t.rule(a, b)].name + "' already");
+    t.set_rule(a, b, idx);
     if (r.has(k + "between_clumps")) {
       // Spheres of these phases in two different clumps (two aggregates touching) use this interface.
       const auto pair = r.string_list(k + "between_clumps", 2);
-      s.interfaces.set_rule_between_clumps(phase_named(r, s, k + "between_clumps", pair[0]),
-                                           phase_named(r, s, k + "between_clumps", pair[1]), idx);
+      const auto c = phase_named(r, s, k + "between_clumps", pair[0]), d = phase_named(r, s, k + "between_clumps", pair[1]);
+      if (t.rule_between_clumps(c, d) != InterfaceTable::kNone)
+        r.fail(k + "between_clumps", "a pair of phases no other interface has between clumps",
+               pair_text(c, d) + ", between the clumps of interface '" + t[t.rule_between_clumps(c, d)].name + "' already");
+      t.set_rule_between_clumps(c, d, idx);
     }
   }
+  for (std::size_t a = 0; a < t.phases().size(); ++a)
+    for (std::size_t b = a; b < t.phases().size(); ++b)
+      if (t.rule(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)) == InterfaceTable::kNone)
+        r.fail("interfaces", "an interface for every pair of phases (spheres of any two phases may touch)",
+               "none for " + pair_text(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)) +
+                   ": add [interfaces.NAME] with phases = " + pair_text(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)));
 }
 
 // MODEL.md section 4, Table 1: mortar as given (defaults: the compression study's mortar), aggregate
