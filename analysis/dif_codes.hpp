@@ -1,5 +1,5 @@
 #pragma once
-// Dynamic increase factors of the design codes (MODEL.md section 9; REFERENCES.md sections 1.1-1.4):
+// Dynamic increase factors of the design codes (docs/model.md section 9):
 // CEB-FIP Model Code 1990 and fib Model Code 2010, compression and tension, plus the Malvar & Ross
 // (1998) tensile law that is widely used instead of MC1990's. Strain rates in 1/s (magnitudes), f_cm
 // in Pa. The strain-rate form of MC1990 is used (exponent 1.026 alpha_s, continuous at 30 1/s), not

@@ -1,5 +1,5 @@
 #pragma once
-// The DIF table (MODEL.md section 9): each run's strength divided by the strength of a named
+// The DIF table (docs/model.md section 9): each run's strength divided by the strength of a named
 // reference run, next to the CEB-FIP MC1990 and fib MC2010 curves of the reference's kind of strength
 // (compression or tension, as its loading measured) and the ratio to each; runs of the other kind
 // are left out and listed. The normalisation of the code values is explicit: `raw` is the code's own DIF at the run's
@@ -48,7 +48,7 @@ const RunSummary* default_reference(const std::vector<RunSummary>& runs);
 DifTable make_dif_table(const std::vector<RunSummary>& runs, const RunSummary& reference, const DifOptions& options);
 
 std::string normalisation_name(DifNormalisation n);
-// CSV with a header of columns and units (cases/README.md documents them); '#' lines state the
+// CSV with a header of columns and units (docs/output.md documents them); '#' lines state the
 // reference, f_cm and the normalisation.
 void write_dif_csv(const DifTable& t, const std::string& path);
 // HDF5: /dif/<column> datasets, attributes for the reference and the options, and the two code

@@ -1,5 +1,5 @@
 #pragma once
-// Fragments (issue 5; MODEL.md section 10): connected sets of particles joined by intact bonds,
+// Fragments (docs/model.md section 10): connected sets of particles joined by intact bonds,
 // found with a union-find in linear time (path halving, union by size). A rigid aggregate is one body
 // and never breaks: its members are joined whatever the bond list says. Each fragment's mass, its
 // equivalent diameter (of the disc area in 2D, the sphere volume in 3D, from the summed sphere areas or

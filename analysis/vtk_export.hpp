@@ -1,5 +1,5 @@
 #pragma once
-// ParaView files (issue 5): one VTK XML unstructured grid (.vtu, ASCII) of the spheres and one of the
+// ParaView files: one VTK XML unstructured grid (.vtu, ASCII) of the spheres and one of the
 // bonds per snapshot, and a .pvd collection that orders them by time. Spheres are vertices with
 // point data radius, phase, clump, fragment (id at that snapshot), displacement (from the initial
 // snapshot), velocity, angular velocity and damage (the share of the sphere's bonds that are broken);

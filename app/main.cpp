@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
 
   kolsky::RunRequest run;
   auto* cmd = app.add_subcommand("run", "run a scene file: writes OUT/run.h5 and OUT/series.csv");
-  cmd->add_option("scene", run.scene_path, "scene file (TOML, see cases/README.md)")->required();
+  cmd->add_option("scene", run.scene_path, "scene file (TOML, docs/scene.md)")->required();
   cmd->add_option("--set", run.overrides, "KEY=VALUE over the scene's value (repeatable), e.g. --set platen.strain_rate=\"100 1/s\"")
       ->allow_extra_args(false);
   cmd->add_option("-o,--output", run.output_dir, "output directory (default: [output] directory, else out/<scene name>)");
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
 
   kolsky::ReduceOptions reduce;
   auto* rcmd = app.add_subcommand("reduce", "SHPB data reduction of recorded signals: a kolsky run.h5, or a .toml describing a lab's CSV");
-  rcmd->add_option("input", reduce.input, "run.h5 of an SHPB run, or a .toml (cases/README.md, kolsky reduce)")->required();
+  rcmd->add_option("input", reduce.input, "run.h5 of an SHPB run, or a .toml describing a lab's CSV (docs/scene.md)")->required();
   rcmd->add_option("-o,--output", reduce.output, "CSV of the reduced curves (default: INPUT-reduced.csv)");
 
   kolsky::DesignOptions design;
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
 
   kolsky::SweepOptions sweep;
   auto* scmd = app.add_subcommand("sweep", "run every case of a sweep file (resumable; under mpirun spread over the ranks) and write its tables");
-  scmd->add_option("sweep", sweep.sweep_path, "sweep file (TOML, see cases/README.md, kolsky sweep)")->required();
+  scmd->add_option("sweep", sweep.sweep_path, "sweep file (TOML, docs/scene.md)")->required();
   scmd->add_option("--parallel", sweep.parallel_runs, "runs at once on this machine (per MPI rank); default: the sweep file's")
       ->check(CLI::Range(1, 256));
   scmd->add_option("--threads-per-run", sweep.threads_per_run, "OpenMP threads of each run; default: the sweep file's")

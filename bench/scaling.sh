@@ -1,5 +1,5 @@
 #!/bin/sh
-# Cost against work (issue 6): ns per particle-step of the bonded platen benchmark for 2D plates and 3D
+# Cost against work: ns per particle-step of the bonded platen benchmark for 2D plates and 3D
 # blocks of 10^3 to 10^6 spheres, on 1 and 2 threads, with engine memory and stage shares, into a CSV
 # and a figure. Cost that grows linearly with the particle count is a flat line in the figure.
 # The platen runs at 1 1/s so that no pair-list rebuild falls into the short timed windows of the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark (not a test) of one full SHPB run (issue 4): the compression study's full-scale 2D
+# Benchmark (not a test) of one full SHPB run: the compression study's full-scale 2D
 # specimen in the steel bar of cases/shpb/full-2d.toml (about 16,700 spheres, 300 us after the
 # pulse arrives), on 1 and 2 threads. Prints the run's wall time, the wall time spent in the bars
 # (their run before the pulse arrives included) and its share; the target is a bar share under 5 %.

@@ -143,7 +143,7 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::vector<
   rec.add({"strain", "", "platen displacement / H0, compression positive"}, [this] { return strain(); });
   rec.add({"stress_top", "Pa", "top platen force / area"}, [this] { return stress_top_Pa(); });
   rec.add({"stress_bottom", "Pa", "bottom platen force / area"}, [this] { return stress_bottom_Pa(); });
-  rec.add({"stress", "Pa", "mean of top and bottom platen stresses (MODEL.md section 7)"}, [this] { return stress_Pa(); });
+  rec.add({"stress", "Pa", "mean of top and bottom platen stresses (docs/model.md section 7)"}, [this] { return stress_Pa(); });
   if (spec_.stop_strain)
     stops.push_back({[this]() -> std::optional<std::string> {
                               if (strain() >= *spec_.stop_strain) return "strain reached " + num(*spec_.stop_strain);

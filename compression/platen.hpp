@@ -1,5 +1,5 @@
 #pragma once
-// Platen compression (MODEL.md sections 6 and 7): bottom platen fixed, top platen at
+// Platen compression (docs/model.md sections 6 and 7): bottom platen fixed, top platen at
 // v = strain_rate * H0 (optionally ramped in), lateral faces free, platens frictionless unless set.
 // Stress = mean of the top and bottom platen forces / (width * depth) in 2D, / area in 3D; strain =
 // platen displacement / H0. Stops at a strain, or when the stress fell below a fraction of the peak;
@@ -47,7 +47,7 @@ struct PlatenPeak {
   std::int64_t step = 0;
 };
 
-// Whether the platen test is wave dominated (MODEL.md section 7, REFERENCES.md section 6.2): the
+// Whether the platen test is wave dominated (docs/model.md section 7): the
 // wave speed c is measured, H0 / the time the load took to reach the bottom platen.
 struct InertiaIndicators {
   double density_kg_m3 = 0.0;     // specimen mass / (loaded area x H0)

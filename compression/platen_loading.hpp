@@ -139,7 +139,7 @@ class PlatenLoading : public Loading<D> {
     m.rate_per_s = spec_.strain_rate_per_s;
     m.strain_at_peak = peak.strain;
     m.E_Pa = metrics.E_Pa;
-    // Wave dominated (N_tr < 2 or rho c v / f_c > 0.5, REFERENCES 6.2 in docs/model.md): the strength is
+    // Wave dominated (N_tr < 2 or rho c v / f_c > 0.5, docs/model.md section 7): the strength is
     // apparent, and the secant is the impact, not a modulus.
     wave_dominated_ = in.transits_before_peak < 2.0 || in.wave_stress_ratio > 0.5;
     m.E_apparent = wave_dominated_;

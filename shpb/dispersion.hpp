@@ -1,5 +1,5 @@
 #pragma once
-// Longitudinal wave dispersion in a solid cylindrical bar (MODEL.md section 8; REFERENCES.md section 3):
+// Longitudinal wave dispersion in a solid cylindrical bar (docs/model.md section 8):
 // the first-mode Pochhammer-Chree phase velocity c/c_0 as a function of diameter/wavelength for the
 // bar's Poisson ratio (Bancroft's 1941 form of the frequency equation, Bessel functions of the
 // standard library), and the Fourier-domain phase shift of a signal over a distance along the bar

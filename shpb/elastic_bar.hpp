@@ -1,5 +1,5 @@
 #pragma once
-// A 1D linear elastic bar (MODEL.md section 6): striker, incident or transmitted bar of a split
+// A 1D linear elastic bar (docs/model.md section 6): striker, incident or transmitted bar of a split
 // Hopkinson pressure bar. Solved by characteristics at Courant number 1: the bar is N cells of
 // length dx = c_0 dt, and every step the right-going wave f moves one node right and the left-going
 // wave g one node left, exactly (no numerical dispersion, no damping). Particle velocity v = f + g

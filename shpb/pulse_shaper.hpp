@@ -1,5 +1,5 @@
 #pragma once
-// Pulse shaper (MODEL.md section 6): a thin elastic-plastic disc between striker and incident bar that
+// Pulse shaper (docs/model.md section 6): a thin elastic-plastic disc between striker and incident bar that
 // ramps the incident pulse, so that a brittle specimen reaches equilibrium before it fails. The disc is
 // massless (thin: its own transit is instantaneous on the bars' scale), of fixed area, with linear
 // elastic modulus E and linear isotropic hardening: yield stress sigma_y + H eps_p. Each bar step its

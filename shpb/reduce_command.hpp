@@ -1,7 +1,7 @@
 #pragma once
 // `kolsky reduce`: the SHPB data reduction on recorded signals — the lab's own run.h5 of an SHPB run,
 // or a real lab's CSV of gauge strains or bridge voltages with a small TOML that describes bars,
-// gauges, bridge and specimen (cases/README.md, "kolsky reduce"). Prints the plateau strain rate,
+// gauges, bridge and specimen (docs/scene.md, "kolsky reduce"). Prints the plateau strain rate,
 // dynamic strength and R at the peak, and writes the reduced curves as CSV.
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// SHPB design helper (issue 4): from the specimen, the bars and a target strain rate, the striker
+// SHPB design helper: from the specimen, the bars and a target strain rate, the striker
 // velocity and length that 1D wave theory suggests (Gray 2000; Chen & Song 2011, chapter 2), and
 // whether a pulse shaper is needed. The estimates:
 //   strain rate (3-wave, equilibrium, eps_r = eps_t - eps_i):  rate = 2 c_0 / L_s (eps_i - eps_t),
@@ -37,7 +37,7 @@ struct ShpbDesignInput {
   double incident_length_m = 0.0;        // to check the pulse fits
   // For the pulse shaper: impedances of striker and incident bar (Z = rho c_0 A), the disc's
   // material (copper by default), the strain it may take (the model stops at 0.5), and how its area
-  // follows from its diameter: 3D pi d^2 / 4, 2D d x depth (MODEL.md section 6).
+  // follows from its diameter: 3D pi d^2 / 4, 2D d x depth (docs/model.md section 6).
   double striker_impedance_kg_s = 0.0, bar_impedance_kg_s = 0.0;
   PulseShaperSpec shaper_material;
   double shaper_max_strain = 0.4;

@@ -107,7 +107,7 @@ class ShpbLoading final : public Loading<D> {
       lines.push_back("  gauge signals: " + file.path() + " /shpb/gauges; reduced curves: /shpb/reduced");
       m.strength_Pa = r.peak_stress_Pa;
       m.rate_per_s = r.plateau_rate;
-      // Equilibrium (MODEL.md section 8): R = 2 |F_1 - F_2| / (F_1 + F_2) below 0.05 at the peak.
+      // Equilibrium (docs/model.md section 8): R = 2 |F_1 - F_2| / (F_1 + F_2) below 0.05 at the peak.
       m.apparent = !(r.R_at_peak <= 0.05);
       m.apparent_reason = m.apparent ? "not in equilibrium, R > 0.05" : "";
       o.str("");

@@ -59,7 +59,7 @@ SplitHopkinsonBar<D>::SplitHopkinsonBar(const ShpbSpec& spec, const SpecimenRepo
   box_hi_ = sp.box_max[spec.axis];
   length_m_ = box_hi_ - box_lo_;
   specimen_area_m2_ = sp.cross_section_m2(spec.axis);
-  // 2D: the bar's cross-section is its diameter times the specimen depth (MODEL.md section 6), so that
+  // 2D: the bar's cross-section is its diameter times the specimen depth (docs/model.md section 6), so that
   // bar and specimen impedances are per the same depth.
   bar_area_m2_ = D == 2 ? spec.bar_diameter_m * sp.depth_m : M_PI * 0.25 * spec.bar_diameter_m * spec.bar_diameter_m;
 }

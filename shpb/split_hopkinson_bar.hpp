@@ -1,5 +1,5 @@
 #pragma once
-// The split Hopkinson pressure bar around a particle specimen (MODEL.md section 6, issue 4): a
+// The split Hopkinson pressure bar around a particle specimen (docs/model.md section 6): a
 // striker hits the incident bar, whose far end presses on the specimen through a plane face; the
 // specimen presses on the transmitted bar through another. Bars are 1D elastic (elastic_bar.hpp);
 // each face is a wall of the simulation that moves with its bar end, and the sum of the specimen's

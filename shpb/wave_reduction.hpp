@@ -1,5 +1,5 @@
 #pragma once
-// SHPB data reduction (MODEL.md section 8; Kolsky 1949, Gray 2000), on emulated or measured gauge
+// SHPB data reduction (docs/model.md section 8; Kolsky 1949, Gray 2000), on emulated or measured gauge
 // signals alike: pulse windows from a threshold and the known travel times, time shift of the three
 // pulses to the specimen faces, 1-, 2- and 3-wave stress, strain rate and strain, the equilibrium
 // ratio R(t), the strain-rate plateau and the stress peak. Strains compression positive.

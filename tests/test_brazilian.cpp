@@ -1,4 +1,4 @@
-// The Brazilian (splitting) test (issue 6): the flattened disc carved from the packing, the splitting
+// The Brazilian (splitting) test: the flattened disc carved from the packing, the splitting
 // tensile strength k 2 P / (pi D t) of the peak force, and the check that tells a split through the
 // centre from a contact failure under a platen.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Calibration (issue 6): the update rule, the overrides it writes, and a real calibration of a small
+// Calibration: the update rule, the overrides it writes, and a real calibration of a small
 // mortar plate to E and f_c both 25 % higher. The test's independent number is the similarity of the
 // bonded model: scaling every contact modulus and every bond strength by k multiplies every force by
 // k at the same displacements (eqs. 1-6), so E and f_c grow by k and the strains stay; the factors it

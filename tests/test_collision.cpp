@@ -1,4 +1,4 @@
-// Two spheres in normal contact with alpha_d = 0 (MODEL.md sections 2-3): a linear spring, so the
+// Two spheres in normal contact with alpha_d = 0 (docs/model.md sections 2-3): a linear spring, so the
 // contact lasts half a period, pi sqrt(m_eff / K_n), and the leapfrog ledger conserves energy.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -58,12 +58,13 @@ TEMPLATE_TEST_CASE_SIG("two spheres in normal contact: duration pi sqrt(m_eff/K_
     sim.advance();
   }
   REQUIRE(t_out > 0);
-  // 0.5 %: the issue's bound. Leapfrog's frequency error at omega dt = 0.28 is 0.33 %.
+  // 0.5 %: leapfrog's frequency error (omega dt)^2 / 24 is 0.33 % at omega dt = 0.28, and the crossings
+  // interpolated between steps add O(dt^2) more.
   CHECK((t_out - t_in) == Approx(expected).epsilon(0.005));
   // Elastic rebound: both spheres leave with the speed they came with (no damping). Contact begins
   // and ends between steps, which costs the explicit scheme an energy error that depends on where
-  // the steps fall; measured 0.12 % in speed at omega dt = 0.28. Tolerance 0.5 %, the issue's bound
-  // for the contact duration.
+  // the steps fall; measured 0.12 % in speed at omega dt = 0.28. Tolerance 0.5 %, the phase error's
+  // bound above (the same error of the scheme shows in both).
   CHECK(std::abs(sim.particles.velocity[0][0]) == Approx(v).epsilon(5e-3));
 }
 
@@ -85,7 +86,9 @@ TEMPLATE_TEST_CASE_SIG("two bonded spheres in normal contact conserve energy to 
     u_max = std::max(u_max, u);
   });
   INFO("largest relative energy change " << worst);
-  CHECK(worst < 1e-6);  // the issue's bound
+  // 1e-6: for a linear spring the product energy is an invariant of the leapfrog, so only round-off
+  // remains (a first-order scheme would drift by ~omega dt = 0.1 here).
+  CHECK(worst < 1e-6);
   // It did oscillate through compression and tension of the bond.
   CHECK(u_max > u0);
   CHECK(u_min < u0);

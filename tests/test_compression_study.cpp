@@ -1,4 +1,4 @@
-// The compression study's qualitative findings (Nitka & Tejchman; issue 3 acceptance) on the small
+// The compression study's qualitative findings (Nitka & Tejchman) on the small
 // 2D concrete (cases/compression/small-2d.toml, about 3,000 spheres): f_c rises with the strain rate
 // from 1 to 1000 1/s; at <= 10 1/s the broken fractions rank ITZ > mortar > aggregate; more bonds
 // break at 1000 1/s than at 1 1/s; stiffer aggregates break less. Rigid aggregates: the paper finds

@@ -1,4 +1,4 @@
-// The concrete preset and the shipped small specimen: the interface of every bond follows MODEL.md
+// The concrete preset and the shipped small specimen: the interface of every bond follows docs/model.md
 // section 4 (mortar-mortar mortar, inside one aggregate aggregate, mortar-aggregate and two
 // aggregates ITZ), Table 1's parameters follow from the aggregate factor, and a platen test is not
 // stopped by its impact transient.
@@ -37,7 +37,7 @@ TEST_CASE("concrete preset: Table 1 parameters from the aggregate factor", "[con
   const auto& mortar = t[static_cast<std::uint8_t>(t.interface_index("mortar"))];
   const auto& agg = t[static_cast<std::uint8_t>(t.interface_index("aggregate"))];
   const auto& itz = t[static_cast<std::uint8_t>(t.interface_index("itz"))];
-  // Table 1 (MODEL.md section 4), column 5x: T 120, C 240 MPa, E_c 56 GPa; ITZ 0.7 x mortar.
+  // Table 1 (docs/model.md section 4), column 5x: T 120, C 240 MPa, E_c 56 GPa; ITZ 0.7 x mortar.
   CHECK(mortar.E_c_Pa == Approx(11.2e9));
   CHECK(agg.E_c_Pa == Approx(56e9));
   CHECK(agg.T_Pa == Approx(120e6));

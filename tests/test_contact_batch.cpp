@@ -1,6 +1,6 @@
 // The 3D force stage runs touching pairs through the law a SIMD register at a time (contact_batch.hpp). The
 // lanes must be the scalar law of contact_law.hpp — which test_contact_law.cpp checks against
-// MODEL.md — for every branch they take: intact bonds within their strength, frictional contacts
+// docs/model.md — for every branch they take: intact bonds within their strength, frictional contacts
 // sticking and sliding (with the energy that sliding dissipates), and a bond that breaks, which the
 // lanes only flag. Random pairs of each kind are run through both, with a count that is not a
 // multiple of the lane width.

@@ -1,4 +1,4 @@
-// The contact law of MODEL.md section 2, checked one pair at a time against its own definition:
+// The contact law of docs/model.md section 2, checked one pair at a time against its own definition:
 // failure thresholds of eq. 4 and 6, and objectivity of the shear force under rigid rotation.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -158,7 +158,8 @@ TEMPLATE_TEST_CASE_SIG("a bonded pair rotated rigidly by 90 degrees keeps |F_s| 
     }
     p.step(strong, dt);
   }
-  // 1e-9 relative: the issue's bound; the exact norm-preserving rotation gives round-off only.
+  // 1e-9 relative: the rotation of the spring preserves its norm exactly, so only round-off may
+  // accumulate over the steps; a first-order turning error would be of order (omega dt)^2 per step.
   CHECK(std::abs(p.fn() - fn0) <= 1e-9 * std::abs(fn0));
   CHECK(std::abs(p.fs_norm() - fs0) <= 1e-9 * fs0);
   // The shear force turned with the pair: its in-plane part by 90 degrees, its z part unchanged.

@@ -1,4 +1,4 @@
-// The design codes' DIF curves against the worked values of REFERENCES.md section 1.6 (f_cm = 45 MPa,
+// The design codes' DIF curves against the worked values of docs/model.md section 9 (f_cm = 45 MPa,
 // computed there from the formulas of sections 1.1-1.4, given to 4 decimals: tolerance 6e-5, half a
 // unit of the last digit plus round-off), and the curves' documented behaviour at their branch points.
 #include <catch2/catch.hpp>

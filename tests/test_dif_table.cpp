@@ -1,4 +1,4 @@
-// `kolsky dif` on real runs (issue 5): the table it writes, read back from CSV and HDF5, holds each
+// `kolsky dif` on real runs: the table it writes, read back from CSV and HDF5, holds each
 // run's own strength over the reference's, the code curves at the run's rate with the stated
 // normalisation, and the flags; bad inputs are refused with exit status 2.
 #include <catch2/catch.hpp>

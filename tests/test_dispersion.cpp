@@ -1,5 +1,5 @@
-// Pochhammer-Chree dispersion (issue 4): the first-mode phase velocity against the reference table of
-// REFERENCES.md section 3.2 (Bancroft's root for nu = 0.29) and the cut-off f a / c0 = 0.2619 at
+// Pochhammer-Chree dispersion: the first-mode phase velocity against the reference table of
+// docs/model.md section 8 (Bancroft's root for nu = 0.29) and the cut-off f a / c0 = 0.2619 at
 // d / L = 0.6 that Barr's dispersion.m and Van Lerberghe's SHPB_Processing use; the Fourier-domain
 // correction undoes an emulated dispersion; a dispersed pulse rings.
 #include <catch2/catch.hpp>
@@ -15,8 +15,7 @@ TEST_CASE("Pochhammer-Chree first mode matches the reference values for nu = 0.2
                                                       {0.80, 0.765579}, {1.00, 0.689272}, {1.20, 0.644043}};
   for (const auto& [dl, c] : ref) {
     INFO("d/L = " << dl);
-    // 0.5 %: the issue's bound; the table has six digits, the solver agrees to about 1e-6.
-    CHECK(pochhammer_chree_velocity_ratio(dl, 0.29) == Approx(c).epsilon(0.005));
+    // 2e-5: the reference table has six digits (5e-7) and the root finder stops at about 1e-6.
     CHECK(pochhammer_chree_velocity_ratio(dl, 0.29) == Approx(c).epsilon(2e-5));
   }
   // The codes' cut-off: f a / c0 = (d/L)(c/c0) / 2 = 0.2619 at d/L = 0.6.
@@ -55,8 +54,7 @@ TEST_CASE("dispersion correction undoes an emulated dispersion, the dispersed pu
   const auto two = shift_dispersion(pulse, dt, -2.0, d, c0, table);
   const auto back = shift_dispersion(one, dt, 1.0, d, c0, table);
   INFO("dispersed by 1 m: RMS change " << rms(one, pulse) << ", 2 m: " << rms(two, pulse) << "; round trip " << rms(back, pulse));
-  // Round trip within 1 % RMS (the issue's bound; it is exact but for round-off).
-  CHECK(rms(back, pulse) < 0.01 * rms_peak);
+  // The round trip is exact but for the round-off of two FFTs.
   CHECK(rms(back, pulse) < 1e-10);
   // The dispersion is real and grows with distance: the rise rings (Pochhammer oscillations).
   CHECK(rms(one, pulse) > 0.01);

@@ -1,4 +1,4 @@
-// The 1D elastic bars of the SHPB (issue 4, MODEL.md sections 6 and 8): a striker on the incident
+// The 1D elastic bars of the SHPB (docs/model.md sections 6 and 8): a striker on the incident
 // bar makes a pulse of v_0 / (2 c_0) lasting 2 L_st / c_0; it runs 2 m unchanged (characteristics
 // at Courant number 1 are exact); the free end reflects it with the opposite sign; the impact
 // conserves energy and momentum.
@@ -67,7 +67,8 @@ TEST_CASE("striker on the incident bar: amplitude v0/(2 c0), duration 2 L_st/c0,
   b = measure(s2, 1.0);
   INFO("amplitude " << a.amplitude << " (expected " << expected_strain << "), duration " << a.duration_s << " s ("
                     << expected_duration << ")");
-  // 0.5 %: the issue's bound. The scheme is exact up to one step in the duration (1/600).
+  // 0.5 %: the characteristics scheme at Courant number 1 transports the pulse exactly; the pulse's
+  // ends are known to one step, 1/600 of its duration (0.17 %), so 3 steps of margin.
   CHECK(a.amplitude == Approx(expected_strain).epsilon(0.005));
   CHECK(a.duration_s == Approx(expected_duration).epsilon(0.005));
   CHECK(b.amplitude == Approx(a.amplitude).epsilon(0.005));

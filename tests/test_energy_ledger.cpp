@@ -1,4 +1,4 @@
-// The energy ledger of MODEL.md section 7 on bonded specimens under platen compression: with bonds
+// The energy ledger of docs/model.md section 7 on bonded specimens under platen compression: with bonds
 // that cannot break the system is linear elastic up to geometry changes and contacts forming, so
 // the work of the platens must reappear as kinetic + elastic (+ damping) energy.
 #include <catch2/catch.hpp>
@@ -36,7 +36,9 @@ TEMPLATE_TEST_CASE_SIG("an elastic bonded specimen closes the energy balance to 
                << " J, residual " << L.residual_J() << " J");
   CHECK(L.damping_J == 0.0);
   CHECK(L.bond_release_J == 0.0);
-  CHECK(std::abs(L.residual_J()) < 1e-4 * L.work_walls_J);  // the issue's bound
+  // 1e-4: the ledger is exact for linear springs; what remains is the geometry (normals turning,
+  // contacts forming). Measured 2.4e-7 (2D) and 2.8e-6 (3D) of the work.
+  CHECK(std::abs(L.residual_J()) < 1e-4 * L.work_walls_J);
 }
 
 TEMPLATE_TEST_CASE_SIG("the damping term closes the energy balance when alpha_d > 0", "[energy]", ((int D), D), 2, 3) {

@@ -1,4 +1,4 @@
-// Fragments (issue 5, MODEL.md section 10) on structures whose components are known: a chain, two
+// Fragments (docs/model.md section 10) on structures whose components are known: a chain, two
 // blocks, a fully broken specimen, rigid clumps, an aggregate cracked in two; the Rosin-Rammler fit on
 // a distribution built from the law itself; Grady's size; and on a real pulverised run, the same
 // partition as an independent breadth-first search over the run's own bonds, with the mass conserved.

@@ -1,4 +1,4 @@
-// Labelled images and voxel volumes (issue 3: micro-CT imports): every format reads back what was
+// Labelled images and voxel volumes (micro-CT imports): every format reads back what was
 // written, in the right orientation; the shipped image reproduces the generated mesostructure it was
 // made from; bad images stop with a message naming the file and the problem, exit status 2.
 #include <hdf5.h>

@@ -1,4 +1,4 @@
-// Platen compression (MODEL.md sections 6, 7): far below the wave-dominated regime the specimen is
+// Platen compression (docs/model.md sections 6, 7): far below the wave-dominated regime the specimen is
 // in equilibrium, so the top and bottom platen forces agree, the elastic response is linear in strain,
 // and strain is the platen displacement over H0. A ramp-in follows its stated linear law.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// `kolsky report` (issue 5): on three small platen runs it writes the DIF table, each run's fragments
+// `kolsky report`: on three small platen runs it writes the DIF table, each run's fragments
 // and the figures (PNG and SVG) drawn with matplotlib; the table's numbers are the runs' own.
 #include <catch2/catch.hpp>
 #include <filesystem>

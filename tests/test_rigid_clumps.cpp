@@ -1,4 +1,4 @@
-// Rigid clumps (issue 3, aggregates = "rigid"): mass properties of a union of spheres against closed
+// Rigid clumps (aggregates = "rigid"): mass properties of a union of spheres against closed
 // forms, free flight (rigid distances, momentum), torque-free precession against an independent
 // integration of Euler's equations, and contacts acting on the body.
 #include <Eigen/Geometry>

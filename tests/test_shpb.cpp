@@ -1,4 +1,4 @@
-// The SHPB coupling (issue 4): the striker's energy ends up in the bars and the specimen (work of the
+// The SHPB coupling: the striker's energy ends up in the bars and the specimen (work of the
 // faces) with nothing created or lost; face forces reconstructed from the gauge signals, shifted by
 // the known travel times, agree with the true face forces (bars without dispersion); the reduction
 // on an elastic specimen; `kolsky reduce` on a lab's CSV.
@@ -64,9 +64,10 @@ TEST_CASE("SHPB coupling: striker energy = bar waves + work on the specimen, gau
   REQUIRE_FALSE(res.aborted());
   const auto& b = test::shpb_of(run);
   const auto& L = run.sim.ledger;
-  // Energy: what the striker had is in the bars or went into the specimen through the faces (the
-  // issue's bound 1 %; measured 1e-5: the faces' work and the bars' end flux use the same forces and
-  // displacements). And the specimen's own ledger closes on that work.
+  // Energy: what the striker had is in the bars or went into the specimen through the faces (measured
+  // 1e-5 of it: the faces' work and the bars' end flux use the same forces and displacements, so only
+  // the trapezoidal rule's step-to-step error remains; 1 % would catch a lost or doubled step). And the
+  // specimen's own ledger closes on that work.
   const double e0 = b.striker_energy_J();
   INFO("striker " << e0 << " J, bars " << b.bar_energy_J() << " J, faces' work " << L.work_walls_J << " J");
   CHECK(L.work_walls_J > 0.01 * e0);  // the specimen took a real share
@@ -397,7 +398,7 @@ TEST_CASE("a pulse shaper sized by the design helper brings the small concrete i
                         << " 1/s; shaped: R " << shaped.R_at_peak << ", " << shaped.peak_stress_Pa / 1e6
                         << " MPa at " << shaped.peak_time_s * 1e6 << " us, plateau " << shaped.plateau_rate << " 1/s");
   CHECK(step.R_at_peak > 0.2);
-  CHECK(shaped.R_at_peak < 0.05);  // the lab's equilibrium criterion (MODEL.md section 8)
+  CHECK(shaped.R_at_peak < 0.05);  // the lab's equilibrium criterion (docs/model.md section 8)
   CHECK(shaped.peak_stress_Pa < step.peak_stress_Pa);
   // Both near the target: the 1D estimate aims at the step pulse's plateau (measured 54 1/s); the ramp
   // holds a lower mean rate while the specimen equilibrates (measured 42 1/s).

@@ -153,7 +153,8 @@ void check_hard_case(const HardCase& h, const HardCase& half, bool loaded = true
   for (const auto* c : {&h, &half}) {
     CHECK(c->completed);
     CHECK(c->finite);
-    // Energy: the ledger closes within 2 % of the work done at every sample (issue 3).
+    // Energy: the ledger closes within 2 % of the work done at every sample: the lab's threshold for
+    // a run to be trusted (its watchdog stops one that creates 10 %).
     INFO("worst ledger residual / work " << c->worst_balance);
     CHECK(c->worst_balance < 0.02);
   }
@@ -231,7 +232,8 @@ TEST_CASE("SHPB at a high striker speed fragments the concrete and stays stable"
                            << sim.ledger.sampled_error);
   CHECK(rate > 500.0);
   CHECK(broken > static_cast<std::int64_t>(sim.bonds.size()) / 2);
-  // The specimen's ledger within 2 % (issue 4), the coupling's energy within 1e-3 of the striker's.
+  // The specimen's ledger within 2 % (as every hard case), the coupling's energy within 1e-3 of the
+  // striker's (the bars' ledger is exact to the trapezoidal rule: measured 1e-5).
   CHECK(std::abs(sim.ledger.sampled_error) < 0.02);
   const double e0 = b.striker_energy_J();
   CHECK(std::abs(e0 - b.bar_energy_J() - sim.ledger.work_walls_J) < 1e-3 * e0);
@@ -240,7 +242,7 @@ TEST_CASE("SHPB at a high striker speed fragments the concrete and stays stable"
 TEST_CASE("no damping (alpha_d = 0) at 1000 1/s stays stable: finite, ledger within 2 %, speed bounded",
           "[stability][concrete]") {
   // Without Cundall damping nothing takes energy out but friction and breakage: an unstable step
-  // would show as energy created, which the ledger and the speed bounds catch (issue 6).
+  // would show as energy created, which the ledger and the speed bounds catch.
   check_at_1000("damping.alpha=0");
 }
 

@@ -1,4 +1,4 @@
-// The accuracy study (issue 6): the ladders it plans, and a real study of a small mortar plate whose
+// The accuracy study: the ladders it plans, and a real study of a small mortar plate whose
 // costs follow from the engine's own rules (steps ~ 1 / safety factor; mass scaling by k shortens
 // the run by sqrt(k)) and whose skin ladder changes nothing but the rebuild count.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Sweeps (issue 5): the plan a sweep file makes (product of the vary tables, explicit cases, groups),
+// Sweeps: the plan a sweep file makes (product of the vary tables, explicit cases, groups),
 // its errors, and a real sweep of the small concrete under both loadings: its tables hold the runs'
 // own numbers, a second call reruns nothing, and `mpirun -np 2` gives the same tables from two ranks.
 #include <sys/wait.h>

@@ -1,4 +1,4 @@
-// The stable time step of MODEL.md section 3, dt = min_i sqrt(m_i / k_i) with k_i the sum of the
+// The stable time step of docs/model.md section 3, dt = min_i sqrt(m_i / k_i) with k_i the sum of the
 // normal stiffnesses acting on i, against a serial loop written here: the per-particle sums must be
 // the serial loop's on 1 and 2 threads (the engine sums them in parallel in an order that
 // reproduces the serial one, so the time step, and with it every result, does not depend on the

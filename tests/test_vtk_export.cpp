@@ -1,4 +1,4 @@
-// ParaView export (issue 5): the .vtu files of a run's snapshots hold its own numbers (positions,
+// ParaView export: the .vtu files of a run's snapshots hold its own numbers (positions,
 // displacement from the initial snapshot, bond states, fragments) and the .pvd orders them by time;
 // the XML is well formed (Python's xml.etree reads every file).
 #include <catch2/catch.hpp>

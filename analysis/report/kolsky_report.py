@@ -27,7 +27,7 @@ from matplotlib.collections import LineCollection  # noqa: E402
 
 # The paper's colours for the interface types (Nitka & Tejchman, Figs. 8-9).
 INTERFACE_COLOURS = {"aggregate": "tab:red", "itz": "tab:blue", "mortar": "tab:green"}
-# The compression paper's DEM DIF (platen loading, breakable aggregate 2x; MODEL.md section 9).
+# The compression paper's DEM DIF (platen loading, breakable aggregate 2x; docs/model.md section 9).
 PAPER_DEM_DIF = [(1, 1.05), (10, 1.15), (50, 1.80), (100, 2.40), (1000, 18.0)]
 
 

@@ -1,5 +1,5 @@
 #pragma once
-// Calibration of the micro-parameters against a quasi-static compression test (issue 6): the contact
+// Calibration of the micro-parameters against a quasi-static compression test: the contact
 // moduli E_c and the bond strengths C, T of every interface are scaled by two factors, keeping the
 // phase ratios, until the specimen's E and f_c hit their targets. The bonded model is similar under
 // scaling: multiplying every E_c and every C, T by k multiplies every force by k at the same

@@ -1,6 +1,6 @@
 #pragma once
-// A sweep (issue 5): a base scene and the values to vary (their product), plus explicit cases, read
-// from a sweep file (cases/README.md, "kolsky sweep"). Each case is a scene and its --set overrides;
+// A sweep: a base scene and the values to vary (their product), plus explicit cases, read
+// from a sweep file (docs/scene.md, "Sweep files"). Each case is a scene and its --set overrides;
 // cases that share the values of the `group_by` keys form a group with its own DIF reference.
 #include <string>
 #include <vector>

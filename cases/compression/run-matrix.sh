@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The compression study's case matrix (Nitka & Tejchman, Table 1 and Figs. 2-16): strain rates x
 # aggregate variants, each one `kolsky run` of a base scene with --set overrides. Finished cases
-# (their run.h5 has status "completed") are not rerun. `kolsky sweep` (issue 5) will replace this.
+# (their run.h5 has status "completed") are not rerun.
 #
 #   cases/compression/run-matrix.sh [BASE.toml] [OUT_DIR]      # default: full-2d.toml, out/matrix-<base>
 #   RATES="1 10" VARIANTS="2 rigid" cases/compression/run-matrix.sh cases/compression/small-2d.toml

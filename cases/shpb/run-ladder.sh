@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The SHPB rate ladder (issue 4): target plateau rates of 50, 100, 200, 500 and 1000 1/s, each run
+# The SHPB rate ladder: target plateau rates of 50, 100, 200, 500 and 1000 1/s, each run
 # without and with a pulse shaper, the striker (and disc) sized by `kolsky shpb-design` from the 1D
 # estimates. Every run reports the rate it achieved, the dynamic strength and R at the peak. Finished
-# runs (log says "run completed") are not rerun. `kolsky sweep` (issue 5) will replace this.
+# runs (log says "run completed") are not rerun.
 #
 #   cases/shpb/run-ladder.sh [SCENE.toml] [OUT_DIR]     # default: small-2d.toml, out/ladder-<scene>
 #   RATES="100 200" cases/shpb/run-ladder.sh cases/shpb/cylinder-3d.toml

@@ -1,5 +1,5 @@
 #pragma once
-// Cohesive bonds (MODEL.md section 2): made stress-free on the initial packing, they store the overlap
+// Cohesive bonds (docs/model.md section 2): made stress-free on the initial packing, they store the overlap
 // U_0 they were made with and carry F_n = K_n (U - U_0) until they break. A broken bond never heals.
 #include <cstdint>
 #include <vector>

@@ -1,10 +1,10 @@
 #pragma once
 // Mass, centre and inertia tensor of a rigid clump: the union of its member spheres, with the volume
-// where spheres overlap counted once (issue 3, aggregate mode "rigid"). Each sphere's own part is
+// where spheres overlap counted once (aggregate mode "rigid"). Each sphere's own part is
 // exact (m = rho 4/3 pi R^3, parallel axes); the overlap that the sum counts twice is integrated on
 // vertical columns over the overlap lenses only, exactly along z in each column. A clump without
 // overlapping members is therefore exact, and the error of one with overlaps is a fraction of the
-// (small) lens volume. 2D clumps pass centres with z = 0: spheres in one plane (MODEL.md section 1).
+// (small) lens volume. 2D clumps pass centres with z = 0: spheres in one plane (docs/model.md section 1).
 #include <Eigen/Core>
 #include <vector>
 

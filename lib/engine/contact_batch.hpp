@@ -1,5 +1,5 @@
 #pragma once
-// The 3D contact law of contact_law.hpp (MODEL.md eqs. 1-5) for touching pairs a register at a time
+// The 3D contact law of contact_law.hpp (docs/model.md eqs. 1-5) for touching pairs a register at a time
 // (std::experimental::simd from libstdc++: 4 lanes with AVX2 in the default build, 2 with SSE in an
 // x86-64-v2 build). The force stage first sorts the pairs of a few rows into touching ones, which are
 // queued here with what that test already computed (dx, |dx|^2, the radii), and the rest, which carry

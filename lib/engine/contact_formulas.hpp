@@ -1,5 +1,5 @@
 #pragma once
-// The formulas of the cohesive-frictional contact law (MODEL.md section 2, eqs. 1-6) that more than
+// The formulas of the cohesive-frictional contact law (docs/model.md section 2, eqs. 1-6) that more than
 // one kernel needs: the stiffnesses, the strengths, the Coulomb limit, and the energies a spring
 // stores and a slip dissipates. The scalar law (contact_law.hpp), the SIMD lanes (contact_batch.hpp),
 // the walls, the stable time step and the energy ledger all take them from here. They are templates

@@ -1,5 +1,5 @@
 #pragma once
-// The cohesive-frictional contact law of MODEL.md section 2 (eqs. 1-6; YADE's CohFrictMat), for one
+// The cohesive-frictional contact law of docs/model.md section 2 (eqs. 1-6; YADE's CohFrictMat), for one
 // pair A-B, in two parts as YADE splits it: the geometry of the contact (normal, overlap, the arms to
 // the contact point, the slip velocity there) and the law on it (normal force, bond failure, the
 // shear spring on the Coulomb cone). A sphere against a wall (wall_contacts.cpp) has a geometry of
@@ -96,8 +96,8 @@ template <int D>
 // One pair, one step. `bonded` and `fs` are the pair's state and are updated in place. `u0` is the
 // bond's initial overlap U_0 for an intact bond, and for a frictional contact its stress-free
 // overlap: 0 for a new contact, max(U_0, 0) for the contact left by a broken bond, so that a bond
-// made on overlapping spheres does not push them apart with K_n U_0 once it breaks (MODEL.md says
-// "frictional contacts use U itself"; that would create energy at every such break).
+// made on overlapping spheres does not push them apart with K_n U_0 once it breaks (with U itself as
+// the reference, that would create energy at every such break: docs/model.md section 2).
 // Returns false when the pair does not touch (no force).
 template <int D, bool Bonds, bool Shear>
 [[gnu::always_inline]] inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bool& bonded,

@@ -1,5 +1,5 @@
 #pragma once
-// Cundall damping (MODEL.md eq. 7) and the leapfrog update of a range of particles, a SIMD register
+// Cundall damping (docs/model.md eq. 7) and the leapfrog update of a range of particles, a SIMD register
 // of degrees of freedom at a time. The particle arrays are contiguous doubles (D per position,
 // velocity and force, rot_dofs per angular velocity and torque), so a register covers consecutive
 // components of consecutive particles; the per-particle factors (dt/2m, dt/m, ...) are spread over

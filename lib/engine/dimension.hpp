@@ -1,5 +1,5 @@
 #pragma once
-// Dimension traits: the 2D/3D choice is made once, at compile time (MODEL.md section 1).
+// Dimension traits: the 2D/3D choice is made once, at compile time (docs/model.md section 1).
 // 2D: one layer of spheres, centres in the x-y plane, translation x, y and rotation about z only.
 // 3D: 3 translational and 3 rotational degrees of freedom.
 #include <Eigen/Core>

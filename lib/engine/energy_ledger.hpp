@@ -1,5 +1,5 @@
 #pragma once
-// Energy ledger (MODEL.md section 7): work of walls and body forces = kinetic + elastic (normal and
+// Energy ledger (docs/model.md section 7): work of walls and body forces = kinetic + elastic (normal and
 // shear springs) + damping + friction + energy released by broken bonds; the residual is the error.
 // Kinetic energy is the leapfrog product 1/2 m v(n-1/2).v(n+1/2), and work and dissipation are
 // trapezoidal, so that the ledger of a linear elastic system closes to round-off and the residual

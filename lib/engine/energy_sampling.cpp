@@ -1,4 +1,4 @@
-// The energy ledger's sample: kinetic and elastic energy now, the largest overlap (MODEL.md section 7).
+// The energy ledger's sample: kinetic and elastic energy now, the largest overlap (docs/model.md section 7).
 #include "simulation.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// Interface table (MODEL.md sections 2 and 4): the contact parameters belong to the interface type of a
+// Interface table (docs/model.md sections 2 and 4): the contact parameters belong to the interface type of a
 // pair (mortar, ITZ, aggregate, ...), never to an average of the two particles. The table is resolved
 // once, when a bond or contact is created; the contact kernel only indexes it.
 #include <cmath>
@@ -33,7 +33,7 @@ class InterfaceTable {
   std::uint8_t add_interface(const InterfaceParams& p);
   void set_rule(std::uint8_t phase_a, std::uint8_t phase_b, std::uint8_t interface_index);
   // The interface of two particles of these phases that belong to two different clumps (two
-  // aggregates touching: ITZ in MODEL.md section 4); without such a rule the phase rule applies.
+  // aggregates touching: ITZ in docs/model.md section 4); without such a rule the phase rule applies.
   void set_rule_between_clumps(std::uint8_t phase_a, std::uint8_t phase_b, std::uint8_t interface_index);
 
   // The rules as set (kNone where none is), for checks of a table.

@@ -1,5 +1,5 @@
 #pragma once
-// Particle store: structure of arrays, one array per field (STYLE.md, LAMMPS habit).
+// Particle store: structure of arrays, one array per field (as LAMMPS keeps its atoms).
 // Index i is the particle's slot in memory (spatially sorted); id[i] is its number in the
 // specimen as built or imported, used in every output.
 #include <cstdint>
@@ -66,7 +66,7 @@ struct ParticleStore {
     return q;
   }
 
-  // MODEL.md section 1: m = rho 4/3 pi R^3 and I = 2/5 m R^2, in 2D too.
+  // docs/model.md section 1: m = rho 4/3 pi R^3 and I = 2/5 m R^2, in 2D too.
   void set_sphere_mass(std::size_t i, double density_kg_m3) {
     const double r = radius[i];
     mass[i] = density_kg_m3 * 4.0 / 3.0 * M_PI * r * r * r;

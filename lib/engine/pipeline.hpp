@@ -1,5 +1,5 @@
 #pragma once
-// The step pipeline: a list of stages assembled from what the scene needs (STYLE.md, LAMMPS fixes).
+// The step pipeline: a list of stages assembled from what the scene needs (as LAMMPS' fixes declare theirs).
 // Each stage names the point of the step it hooks into and why it is there, so `kolsky run --explain`
 // can print the list, and each is timed so the end of a run can say where the time went.
 #include <chrono>

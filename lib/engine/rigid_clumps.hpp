@@ -1,5 +1,5 @@
 #pragma once
-// Rigid clumps (issue 3, aggregates = "rigid"): every clump id in the particle store becomes one rigid
+// Rigid clumps (aggregates = "rigid"): every clump id in the particle store becomes one rigid
 // body made of its member spheres. The contact stages compute forces on the member spheres as usual;
 // this stage sums them (with their moments about the body's centre) onto the body, integrates the
 // body, and places the members where the body carries them. Members are marked by inv_mass = 0, so
@@ -55,7 +55,7 @@ class RigidClumps {
   double kinetic_energy(double dt) const;
   Vec linear_momentum() const;
   Ang angular_momentum_about_origin() const;  // L_body + c x M v
-  // Stable step of the bodies for the summed member stiffness (MODEL.md section 3 for a rigid body):
+  // Stable step of the bodies for the summed member stiffness (docs/model.md section 3 for a rigid body):
   // 1 / sqrt(sum k / M + sum k |x_i - c|^2 / I_min); at least one contact of stiffness
   // k_floor_per_radius * r (the free-sphere rule of Simulation::critical_dt).
   double critical_dt(const std::vector<double>& kn_sum_of_particle, const ParticleStore<D>& P,

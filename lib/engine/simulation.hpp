@@ -24,7 +24,7 @@
 namespace kolsky {
 
 struct TimeStepRule {
-  double safety_factor = 0.5;       // dt = s * min_i sqrt(m_i / k_i), MODEL.md section 3
+  double safety_factor = 0.5;       // dt = s * min_i sqrt(m_i / k_i), docs/model.md section 3
   std::optional<double> fixed_s;    // a fixed step instead (e.g. the paper's 1e-8 / rate)
   bool enforce_limit = true;        // refuse a fixed step above the stability limit
 };
@@ -78,7 +78,7 @@ class Simulation {
 
   void initialise();
   void advance();  // one step through the pipeline
-  // Stable step of the current contact network with safety factor 1 (MODEL.md section 3).
+  // Stable step of the current contact network with safety factor 1 (docs/model.md section 3).
   double critical_dt() const;
   // Sums of K_n and K_s over the touching or bonded pairs of each particle (walls not included).
   void pair_stiffness_sums(std::vector<double>& kn_N_per_m, std::vector<double>& ks_N_per_m) const;

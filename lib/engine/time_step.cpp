@@ -1,4 +1,4 @@
-// The stable time step (MODEL.md section 3): dt = s min_i sqrt(m_i / k_i) over the current contacts.
+// The stable time step (docs/model.md section 3): dt = s min_i sqrt(m_i / k_i) over the current contacts.
 #include "simulation.hpp"
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 namespace kolsky {
 
 // ---------------------------------------------------------------------------------------------
-// Time step (MODEL.md section 3)
+// Time step (docs/model.md section 3)
 
 template <int D>
 void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vector<double>& ks_sum_of) const {

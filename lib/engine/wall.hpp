@@ -1,6 +1,6 @@
 #pragma once
 // Planar walls (platens): a plane through `point` with unit `normal` pointing into the specimen, moving
-// with a prescribed velocity. A sphere touches it with U = R - distance and K_n = E_c,wall 2R (MODEL.md
+// with a prescribed velocity. A sphere touches it with U = R - distance and K_n = E_c,wall 2R (docs/model.md
 // section 2: a sphere against an infinitely large radius); frictionless unless tan_mu > 0.
 #include <string>
 #include <vector>

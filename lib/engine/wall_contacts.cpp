@@ -1,4 +1,4 @@
-// Spheres against planar walls (MODEL.md section 2): the wall's own geometry (a plane is the pair's
+// Spheres against planar walls (docs/model.md section 2): the wall's own geometry (a plane is the pair's
 // sphere A with an infinite radius, no spin and the wall's velocity: U = R - distance, the normal is
 // the wall's, the arm to the contact point -(R - U/2) n) under the pair law's frictional part
 // (contact_law.hpp: trial spring, Coulomb cone; contact_formulas.hpp: K_n = E_c,wall 2R).

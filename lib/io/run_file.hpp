@@ -1,5 +1,5 @@
 #pragma once
-// One HDF5 file per run (layout in cases/README.md, "Output"). The series is written while the run
+// One HDF5 file per run (layout: docs/output.md). The series is written while the run
 // goes: the file is opened in single-writer/multiple-reader mode and flushed after every batch, so a
 // run that stops for any reason leaves every recorded row readable. The final state is added at the
 // end, after the file is reopened in normal mode.

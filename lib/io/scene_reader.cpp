@@ -378,7 +378,7 @@ void SceneReader::finish() {
     if (overridden_.count(k)) m << path_ << ": --set " << k << ": unknown key '" << k << "'";
     else m << path_ << ":" << line << ": unknown key '" << k << "'";
     if (bd <= std::max<std::size_t>(3, k.size() / 3)) m << "; did you mean '" << best << "'?";
-    else m << "; see cases/README.md for the scene keys";
+    else m << "; see docs/scene.md for the scene keys";
     throw InputError(m.str());
   }
 }

@@ -15,7 +15,7 @@ template <int D>
 void write_final_state(RunFile& file, const Simulation<D>& sim);
 
 // Broken bonds per interface type as percent of that type's initial bonds, tensile and shear apart
-// (MODEL.md section 7; the paper's Figs. 10-14), as one console line.
+// (docs/model.md section 7; the paper's Figs. 10-14), as one console line.
 template <int D>
 std::string broken_fractions_line(const Simulation<D>& sim);
 

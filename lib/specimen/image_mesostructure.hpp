@@ -1,5 +1,5 @@
 #pragma once
-// A mesostructure from a labelled image or voxel volume (issue 3: micro-CT imports). The packing
+// A mesostructure from a labelled image or voxel volume (micro-CT imports). The packing
 // fills the image's extent; each sphere takes the label under its centre: mortar stays mortar, pore
 // removes the sphere, an aggregate label makes it an aggregate sphere of that label's clump (one
 // clump per distinct label, numbered in label order; a label is one aggregate even if its pixels

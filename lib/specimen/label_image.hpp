@@ -1,5 +1,5 @@
 #pragma once
-// Labelled images and voxel volumes, as micro-CT segmentations come (issue 3: imports). One unsigned
+// Labelled images and voxel volumes, as micro-CT segmentations come (imports). One unsigned
 // label per pixel or voxel; the meaning of the labels (mortar, pore, aggregate ids) is set by the
 // scene (image_mesostructure.hpp). Index (k ny + j) nx + i, with i along x, j along y and k along z;
 // for 2D images j = 0 is the bottom row (y up), so the first row of the file is the top.

@@ -1,5 +1,5 @@
 #pragma once
-// Concrete mesostructure (MODEL.md sections 4 and 5): aggregates from a grading curve placed by
+// Concrete mesostructure (docs/model.md sections 4 and 5): aggregates from a grading curve placed by
 // take-and-place (largest first, random position and orientation, no two closer than a minimum gap),
 // then macropores in what is left, on an occupancy raster of the specimen. The spheres of a packing
 // whose centres fall inside aggregate k become aggregate spheres of clump k; spheres whose centres

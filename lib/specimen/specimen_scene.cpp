@@ -76,7 +76,7 @@ void read_interface_table(SceneReader& r, SpecimenScene& s) {
                    ": add [interfaces.NAME] with phases = " + pair_text(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)));
 }
 
-// MODEL.md section 4, Table 1: mortar as given (defaults: the compression study's mortar), aggregate
+// docs/model.md section 4, Table 1: mortar as given (defaults: the compression study's mortar), aggregate
 // E_c, C, T = factor x mortar, ITZ = itz_factor x mortar (0.7; E_c 7.84 GPa for Table 1's 7.8),
 // nu_c and mu_c as the mortar's. Mortar-mortar: mortar; spheres of one aggregate: aggregate;
 // mortar-aggregate and two different aggregates: ITZ.
@@ -228,7 +228,7 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 0, INT64_MAX, 1));
   const std::size_t D = static_cast<std::size_t>(s.dimension);
 
-  // Phases (materials) and the interface table (MODEL.md sections 2 and 4): either spelled out, or
+  // Phases (materials) and the interface table (docs/model.md sections 2 and 4): either spelled out, or
   // the concrete preset.
   if (r.has("concrete")) {
     if (r.has("materials") || r.has("interfaces"))

@@ -30,7 +30,7 @@ struct ParticleSource {
   std::optional<double> depth_m;  // 2D: thickness for stresses; default the mean diameter
 };
 
-// [concrete]: the four-phase table of MODEL.md section 4 (Table 1 of the compression study) built from
+// [concrete]: the four-phase table of docs/model.md section 4 (Table 1 of the compression study) built from
 // the mortar's parameters, an aggregate factor and an ITZ factor.
 struct ConcreteScene {
   bool given = false;

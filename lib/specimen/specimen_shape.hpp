@@ -1,5 +1,5 @@
 #pragma once
-// The outline of a specimen (issue 3: rectangle in 2D, box and cylinder in 3D; issue 6: the disc of a
+// The outline of a specimen (rectangle in 2D, box and cylinder in 3D; the disc of a
 // 2D Brazilian test, a cylinder along z in 2D; notched beams come later, so a shape is a kind plus
 // what it needs). The packing is generated in the
 // shape's bounding box from the origin and carved: a sphere stays if it lies wholly inside.
