@@ -102,6 +102,27 @@ struct CommandResult {
   std::string out, err;
 };
 
+// Runs a command's entry point with std::cout and std::cerr captured (restored on the way out).
+template <class Command>
+CommandResult captured(Command&& command) {
+  std::ostringstream o, e;
+  auto* old_out = std::cout.rdbuf(o.rdbuf());
+  auto* old_err = std::cerr.rdbuf(e.rdbuf());
+  CommandResult r;
+  try {
+    r.status = command();
+  } catch (...) {
+    std::cout.rdbuf(old_out);
+    std::cerr.rdbuf(old_err);
+    throw;
+  }
+  std::cout.rdbuf(old_out);
+  std::cerr.rdbuf(old_err);
+  r.out = o.str();
+  r.err = e.str();
+  return r;
+}
+
 // Runs `kolsky run` in-process (the run layer's run_scene) with its output and errors captured.
 inline CommandResult run_kolsky(const std::string& scene, const std::string& out_dir, int threads = 0,
                                 const std::vector<std::string>& overrides = {}, bool explain = false) {

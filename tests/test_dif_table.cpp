@@ -47,14 +47,9 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::string& path
 }
 
 int dif_quiet(const DifCommandOptions& o, std::string* err = nullptr) {
-  std::ostringstream out, e;
-  auto* old_out = std::cout.rdbuf(out.rdbuf());
-  auto* old_err = std::cerr.rdbuf(e.rdbuf());
-  const int status = dif_command(o);
-  std::cout.rdbuf(old_out);
-  std::cerr.rdbuf(old_err);
-  if (err) *err = e.str();
-  return status;
+  const auto r = test::captured([&] { return dif_command(o); });
+  if (err) *err = r.err;
+  return r.status;
 }
 
 }  // namespace

@@ -5,8 +5,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
-#include <sstream>
 
 #include "dif_command.hpp"
 #include "dif_table.hpp"
@@ -175,14 +173,9 @@ TEST_CASE("a loading registered from one file runs, explains itself and is table
   DifCommandOptions o;
   o.inputs = {dir + "/slow", dir + "/fast"};
   o.output = dir + "/dif";
-  std::ostringstream out, err;
-  auto* old_out = std::cout.rdbuf(out.rdbuf());
-  auto* old_err = std::cerr.rdbuf(err.rdbuf());
-  const int status = dif_command(o);
-  std::cout.rdbuf(old_out);
-  std::cerr.rdbuf(old_err);
-  INFO(out.str() << err.str());
-  CHECK(status == 0);
-  CHECK_THAT(out.str(), Catch::Contains("toy") && Catch::Contains("reference (the slowest completed toy press run)"));
+  const auto dif = test::captured([&] { return dif_command(o); });
+  INFO(dif.out << dif.err);
+  CHECK(dif.status == 0);
+  CHECK_THAT(dif.out, Catch::Contains("toy") && Catch::Contains("reference (the slowest completed toy press run)"));
   CHECK(std::filesystem::exists(dir + "/dif.h5"));
 }

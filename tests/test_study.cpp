@@ -48,14 +48,9 @@ const Knob& knob(const std::vector<Knob>& ks, const std::string& name) {
 
 int study_quiet(StudyOptions o, std::string* text = nullptr) {
   o.program = KOLSKY_BINARY;
-  std::ostringstream out, err;
-  auto* old_out = std::cout.rdbuf(out.rdbuf());
-  auto* old_err = std::cerr.rdbuf(err.rdbuf());
-  const int status = study_command(o);
-  std::cout.rdbuf(old_out);
-  std::cerr.rdbuf(old_err);
-  if (text) *text = out.str() + err.str();
-  return status;
+  const auto r = test::captured([&] { return study_command(o); });
+  if (text) *text = r.out + r.err;
+  return r.status;
 }
 
 // study.csv as rows of named fields, quotes removed (no quoted commas in the fields read here).
