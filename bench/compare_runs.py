@@ -2,7 +2,7 @@
 """Compares two run.h5 files of the same scene bit for bit: every dataset of /series, the final state
 (/particles, /bonds), the snapshots and the loading's own groups, with NaN equal to NaN. Timings
 (/pipeline/seconds, /meta wall_seconds) and the build's own attributes are not compared; numbers in
-/meta that differ are listed. Exit 0 when the compared datasets are identical, 1 otherwise.
+/meta that differ, and a scene text that differs (its comments, say), are listed as notes. Exit 0 when the compared datasets are identical, 1 otherwise.
 
 usage: compare_runs.py A/run.h5 B/run.h5
 """
@@ -12,6 +12,8 @@ import h5py
 import numpy as np
 
 SKIP_DATASETS = {"/pipeline/seconds", "/pipeline/stage"}
+# The scene's text (the input: its comments may change) is compared apart, as a note.
+NOTE_DATASETS = {"/meta/scene"}
 SKIP_ATTRIBUTES = {"wall_seconds", "git_revision", "threads", "version", "instruction_set", "scene_path"}
 
 
@@ -44,6 +46,10 @@ def main():
         differ, compared = [], 0
         for name in sorted(set(da) | set(db)):
             if name in SKIP_DATASETS:
+                continue
+            if name in NOTE_DATASETS:
+                if name in da and name in db and not same(np.asarray(da[name][()]), np.asarray(db[name][()])):
+                    print(f"  note: {name} (the scene text) differs")
                 continue
             if name not in da or name not in db:
                 if name.startswith(("/series", "/particles", "/bonds", "/snapshots")):

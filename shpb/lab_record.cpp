@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/input_file.hpp"
 #include "io/run_file_reader.hpp"
 
 namespace kolsky {
@@ -49,6 +50,7 @@ void read_lab_record(SceneReader& r, BarSignals& sig, ReductionSetup& setup) {
     per_volt = 1.0 / (gain * v_exc * gf * bf);
   }
   const double sign = compression == "negative" ? -1.0 : 1.0;
+  require_input_file(file, "a CSV of gauge signals");
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open the signal file");
   std::string line;

@@ -35,6 +35,7 @@ add_executable(kolsky_tests
   test_calibrate.cpp
   test_brazilian.cpp
   test_loading_registry.cpp
+  test_bad_input.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_loadings kolsky_studies Catch2::Catch2 PNG::PNG)

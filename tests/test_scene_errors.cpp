@@ -57,7 +57,7 @@ TEST_CASE("every malformed scene file gives exit status 2 and a message naming l
 TEST_CASE("a scene file that does not exist is bad input too", "[input]") {
   const auto r = test::run_kolsky("/nonexistent/scene.toml", test::temp_dir("none"));
   CHECK(r.status == 2);
-  CHECK_THAT(r.err, Catch::Contains("/nonexistent/scene.toml") && Catch::Contains("cannot open"));
+  CHECK_THAT(r.err, Catch::Contains("/nonexistent/scene.toml") && Catch::Contains("found no such file"));
 }
 
 TEST_CASE("an output directory that cannot be created is bad input, not a crash", "[input]") {

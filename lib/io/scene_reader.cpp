@@ -9,6 +9,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "input_file.hpp"
+
 namespace kolsky {
 
 namespace {
@@ -83,6 +85,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 SceneReader::SceneReader(const std::string& path, const std::vector<std::string>& overrides) : path_(path) {
+  require_input_file(path, "a scene file (TOML)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the scene file");
   std::ostringstream ss;
@@ -109,6 +112,10 @@ void SceneReader::apply_override(const std::string& o) {
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set " + o + ": expected KEY=VALUE, e.g. --set platen.strain_rate=\"100 1/s\"");
   const std::string key = o.substr(0, eq), value = o.substr(eq + 1);
+  // One value: a newline (which could add tables, "10\n[evil]\nx = 1") is refused, not half-read.
+  if (value.find_first_of("\n\r") != std::string::npos)
+    throw InputError("--set " + key + ": expected one value (a number, string, boolean or array), found a value with a "
+                     "line break");
   toml::table parsed;
   try {
     const std::string source = "v = " + value;
@@ -116,6 +123,8 @@ void SceneReader::apply_override(const std::string& o) {
   } catch (const toml::parse_error&) {
     parsed = toml::table{{"v", value}};
   }
+  if (parsed.size() != 1 || !parsed.contains("v"))
+    throw InputError("--set " + key + ": expected one value (a number, string, boolean or array), found \"" + value + "\"");
   toml::table* t = root_;
   std::size_t start = 0;
   for (;;) {
@@ -168,8 +177,26 @@ int SceneReader::line_of(const std::string& key) const {
 
 void SceneReader::fail(const std::string& key, const std::string& expected, const std::string& found) const {
   std::ostringstream m;
-  if (overridden_.count(key)) m << path_ << ": --set " << key;  // no line: it came from the command line
-  else m << path_ << ":" << line_of(key);
+  const int line = line_of(key);
+  if (overridden_.count(key)) {
+    m << path_ << ": --set " << key;  // no line: it came from the command line
+  } else if (line == 0) {
+    // A key in a table that only a --set made (the file has no line for it): name that --set.
+    std::string made_by;
+    std::size_t longest = 0;
+    for (const auto& o : overridden_) {
+      const auto dot = o.rfind('.');
+      if (dot == std::string::npos) continue;
+      const std::string table = o.substr(0, dot + 1);
+      if (key.rfind(table, 0) == 0 && table.size() > longest) {
+        longest = table.size();
+        made_by = o;
+      }
+    }
+    m << path_ << ": in the table made by --set " << (made_by.empty() ? std::string("...") : made_by);
+  } else {
+    m << path_ << ":" << line;
+  }
   m << ": key '" << key << "': expected " << expected << ", found " << found;
   throw InputError(m.str());
 }

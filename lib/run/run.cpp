@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "run_output.hpp"
 #include "run_summary.hpp"
 #include "scene_run.hpp"
+#include "specimen/particle_budget.hpp"
 #include "run/version.hpp"
 
 namespace kolsky {
@@ -20,6 +22,11 @@ namespace {
 template <int D>
 int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ostream& out, std::ostream& err) {
   const EngineScene& scene = parsed.engine;
+  // A large specimen takes a while to generate: say so before it starts.
+  if (!request.quiet && scene.particles.kind == "generate" && scene.particles.estimated_spheres > 2e5)
+    err << "generating about " << std::lround(scene.particles.estimated_spheres) << " spheres (about "
+        << std::lround(scene.particles.estimated_spheres * bytes_per_sphere(D) / 1e6) << " MB)...\n"
+        << std::flush;
   SceneRun<D> run(parsed);
   auto& sim = run.sim;
   auto& rec = run.recorder;

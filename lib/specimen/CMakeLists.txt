@@ -1,6 +1,7 @@
 find_package(PNG REQUIRED)
 add_library(kolsky_specimen
   specimen_scene.cpp
+  particle_budget.cpp
   specimen.cpp
   packing.cpp
   grading.cpp

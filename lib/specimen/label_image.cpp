@@ -12,7 +12,9 @@
 #include <map>
 #include <sstream>
 
+#include "io/checked_number.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace kolsky {
 
@@ -41,10 +43,16 @@ void flip_rows(LabelImage& img) {
                      img.labels.begin() + static_cast<long>(img.index(0, img.ny - 1 - j)));
 }
 
+// Sizes from a header: each side positive and below 2^24 (an int, and a pixel count that cannot
+// wrap), and at most 4 Gi voxels in all, checked before anything is allocated.
 void check_size(const std::string& path, long long nx, long long ny, long long nz) {
-  if (nx <= 0 || ny <= 0 || nz <= 0) fail(path, "expected positive image sizes, found " + std::to_string(nx) + " x " +
-                                                    std::to_string(ny) + " x " + std::to_string(nz));
-  if (nx * ny * nz > 4LL << 30) fail(path, "image of " + std::to_string(nx * ny * nz) + " voxels is too large (limit 4 Gi)");
+  const std::string sizes = std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz);
+  constexpr long long kMaxSide = 1LL << 24, kMaxVoxels = 4LL << 30;
+  if (nx <= 0 || ny <= 0 || nz <= 0) fail(path, "expected positive image sizes, found " + sizes);
+  if (nx > kMaxSide || ny > kMaxSide || nz > kMaxSide)
+    fail(path, "expected image sizes of at most " + std::to_string(kMaxSide) + " per side, found " + sizes);
+  if (nx * ny > kMaxVoxels / nz)  // no overflow: each factor is below 2^24
+    fail(path, "expected at most " + std::to_string(kMaxVoxels) + " voxels (4 Gi), found " + sizes);
 }
 
 }  // namespace
@@ -87,10 +95,9 @@ LabelImage read_label_pgm(const std::string& path) {
   }
   auto number = [&](const char* what) {
     const std::string t = token();
-    char* end = nullptr;
-    const long long v = std::strtoll(t.c_str(), &end, 10);
-    if (t.empty() || *end != '\0') fail(path, std::string("PGM header: expected the ") + what + ", found \"" + t + "\"");
-    return v;
+    const auto v = parse_integer(t);
+    if (!v) fail(path, std::string("PGM header: expected the ") + what + " (an integer), found \"" + t.substr(0, 24) + "\"");
+    return static_cast<long long>(*v);
   };
   const long long w = number("width"), h = number("height"), maxval = number("maximum value");
   check_size(path, w, h, 1);
@@ -358,12 +365,18 @@ LabelImage read_label_nrrd(const std::string& path) {
   if (type == "uchar" || type == "uint8" || type == "unsigned char" || type == "uint8_t") bytes = 1;
   else if (type == "ushort" || type == "uint16" || type == "unsigned short" || type == "uint16_t") bytes = 2;
   else fail(path, "NRRD type (depth): expected uint8 or uint16 labels, found " + type);
-  const int dim = std::atoi(need("dimension").c_str());
-  if (dim != 2 && dim != 3) fail(path, "NRRD dimension: expected 2 or 3, found " + field["dimension"]);
+  const auto dim_value = parse_integer(need("dimension"));
+  if (!dim_value || (*dim_value != 2 && *dim_value != 3))
+    fail(path, "NRRD dimension: expected 2 or 3, found " + field["dimension"]);
+  const int dim = static_cast<int>(*dim_value);
   std::istringstream sizes(need("sizes"));
   long long n[3] = {1, 1, 1};
-  for (int k = 0; k < dim; ++k)
-    if (!(sizes >> n[k])) fail(path, "NRRD sizes: expected " + std::to_string(dim) + " sizes, found \"" + field["sizes"] + "\"");
+  for (int k = 0; k < dim; ++k) {
+    std::string t;
+    const auto v = (sizes >> t) ? parse_integer(t) : std::nullopt;
+    if (!v) fail(path, "NRRD sizes: expected " + std::to_string(dim) + " integer sizes, found \"" + field["sizes"] + "\"");
+    n[k] = *v;
+  }
   check_size(path, n[0], n[1], n[2]);
   bool big_endian = false;
   if (bytes == 2) {
@@ -419,6 +432,7 @@ void write_label_nrrd(const LabelImage& image, const std::string& path) {
 // ---------------------------------------------------------------------------------------------
 
 LabelImage read_label_image(const std::string& path, const std::string& hdf5_dataset) {
+  require_input_file(path, "a labelled image or voxel volume");
   const std::string e = lower_extension(path);
   if (e == "pgm") return read_label_pgm(path);
   if (e == "png") return read_label_png(path);

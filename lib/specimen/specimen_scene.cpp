@@ -1,8 +1,11 @@
 #include "specimen_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "engine/number_text.hpp"
+#include "particle_budget.hpp"
 
 namespace kolsky {
 
@@ -281,6 +284,23 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
       if (ps.box_m[k] < 4.0 * ps.r_max_m)
         r.fail(g + "size", "a box at least 4 r_max wide in every direction", "a side of " + std::to_string(ps.box_m[k]) + " m");
     ps.packing_fraction = r.quantity(g + "packing_fraction", Unit::none, {0.1, D == 2 ? 0.86 : 0.64}, 0.0);
+    // The particle budget, before anything is generated.
+    ps.estimated_spheres = estimated_spheres(s.dimension, ps.box_m, ps.r_min_m, ps.r_max_m, ps.packing_fraction);
+    const std::int64_t budget = r.integer("particles.max_count", 1, INT32_MAX, std::min<std::int64_t>(
+                                                                                   INT32_MAX, default_particle_budget(s.dimension)));
+    if (ps.estimated_spheres > static_cast<double>(budget)) {
+      std::ostringstream expected, found;
+      expected.precision(3);
+      found.precision(3);
+      expected << "a specimen within the particle budget of " << static_cast<double>(budget)
+               << " spheres (particles.max_count; the default is what 3/4 of this machine's "
+               << physical_memory_bytes() / (1 << 30) << " GiB holds at " << bytes_per_sphere(s.dimension)
+               << " bytes a sphere)";
+      found << "about " << ps.estimated_spheres << " spheres (" << ps.estimated_spheres * bytes_per_sphere(s.dimension) / (1 << 30)
+            << " GiB) in a box of " << num(ps.box_m[0]) << (D == 3 ? " x " + num(ps.box_m[1]) + " x " + num(ps.box_m[2]) : " x " + num(ps.box_m[1]))
+            << " m with radii of " << num(ps.r_min_m) << " to " << num(ps.r_max_m) << " m";
+      r.fail(g + "size", expected.str(), found.str());
+    }
     // Outline: a box (2D: rectangle) or, in 3D, a cylinder whose diameter is the box across its axis.
     ps.shape.box_m = ps.box_m;
     const std::string shape = r.text_value(g + "shape", D == 2 ? std::vector<std::string>{"box", "disc"}

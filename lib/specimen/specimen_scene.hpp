@@ -28,6 +28,7 @@ struct ParticleSource {
   double bond_range = 1.0;
   std::optional<double> coordination;
   std::optional<double> depth_m;  // 2D: thickness for stresses; default the mean diameter
+  double estimated_spheres = 0.0;  // generate: the spheres the generator will place (particle_budget.hpp)
 };
 
 // [concrete]: the four-phase table of docs/model.md section 4 (Table 1 of the compression study) built from

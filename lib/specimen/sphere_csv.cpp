@@ -1,5 +1,7 @@
 #include "sphere_csv.hpp"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <array>
 #include <cstdlib>
@@ -7,7 +9,9 @@
 #include <sstream>
 #include <vector>
 
-#include "io/input_error.hpp"
+#include "engine/cell_list.hpp"
+#include "io/checked_number.hpp"
+#include "io/input_file.hpp"
 
 namespace kolsky {
 
@@ -26,10 +30,37 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// Two spheres overlapping by more than half the smaller radius (coincident ones included) are no
+// specimen: the engine's watchdog stops any run at that overlap, and coincident centres have no
+// normal. Refused with both spheres' numbers and lines.
+template <int D>
+void refuse_gross_overlaps(const std::string& path, const ParticleStore<D>& p, const std::vector<int>& lines) {
+  const std::size_t n = p.size();
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  CellList<D> cells;
+  cells.build(p.position, 2.0 * r_max);
+  for (std::size_t i = 0; i < n; ++i)
+    cells.for_each_near(i, [&](std::int32_t j) {
+      if (static_cast<std::size_t>(j) <= i) return;
+      const double d = (p.position[j] - p.position[i]).norm();
+      const double overlap = p.radius[i] + p.radius[j] - d;
+      const double r_min = std::min(p.radius[i], p.radius[j]);
+      if (overlap > 0.5 * r_min) {
+        std::ostringstream m;
+        m << path << ":" << lines[j] << ": spheres " << i << " (line " << lines[i] << ") and " << j
+          << (d == 0.0 ? " are coincident" : " overlap by " + std::to_string(overlap / r_min) + " of the smaller radius")
+          << "; expected overlaps below half a radius (a packing, or a specimen from another code)";
+        throw InputError(m.str());
+      }
+    });
+}
+
 }  // namespace
 
 template <int D>
 void read_sphere_csv(const std::string& path, const InterfaceTable& table, ParticleStore<D>& out) {
+  require_input_file(path, "a sphere list (CSV)");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the sphere list");
   auto fail = [&](int line, const std::string& what) {
@@ -51,6 +82,7 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
   std::vector<std::array<double, 4>> rows;
   std::vector<std::uint8_t> phase;
   std::vector<std::int32_t> clump;
+  std::vector<int> lines;  // the file line of each sphere, for messages
   while (std::getline(in, line)) {
     ++ln;
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -66,19 +98,19 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
     if (v[3] <= 0.0) fail(ln, "column r: expected a radius > 0, found \"" + c[3] + "\"");
     if (D == 2 && v[2] != 0.0) fail(ln, "column z: a 2D scene needs z = 0, found \"" + c[2] + "\"");
     int ph = table.phase_index(c[4]);
-    if (ph < 0) {
-      char* end = nullptr;
-      const long k = std::strtol(c[4].c_str(), &end, 10);
-      if (!c[4].empty() && *end == '\0' && k >= 0 && k < static_cast<long>(table.phases().size())) ph = static_cast<int>(k);
-    }
+    if (ph < 0)
+      if (const auto k = parse_integer(c[4]); k && *k >= 0 && *k < static_cast<std::int64_t>(table.phases().size()))
+        ph = static_cast<int>(*k);
     if (ph < 0) fail(ln, "column phase: expected a phase name or index from [materials], found \"" + c[4] + "\"");
-    long cl = -1;
+    std::int64_t cl = -1;
     if (!c[5].empty()) {
-      char* end = nullptr;
-      cl = std::strtol(c[5].c_str(), &end, 10);
-      if (*end != '\0' || cl < -1) fail(ln, "column clump: expected an integer >= -1, found \"" + c[5] + "\"");
+      const auto k = parse_integer(c[5]);
+      if (!k || *k < -1 || *k > INT32_MAX)
+        fail(ln, "column clump: expected an integer from -1 to " + std::to_string(INT32_MAX) + ", found \"" + c[5] + "\"");
+      cl = *k;
     }
     rows.push_back(v);
+    lines.push_back(ln);
     phase.push_back(static_cast<std::uint8_t>(ph));
     clump.push_back(static_cast<std::int32_t>(cl));
   }
@@ -91,6 +123,7 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
     out.clump[i] = clump[i];
     out.id[i] = static_cast<std::int32_t>(i);
   }
+  refuse_gross_overlaps(path, out, lines);
 }
 
 template void read_sphere_csv<2>(const std::string&, const InterfaceTable&, ParticleStore<2>&);
