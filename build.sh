@@ -3,7 +3,7 @@
 # Usage: ./build.sh   — then build/kolsky, build/tests/kolsky_tests, build/bench/kolsky_bench.
 set -euo pipefail
 cd "$(dirname "$0")"
-packages=(g++ cmake make pkg-config git libeigen3-dev libfftw3-dev libhdf5-dev catch2
+packages=(g++ cmake make pkg-config git libeigen3-dev libfftw3-dev libhdf5-dev hdf5-tools catch2
           libtomlplusplus-dev libcli11-dev libpng-dev python3-matplotlib python3-h5py
           libopenmpi-dev openmpi-bin)
 missing=()

@@ -1,5 +1,6 @@
 // kolsky: the command-line program. `kolsky --help` lists the commands.
 #include <CLI/CLI.hpp>
+#include <hdf5.h>
 #include <iostream>
 
 #include "calibrate_command.hpp"
@@ -16,6 +17,9 @@
 #include "sweep_command.hpp"
 
 int main(int argc, char** argv) {
+  // Every HDF5 file is closed by its owner; HDF5's own closing at exit would crash on a file whose
+  // last write failed (an I/O error), after the run has already said so and kept what it could.
+  H5dont_atexit();
   CLI::App app{"Kolsky: strain-rate dynamic fracture of concrete with DEM and a split Hopkinson bar emulation"};
   app.set_version_flag("--version", std::string("kolsky ") + kolsky::kVersion + " (" + kolsky::kGitRevision + ", instruction set " +
                                         kolsky::kInstructionSet + ")");

@@ -1,16 +1,23 @@
 // The run's HDF5 file and CSV: the documented layout, 2D runs exactly in the plane, and a run killed
 // mid-way leaves its series readable.
+#include <fcntl.h>
 #include <hdf5.h>
 #include <signal.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
+#include "io/run_file.hpp"
+#include "io/series_recorder.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -233,4 +240,179 @@ TEST_CASE("a platen run keeps snapshots at its peak and its end, and broken perc
     CHECK(strain[k - 1] < at);
   }
   H5Fclose(f);
+}
+
+namespace {
+
+std::vector<std::string> lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> v;
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+std::size_t data_rows(const std::vector<std::string>& csv) {
+  std::size_t n = 0;
+  for (std::size_t k = 1; k < csv.size(); ++k) n += !csv[k].empty() && csv[k][0] != '#';
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("a killed run loses at most one batch of its series, and h5clear -s makes its file plainly readable",
+          "[output]") {
+  std::string text = test::platen_scene(2, 12.0, "[output]\nsample_every = 20\n", 24, 48, 0.01, 0.5);
+  const auto scene = test::write_scene(text, "killed-batch");
+  const auto out = test::temp_dir("killed-batch");
+  const pid_t child = start_run_until_recorded(scene, out);
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(WIFSIGNALED(status));
+  // The CSV has every sampled row; the run file all but the batch not yet flushed (at most
+  // SeriesRecorder::batch_rows = 200 rows, or 10 s of them).
+  const auto csv = lines_of(out + "/series.csv");
+  hid_t f = H5Fopen((out + "/run.h5").c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  const auto rows = read_doubles(f, "/series/step").size();
+  INFO("CSV rows " << data_rows(csv) << ", run file rows " << rows);
+  CHECK(rows <= data_rows(csv));
+  CHECK(data_rows(csv) - rows < 200);
+  // What does not change is there from the start: the specimen and its initial state.
+  CHECK(read_doubles(f, "/particles/radius").size() > 100);
+  CHECK(read_doubles(f, "/snapshots/initial/position").size() == 3 * read_doubles(f, "/particles/radius").size());
+  H5Fclose(f);
+  // A plain (not SWMR) reader refuses the killed file until its consistency flags are cleared.
+  REQUIRE(std::system(("h5clear -s '" + out + "/run.h5'").c_str()) == 0);
+  f = H5Fopen((out + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  CHECK(read_doubles(f, "/series/step").size() == rows);
+  CHECK(read_text_attribute(f, "/meta", "status") == "running");
+  H5Fclose(f);
+}
+
+namespace {
+
+// Runs `kolsky run` on the quick start sampled every step (9,885 rows) into `dir` in a child
+// process, with a file-size limit if `fsize_limit` > 0; returns the exit status and the log.
+std::pair<int, std::string> run_quickstart_into(const std::string& dir, rlim_t fsize_limit) {
+  const std::string scene = std::string(KOLSKY_SOURCE_DIR) + "/cases/quickstart.toml";
+  const std::string log_path = std::filesystem::temp_directory_path() / ("kolsky-full-" + std::to_string(getpid()) + ".log");
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    if (fsize_limit > 0) {
+      const rlimit limit{fsize_limit, fsize_limit};
+      setrlimit(RLIMIT_FSIZE, &limit);
+      signal(SIGXFSZ, SIG_IGN);  // a write beyond the limit then fails with EFBIG instead of killing
+    }
+    const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(log, STDERR_FILENO);
+    dup2(log, STDOUT_FILENO);
+    execl(KOLSKY_BINARY, KOLSKY_BINARY, "run", scene.c_str(), "-o", dir.c_str(), "-q", "--threads", "1", "--set",
+          "output.sample_every=1", static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  std::ifstream in(log_path);
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), log};
+}
+
+// Both files of a run stopped by its output: every CSV line complete (as many fields as the header,
+// or a comment), the run file closed properly (a plain reader opens it) with every row the CSV has
+// and the final state.
+void check_stopped_output(const std::string& dir) {
+  const auto csv = lines_of(dir + "/series.csv");
+  REQUIRE(csv.size() > 3);
+  const auto fields = std::count(csv[0].begin(), csv[0].end(), ',');
+  for (std::size_t k = 1; k < csv.size(); ++k)
+    if (csv[k][0] != '#') CHECK(std::count(csv[k].begin(), csv[k].end(), ',') == fields);
+  hid_t f = H5Fopen((dir + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  CHECK_THAT(read_text_attribute(f, "/meta", "status"), Catch::StartsWith("aborted: output failed:"));
+  CHECK(read_doubles(f, "/series/step").size() == data_rows(csv));
+  CHECK(data_rows(csv) > 100);
+  CHECK(data_rows(csv) < 9000);  // it did stop early (the whole run has 9,885 steps)
+  const auto pos = read_doubles(f, "/particles/position");
+  CHECK(pos.size() == 3 * read_doubles(f, "/particles/radius").size());
+  CHECK(std::all_of(pos.begin(), pos.end(), [](double x) { return std::isfinite(x); }));
+  H5Fclose(f);
+}
+
+}  // namespace
+
+TEST_CASE("a full disk stops the run with exit status 1, the file and the reason named, and both files readable",
+          "[output]") {
+  // An 8 MB file system (tmpfs; mounting needs root, as the suite's build does): the quick start's
+  // run file reserves about 6.2 MB for its end beyond the series, and the rest runs out half-way.
+  const auto disk = test::temp_dir("full-disk");
+  std::filesystem::create_directories(disk);
+  if (mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=8m") != 0) {
+    WARN("cannot mount a tmpfs here (" << std::strerror(errno) << "): the full-disk case is not run");
+    return;
+  }
+  const auto [status, log] = run_quickstart_into(disk + "/run", 0);
+  INFO(log);
+  CHECK(status == 1);
+  CHECK_THAT(log, Catch::Contains(disk + "/run/") && Catch::Contains("No space left on device") &&
+                      Catch::Contains("what was written before is kept"));
+  CHECK_THAT(lines_of(disk + "/run/series.csv").back(), Catch::StartsWith("# run aborted: output failed:"));
+  check_stopped_output(disk + "/run");
+  umount(disk.c_str());
+}
+
+TEST_CASE("a file-size limit (ulimit -f) stops the run before a write is cut short, both files readable",
+          "[output]") {
+  // The quick start sampled every step writes 3.6 MB of run file and 2.9 MB of CSV, and keeps about
+  // 6 MB reserved beyond the run file's series for its end (final_output_bytes): 8 MiB lets it
+  // start and stops it when the series has grown past what the limit leaves for that reserve.
+  const auto dir = test::temp_dir("file-limit");
+  const auto [status, log] = run_quickstart_into(dir, 8 << 20);
+  INFO(log);
+  CHECK(status == 1);
+  CHECK_THAT(log, Catch::Contains(dir + "/run.h5") && Catch::Contains("File too large") &&
+                      Catch::Contains("the file-size limit, ulimit -f, is 8192 KiB"));
+  CHECK_THAT(lines_of(dir + "/series.csv").back(), Catch::StartsWith("# run aborted: output failed:"));
+  check_stopped_output(dir);
+}
+
+TEST_CASE("a run whose output cannot fit from the start writes nothing and says how much it needs", "[output]") {
+  const auto dir = test::temp_dir("file-limit-start");
+  const auto [status, log] = run_quickstart_into(dir, 2 << 20);
+  INFO(log);
+  CHECK(status == 1);
+  CHECK_THAT(log, Catch::Contains("the run's output needs about 6 MiB there, and nothing was written"));
+  CHECK(!std::filesystem::exists(dir + "/run.h5"));
+  CHECK(!std::filesystem::exists(dir + "/series.csv"));
+}
+
+TEST_CASE("rows reach the run file within the flush interval even when a batch is not full", "[output]") {
+  const auto dir = test::temp_dir("flush-interval");
+  std::filesystem::create_directories(dir);
+  RunFile file;
+  SeriesRecorder rec;
+  double t = 0.0;
+  rec.add({"time", "s", "a clock"}, [&] { return t; });
+  file.create(dir + "/run.h5", {}, {}, "", rec.columns());
+  file.start_series();
+  rec.batch_rows = 1000;
+  rec.flush_interval_s = 0.2;
+  rec.open(&file, dir + "/series.csv");
+  auto rows_in_file = [&] {
+    hid_t f = H5Fopen((dir + "/run.h5").c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+    REQUIRE(f >= 0);
+    const auto n = read_doubles(f, "/series/time").size();
+    H5Fclose(f);
+    return n;
+  };
+  for (int k = 0; k < 5; ++k, t += 1.0) rec.sample();
+  CHECK(rows_in_file() == 0);  // a batch of 1,000 is not full, and 0.2 s have not passed
+  usleep(250000);
+  rec.sample();  // the sixth row comes after the interval: all six go out
+  CHECK(rows_in_file() == 6);
+  rec.close("completed");
+  file.close_series();
+  file.close();
 }

@@ -1,40 +1,61 @@
 #include "run_file.hpp"
 
+#include <cerrno>
 #include <stdexcept>
+
+#include "disk_space.hpp"
+#include "output_error.hpp"
 
 namespace kolsky {
 
-namespace {
-
-void check(herr_t status, const char* what) {
-  if (status < 0) throw std::runtime_error(std::string("HDF5 error: ") + what);
+void RunFile::fail(const std::string& what) const {
+  const int e = errno;
+  if (out_of_space(e)) throw OutputFull(output_failure(path_, what, e));
+  throw OutputError(output_failure(path_, what, e));
 }
 
-hid_t checked(hid_t id, const char* what) {
-  if (id < 0) throw std::runtime_error(std::string("HDF5 error: ") + what);
+void RunFile::check(herr_t status, const char* what) const {
+  if (status < 0) fail(std::string("HDF5 ") + what);
+}
+
+hid_t RunFile::checked(hid_t id, const char* what) const {
+  if (id < 0) fail(std::string("HDF5 ") + what);
   return id;
 }
 
-void attr_text(hid_t obj, const std::string& name, const std::string& value) {
+int RunFile::descriptor() const {
+  void* handle = nullptr;
+  if (file_ < 0 || H5Fget_vfd_handle(file_, H5P_DEFAULT, &handle) < 0 || !handle) return -1;
+  return *static_cast<int*>(handle);  // the sec2 driver's file descriptor
+}
+
+void RunFile::reserve(std::uint64_t bytes) { reserve_beyond_end(descriptor(), path_, bytes); }
+
+namespace {
+
+// Attributes: errors reported by the caller's check.
+herr_t attr_text(hid_t obj, const std::string& name, const std::string& value) {
   hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, value.empty() ? 1 : value.size());
   H5Tset_strpad(type, H5T_STR_NULLTERM);
   hid_t space = H5Screate(H5S_SCALAR);
   if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
-  hid_t a = checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute");
-  check(H5Awrite(a, type, value.empty() ? "" : value.c_str()), "attribute write");
-  H5Aclose(a);
+  hid_t a = H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = a < 0 ? -1 : H5Awrite(a, type, value.empty() ? "" : value.c_str());
+  if (a >= 0) H5Aclose(a);
   H5Sclose(space);
   H5Tclose(type);
+  return status;
 }
 
-void attr_number(hid_t obj, const std::string& name, double value) {
+herr_t attr_number(hid_t obj, const std::string& name, double value) {
   hid_t space = H5Screate(H5S_SCALAR);
   if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
-  hid_t a = checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute");
-  check(H5Awrite(a, H5T_NATIVE_DOUBLE, &value), "attribute write");
-  H5Aclose(a);
+  hid_t a = H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+  if (a >= 0) H5Aclose(a);
   H5Sclose(space);
+  return status;
 }
 
 }  // namespace
@@ -68,15 +89,16 @@ void RunFile::create_file(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by return codes here
   hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+  errno = 0;
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
-  if (file_ < 0) throw std::runtime_error("cannot create " + path);
+  if (file_ < 0) fail("creating the file");
 }
 
 void RunFile::create_tables(const std::string& path, const std::string& kind) {
   create_file(path);
   hid_t meta = ensure_group("/meta");
-  attr_text(meta, "kind", kind);
+  check(attr_text(meta, "kind", kind), "attribute");
   H5Gclose(meta);
 }
 
@@ -85,9 +107,9 @@ void RunFile::create(const std::string& path, const std::vector<std::pair<std::s
                      const std::vector<SeriesColumn>& columns) {
   create_file(path);
   hid_t meta = ensure_group("/meta");
-  for (const auto& [k, v] : meta_text) attr_text(meta, k, v);
-  for (const auto& [k, v] : meta_numbers) attr_number(meta, k, v);
-  attr_text(meta, "status", "running");
+  for (const auto& [k, v] : meta_text) check(attr_text(meta, k, v), "attribute");
+  for (const auto& [k, v] : meta_numbers) check(attr_number(meta, k, v), "attribute");
+  check(attr_text(meta, "status", "running"), "attribute");
   H5Gclose(meta);
   write_strings("/meta/scene", {scene_text});
 
@@ -99,13 +121,17 @@ void RunFile::create(const std::string& path, const std::vector<std::pair<std::s
     H5Pset_chunk(dcpl, 1, chunk);
     hid_t d = checked(H5Dcreate2(series, c.name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                       "series dataset");
-    attr_text(d, "unit", c.unit);
-    attr_text(d, "description", c.description);
+    check(attr_text(d, "unit", c.unit), "attribute");
+    check(attr_text(d, "description", c.description), "attribute");
     series_.push_back(d);
     H5Pclose(dcpl);
     H5Sclose(space);
   }
   H5Gclose(series);
+}
+
+void RunFile::start_series() {
+  errno = 0;
   check(H5Fstart_swmr_write(file_), "start SWMR");
   series_mode_ = true;
 }
@@ -113,6 +139,7 @@ void RunFile::create(const std::string& path, const std::vector<std::pair<std::s
 void RunFile::append_rows(const std::vector<std::vector<double>>& rows) {
   if (rows.empty() || !series_mode_) return;
   const hsize_t n = rows.size();
+  errno = 0;
   std::vector<double> col(n);
   for (std::size_t c = 0; c < series_.size(); ++c) {
     for (hsize_t r = 0; r < n; ++r) col[r] = rows[r][c];
@@ -127,17 +154,20 @@ void RunFile::append_rows(const std::vector<std::vector<double>>& rows) {
     H5Sclose(fspace);
   }
   rows_ += n;
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
 }
 
 void RunFile::close_series() {
   if (!series_mode_) return;
   for (auto d : series_) H5Dclose(d);
   series_.clear();
-  H5Fclose(file_);
+  errno = 0;
+  const herr_t closed = H5Fclose(file_);
+  file_ = -1;
   series_mode_ = false;
+  if (closed < 0) fail("closing the series");
   file_ = H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot reopen " + path_);
+  if (file_ < 0) fail("reopening the file");
 }
 
 hid_t RunFile::write_array(const std::string& name, hid_t type, const void* data, std::size_t count,
@@ -146,8 +176,9 @@ hid_t RunFile::write_array(const std::string& name, hid_t type, const void* data
   H5Gclose(ensure_group(name.substr(0, slash)));
   hsize_t dims[2] = {cols ? count / cols : 0, cols};
   hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  errno = 0;
   hid_t d = checked(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "dataset");
-  if (count > 0) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write");
+  if (count > 0) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), ("write of " + name).c_str());
   H5Sclose(space);
   return d;
 }
@@ -155,7 +186,7 @@ hid_t RunFile::write_array(const std::string& name, hid_t type, const void* data
 void RunFile::write_doubles(const std::string& name, const std::vector<double>& data, std::size_t cols,
                             const std::string& unit) {
   hid_t d = write_array(name, H5T_NATIVE_DOUBLE, data.data(), data.size(), cols);
-  if (!unit.empty()) attr_text(d, "unit", unit);
+  if (!unit.empty()) check(attr_text(d, "unit", unit), "attribute");
   H5Dclose(d);
 }
 
@@ -170,6 +201,7 @@ void RunFile::write_strings(const std::string& name, const std::vector<std::stri
   H5Tset_size(type, H5T_VARIABLE);
   hsize_t dims[1] = {data.size()};
   hid_t space = data.size() == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, dims, nullptr);
+  errno = 0;
   hid_t d = checked(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "dataset");
   std::vector<const char*> ptrs;
   for (const auto& s : data) ptrs.push_back(s.c_str());
@@ -182,24 +214,31 @@ void RunFile::write_strings(const std::string& name, const std::vector<std::stri
 void RunFile::create_group(const std::string& path) { H5Gclose(ensure_group(path)); }
 
 void RunFile::set_text_attribute(const std::string& object, const std::string& name, const std::string& value) {
-  hid_t o = H5Oopen(file_, object.c_str(), H5P_DEFAULT);
-  attr_text(o, name, value);
+  errno = 0;
+  hid_t o = checked(H5Oopen(file_, object.c_str(), H5P_DEFAULT), ("open of " + object).c_str());
+  const herr_t status = attr_text(o, name, value);
   H5Oclose(o);
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  check(status, ("attribute " + name).c_str());
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
 }
 
 void RunFile::set_number_attribute(const std::string& object, const std::string& name, double value) {
-  hid_t o = H5Oopen(file_, object.c_str(), H5P_DEFAULT);
-  attr_number(o, name, value);
+  errno = 0;
+  hid_t o = checked(H5Oopen(file_, object.c_str(), H5P_DEFAULT), ("open of " + object).c_str());
+  const herr_t status = attr_number(o, name, value);
   H5Oclose(o);
+  check(status, ("attribute " + name).c_str());
 }
 
 void RunFile::close() {
   for (auto d : series_) H5Dclose(d);
   series_.clear();
-  if (file_ >= 0) H5Fclose(file_);
-  file_ = -1;
   series_mode_ = false;
+  if (file_ < 0) return;
+  errno = 0;
+  const herr_t closed = H5Fclose(file_);
+  file_ = -1;
+  if (closed < 0) fail("closing the file");
 }
 
 }  // namespace kolsky

@@ -1,8 +1,11 @@
 #pragma once
-// One HDF5 file per run (layout: docs/output.md). The series is written while the run
-// goes: the file is opened in single-writer/multiple-reader mode and flushed after every batch, so a
-// run that stops for any reason leaves every recorded row readable. The final state is added at the
-// end, after the file is reopened in normal mode.
+// One HDF5 file per run (layout: docs/output.md). What does not change (the specimen, its initial
+// state) is written first; then the series while the run goes, in single-writer/multiple-reader
+// mode, flushed after every batch, so a run that is killed leaves every flushed row readable (after
+// `h5clear -s`, or at once with a SWMR reader). The final state is added at the end, after the file
+// is reopened in normal mode. Every write is checked: a failure names the file and the system's
+// reason (OutputError), and space reserved beyond the file's end (reserve()) turns a full disk into
+// an OutputFull before anything is half-written.
 #include <hdf5.h>
 
 #include <cstdint>
@@ -22,10 +25,16 @@ class RunFile {
   RunFile(const RunFile&) = delete;
   RunFile& operator=(const RunFile&) = delete;
 
-  // Creates the file with /meta (attributes and the scene text) and an empty /series.
+  // Creates the file with /meta (attributes and the scene text) and an empty /series; the writers
+  // below may add what does not change before start_series().
   void create(const std::string& path, const std::vector<std::pair<std::string, std::string>>& meta_text,
               const std::vector<std::pair<std::string, double>>& meta_numbers, const std::string& scene_text,
               const std::vector<SeriesColumn>& columns);
+  // Series mode: rows are appended and flushed; no new dataset until close_series().
+  void start_series();
+  // Keeps `bytes` reserved beyond the file's end (disk_space.hpp), for the rows and the final state
+  // still to come; throws OutputFull when the file system has no room for them.
+  void reserve(std::uint64_t bytes);
   // Creates a file for tables (a DIF table, a sweep): /meta with the given kind, no series.
   void create_tables(const std::string& path, const std::string& kind);
   void append_rows(const std::vector<std::vector<double>>& rows);  // rows of columns.size() values
@@ -46,6 +55,10 @@ class RunFile {
   hid_t ensure_group(const std::string& path);
   void create_file(const std::string& path);
   hid_t write_array(const std::string& name, hid_t type, const void* data, std::size_t count, std::size_t cols);
+  int descriptor() const;
+  [[noreturn]] void fail(const std::string& what) const;
+  void check(herr_t status, const char* what) const;
+  hid_t checked(hid_t id, const char* what) const;
   std::string path_;
   hid_t file_ = -1;
   std::vector<hid_t> series_;

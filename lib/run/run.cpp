@@ -8,6 +8,7 @@
 
 #include "interrupt.hpp"
 #include "io/csv_field.hpp"  // join_overrides: a run names the variant it was
+#include "io/output_error.hpp"
 #include "io/run_file.hpp"
 #include "run_output.hpp"
 #include "run_summary.hpp"
@@ -59,37 +60,67 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
                {"scene_path", scene.path}, {"dimension", std::to_string(D)}, {"loading", parsed.loading_name},
                {"overrides", join_overrides(request.overrides)}},
               numbers, scene.text, rec.columns());
-  rec.open(&file, csv);
+  // What does not change, and the state before loading (the reference for displacement fields, the
+  // first frame of a ParaView series), before the series: a killed run has them too. Room for them
+  // and for what the end will write is reserved first; a disk without it gets no run file at all.
+  rec.run_file_reserve_bytes = final_output_bytes(sim);
+  try {
+    file.reserve(rec.run_file_reserve_bytes);
+    write_specimen(file, sim);
+    write_snapshot(file, "initial", take_snapshot(sim));
+    file.start_series();
+    rec.open(&file, csv);
+  } catch (const OutputError& e) {
+    try {
+      file.close();
+    } catch (const OutputError&) {
+    }
+    std::filesystem::remove(h5, ec);
+    std::filesystem::remove(csv, ec);
+    throw OutputError(std::string(e.what()) + "; the run's output needs about " +
+                      std::to_string(rec.run_file_reserve_bytes / (1 << 20) + 1) + " MiB there, and nothing was written");
+  }
   if (!request.quiet) err << run.header() << std::flush;
 
-  // The state before loading, kept in memory (the file is in series mode until the end): the
-  // reference for displacement fields and the first frame of a ParaView series.
-  const Snapshot initial = take_snapshot(sim);
   const RunResult res = run.runner.run();
-  rec.close(res.status);
-  file.close_series();
+  // From here every write is attempted even when one fails (a full disk: what was reserved must
+  // do); the first failure is the run's output error.
+  std::string output_error = res.output_error;
+  auto attempt = [&](auto&& write) {
+    try {
+      write();
+    } catch (const OutputError& e) {
+      if (output_error.empty()) output_error = e.what();
+    }
+  };
+  attempt([&] { rec.close(res.status); });
+  attempt([&] { file.close_series(); });
+  attempt([&] { file.reserve(rec.run_file_reserve_bytes); });
   // A state with non-finite values is not written: it could pass for a result.
   bool finite = true;
   for (std::size_t i = 0; i < sim.particles.size() && finite; ++i)
     finite = sim.particles.position[i].allFinite() && sim.particles.velocity[i].allFinite();
-  if (finite) {
-    write_final_state(file, sim);
-    Snapshot end = take_snapshot(sim);
-    if (loading) end.attributes = loading->end_attributes();
-    write_snapshot(file, "initial", initial);
-    write_snapshot(file, "end", end);
-    if (loading)
-      for (const auto& [name, snap] : loading->snapshots()) write_snapshot(file, name, *snap);
-  } else {
-    file.set_text_attribute("/meta", "final_state", "not written: non-finite positions or velocities");
-  }
-  file.set_text_attribute("/meta", "stop_reason", res.stop_reason);
-  file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
-  file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
+  attempt([&] {
+    if (finite) {
+      write_final_state(file, sim);
+      Snapshot end = take_snapshot(sim);
+      if (loading) end.attributes = loading->end_attributes();
+      write_snapshot(file, "end", end);
+      if (loading)
+        for (const auto& [name, snap] : loading->snapshots()) write_snapshot(file, name, *snap);
+    } else {
+      file.set_text_attribute("/meta", "final_state", "not written: non-finite positions or velocities");
+    }
+  });
   std::vector<std::string> lines;
-  if (loading) write_summary(file, loading->finish(file, RunEnd{res.aborted(), res.wall_seconds}, lines));
-  file.set_text_attribute("/meta", "status", res.status);
-  file.close();
+  attempt([&] {
+    file.set_text_attribute("/meta", "stop_reason", res.stop_reason);
+    file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
+    file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
+    if (loading) write_summary(file, loading->finish(file, RunEnd{res.aborted(), res.wall_seconds}, lines));
+  });
+  attempt([&] { file.set_text_attribute("/meta", "status", res.status); });
+  attempt([&] { file.close(); });
 
   out << (res.aborted() ? "run STOPPED: " + res.status.substr(9) : "run completed: " + res.stop_reason) << "\n";
   out << "  " << sim.step << " steps in " << res.wall_seconds << " s ("
@@ -103,6 +134,11 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
       << " (relative, at the last sample, step " << sim.ledger.sampled_step << ")\n";
   out << "  output: " << h5 << " and " << csv << "\n";
   out << sim.pipeline.timing_table(res.wall_seconds);
+  if (!output_error.empty()) {
+    err << "kolsky: " << output_error << " (the run stopped at step " << sim.step
+        << "; what was written before is kept)\n";
+    return 1;
+  }
   return res.aborted() ? 3 : 0;
 }
 

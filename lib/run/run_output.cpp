@@ -1,5 +1,6 @@
 #include "run_output.hpp"
 
+#include <cstdint>
 #include <sstream>
 
 namespace kolsky {
@@ -19,15 +20,59 @@ std::string broken_fractions_line(const Simulation<D>& sim) {
   return o.str();
 }
 
+namespace {
+
+// Specimen order (the id given when built or imported), not memory order.
+template <int D>
+std::vector<std::size_t> slots_by_id(const ParticleStore<D>& P) {
+  std::vector<std::size_t> slot(P.size());
+  for (std::size_t s = 0; s < P.size(); ++s) slot[P.id[s]] = s;
+  return slot;
+}
+
+}  // namespace
+
+template <int D>
+void write_specimen(RunFile& f, const Simulation<D>& sim) {
+  const auto& P = sim.particles;
+  const std::size_t n = P.size();
+  const auto slot = slots_by_id(P);
+  std::vector<double> rad(n), mass(n);
+  std::vector<std::int64_t> phase(n), clump(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto s = slot[k];
+    rad[k] = P.radius[s];
+    mass[k] = P.mass[s] / sim.mass_scale;  // unscaled: the specimen's real mass
+    phase[k] = P.phase[s];
+    clump[k] = P.clump[s];
+  }
+  f.write_doubles("/particles/radius", rad, 1, "m");
+  f.write_doubles("/particles/mass", mass, 1, "kg");  // the sphere's own (a rigid clump's member too), unscaled
+  f.write_ints("/particles/phase", phase);
+  f.write_ints("/particles/clump", clump);
+  const auto& B = sim.bonds;
+  std::vector<std::int64_t> ij(2 * B.size()), iface(B.size());
+  for (std::size_t b = 0; b < B.size(); ++b) {
+    ij[2 * b] = P.id[B.i[b]];
+    ij[2 * b + 1] = P.id[B.j[b]];
+    iface[b] = B.interface_type[b];
+  }
+  f.write_ints("/bonds/particles", ij, 2);
+  f.write_ints("/bonds/interface", iface);
+  f.write_doubles("/bonds/initial_overlap", B.initial_overlap_m, 1, "m");
+  std::vector<std::string> names, phases;
+  for (const auto& ip : sim.interfaces.interfaces()) names.push_back(ip.name);
+  for (const auto& ph : sim.interfaces.phases()) phases.push_back(ph.name);
+  f.write_strings("/bonds/interface_names", names);
+  f.write_strings("/particles/phase_names", phases);
+}
+
 template <int D>
 void write_final_state(RunFile& f, const Simulation<D>& sim) {
   const auto& P = sim.particles;
   const std::size_t n = P.size();
-  // Outputs are in specimen order (the id given when built or imported), not memory order.
-  std::vector<std::size_t> slot(n);
-  for (std::size_t s = 0; s < n; ++s) slot[P.id[s]] = s;
-  std::vector<double> pos(3 * n, 0.0), vel(3 * n, 0.0), ang(3 * n, 0.0), rad(n), mass(n);
-  std::vector<std::int64_t> phase(n), clump(n);
+  const auto slot = slots_by_id(P);
+  std::vector<double> pos(3 * n, 0.0), vel(3 * n, 0.0), ang(3 * n, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     const auto s = slot[k];
     for (int c = 0; c < D; ++c) {
@@ -37,38 +82,19 @@ void write_final_state(RunFile& f, const Simulation<D>& sim) {
     if constexpr (D == 2) ang[3 * k + 2] = P.angular_velocity[s];
     else
       for (int c = 0; c < 3; ++c) ang[3 * k + c] = P.angular_velocity[s][c];
-    rad[k] = P.radius[s];
-    mass[k] = P.mass[s] / sim.mass_scale;  // unscaled: the specimen's real mass
-    phase[k] = P.phase[s];
-    clump[k] = P.clump[s];
   }
   f.write_doubles("/particles/position", pos, 3, "m");
   f.write_doubles("/particles/velocity", vel, 3, "m/s");
   f.write_doubles("/particles/angular_velocity", ang, 3, "rad/s");
-  f.write_doubles("/particles/radius", rad, 1, "m");
-  f.write_doubles("/particles/mass", mass, 1, "kg");  // the sphere's own (a rigid clump's member too), unscaled
   f.set_number_attribute("/meta", "rigid_clumps", static_cast<double>(sim.clumps.size()));
-  f.write_ints("/particles/phase", phase);
-  f.write_ints("/particles/clump", clump);
   const auto& B = sim.bonds;
-  std::vector<std::int64_t> ij(2 * B.size()), iface(B.size()), step(B.size()), mode(B.size());
+  std::vector<std::int64_t> step(B.size()), mode(B.size());
   for (std::size_t b = 0; b < B.size(); ++b) {
-    ij[2 * b] = P.id[B.i[b]];
-    ij[2 * b + 1] = P.id[B.j[b]];
-    iface[b] = B.interface_type[b];
     step[b] = B.step_broken[b];
     mode[b] = static_cast<std::int64_t>(B.failure[b]);
   }
-  f.write_ints("/bonds/particles", ij, 2);
-  f.write_ints("/bonds/interface", iface);
   f.write_ints("/bonds/step_broken", step);
   f.write_ints("/bonds/failure_mode", mode);
-  f.write_doubles("/bonds/initial_overlap", B.initial_overlap_m, 1, "m");
-  std::vector<std::string> names, phases;
-  for (const auto& ip : sim.interfaces.interfaces()) names.push_back(ip.name);
-  for (const auto& ph : sim.interfaces.phases()) phases.push_back(ph.name);
-  f.write_strings("/bonds/interface_names", names);
-  f.write_strings("/particles/phase_names", phases);
   std::vector<std::string> stage;
   std::vector<double> seconds;
   for (const auto& s : sim.pipeline.stages()) {
@@ -79,8 +105,22 @@ void write_final_state(RunFile& f, const Simulation<D>& sim) {
   f.write_doubles("/pipeline/seconds", seconds, 1, "s");
 }
 
+template <int D>
+std::uint64_t final_output_bytes(const Simulation<D>& sim) {
+  const double n = static_cast<double>(sim.particles.size()), m = static_cast<double>(sim.bonds.size());
+  // The final state (3 vectors a sphere, 2 integers a bond), four more snapshots (3 vectors a sphere,
+  // 1 integer a bond), half as much again for the file's own structure, and 4 MiB for the rest
+  // (a loading's signals and curves, attributes).
+  const double bytes = 1.5 * ((n * 72.0 + m * 16.0) + 4.0 * (n * 72.0 + m * 8.0)) + 4.0 * (1 << 20);
+  return static_cast<std::uint64_t>(bytes);
+}
+
+template void write_specimen<2>(RunFile&, const Simulation<2>&);
+template void write_specimen<3>(RunFile&, const Simulation<3>&);
 template void write_final_state<2>(RunFile&, const Simulation<2>&);
 template void write_final_state<3>(RunFile&, const Simulation<3>&);
+template std::uint64_t final_output_bytes<2>(const Simulation<2>&);
+template std::uint64_t final_output_bytes<3>(const Simulation<3>&);
 template std::string broken_fractions_line<2>(const Simulation<2>&);
 template std::string broken_fractions_line<3>(const Simulation<3>&);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "interrupt.hpp"
+#include "io/output_error.hpp"
 #include "io/series_recorder.hpp"
 #include "engine/simulation.hpp"
 
@@ -25,6 +26,7 @@ struct RunResult {
   std::string status = "completed";  // or "aborted: <why>"
   std::string stop_reason;
   double wall_seconds = 0.0;
+  std::string output_error;  // the run stopped because its output could not be written (exit status 1)
   bool aborted() const { return status != "completed"; }
 };
 
@@ -80,6 +82,9 @@ class Runner {
       }
     } catch (const SimulationAborted& e) {
       res.status = std::string("aborted: ") + e.what();
+    } catch (const OutputError& e) {
+      res.status = std::string("aborted: output failed: ") + e.what();
+      res.output_error = e.what();
     }
     if (progress && tty) std::fprintf(stderr, "\n");
     res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
