@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 packages=(g++ cmake make pkg-config git libeigen3-dev libfftw3-dev libhdf5-dev hdf5-tools catch2
-          libtomlplusplus-dev libcli11-dev libpng-dev python3-matplotlib python3-h5py
+          libtomlplusplus-dev libcli11-dev libpng-dev zlib1g-dev python3-matplotlib python3-h5py
           libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do

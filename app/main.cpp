@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--explain", run.explain, "print the specimen, time step and step pipeline with the reason for each stage, and stop");
   cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
+  cmd->add_flag("--resume", run.resume,
+                "continue from the output directory's latest checkpoint (bit for bit); without one, start from step 0");
 
   kolsky::MesostructureOptions meso;
   auto* mcmd = app.add_subcommand("mesostructure", "write a scene's generated mesostructure as a labelled image (2D .png, 3D .nrrd)");

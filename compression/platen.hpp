@@ -101,6 +101,9 @@ class PlatenTest {
   const std::vector<std::pair<std::string, Snapshot>>& strain_snapshots() const { return strain_snapshots_; }
   // Steps to reach the stop strain (for choosing the sampling interval), if known.
   std::optional<double> expected_steps(double dt_s) const;
+  // What the monitor and the curve accumulated (peaks, arrival, curve, snapshots), for checkpoints.
+  void save_state(StateWriter& out) const;
+  void restore_state(StateReader& in);
 
  private:
   PlatenSpec spec_;

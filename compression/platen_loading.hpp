@@ -73,6 +73,9 @@ class PlatenLoading : public Loading<D> {
     return s;
   }
 
+  void save_state(StateWriter& out) const override { test_.save_state(out); }
+  void restore_state(StateReader& in) override { test_.restore_state(in); }
+
   Measurement finish(RunFile& file, const RunEnd& end, std::vector<std::string>& lines) override {
     const auto metrics =
         stress_strain_metrics(test_.curve_strain(), test_.curve_stress_Pa(), 0.1, 0.4, test_.curve_arrival_index());

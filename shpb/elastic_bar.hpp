@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "io/state_archive.hpp"
+
 namespace kolsky {
 
 struct BarMaterial {
@@ -55,6 +57,10 @@ class ElasticBar {
   // Kinetic + strain energy, trapezoidal over the nodes (exact for waves that span many nodes).
   double energy_J() const;
   double momentum() const;  // kg m/s
+
+  // The waves, for checkpoints (the bar's geometry is rebuilt from the scene).
+  void save_state(StateWriter& out) const;
+  void restore_state(StateReader& in);
 
  private:
   std::string name_;

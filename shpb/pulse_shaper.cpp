@@ -52,4 +52,20 @@ double PulseShaper::step_force(const ElasticBar& a, const ElasticBar& b, double 
   return F;
 }
 
+void PulseShaper::save_state(StateWriter& out) const {
+  StateWriter::Scope scope(out, "pulse_shaper");
+  out.put("compression_m", compression_m_);
+  out.put("plastic_strain", plastic_strain_);
+  out.put("stress_Pa", stress_Pa_);
+  out.put("work_J", work_J_);
+}
+
+void PulseShaper::restore_state(StateReader& in) {
+  StateReader::Scope scope(in, "pulse_shaper");
+  in.get("compression_m", compression_m_);
+  in.get("plastic_strain", plastic_strain_);
+  in.get("stress_Pa", stress_Pa_);
+  in.get("work_J", work_J_);
+}
+
 }  // namespace kolsky

@@ -7,6 +7,7 @@
 // the bars' impedance allows stays stable at Courant number 1. It takes compression only. Small
 // strains at constant area: squeezed to half its thickness, it stops the run with a message.
 #include "elastic_bar.hpp"
+#include "io/state_archive.hpp"
 
 namespace kolsky {
 
@@ -30,6 +31,9 @@ class PulseShaper {
   double work_J() const { return work_J_; }  // done on the disc by the bars
   double elastic_energy_J() const;           // stored in it now
   double area_m2() const { return area_m2_; }
+  // Its deformation and work, for checkpoints.
+  void save_state(StateWriter& out) const;
+  void restore_state(StateReader& in);
 
  private:
   PulseShaperSpec spec_;

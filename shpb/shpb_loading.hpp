@@ -39,6 +39,9 @@ class ShpbLoading final : public Loading<D> {
     return o.str();
   }
 
+  void save_state(StateWriter& out) const override { bar_.save_state(out); }
+  void restore_state(StateReader& in) override { bar_.restore_state(in); }
+
   Measurement finish(RunFile& file, const RunEnd& end, std::vector<std::string>& lines) override {
     const auto& b = bar_;
     // The lab's data reduction on the emulated gauge signals.

@@ -97,6 +97,9 @@ class SplitHopkinsonBar {
   double pulse_shaper_work_J() const { return shaper_ ? shaper_->work_J() : 0.0; }
   const std::optional<PulseShaper>& pulse_shaper() const { return shaper_; }
   double bar_seconds() const { return bar_seconds_; }  // wall time spent in the bars
+  // The bars' waves, the shaper, the bar clock and the gauge record, for checkpoints.
+  void save_state(StateWriter& out) const;
+  void restore_state(StateReader& in);
 
  private:
   void advance_bars(double F_in, double F_tr, double& disp_in, double& disp_tr);

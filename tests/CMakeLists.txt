@@ -12,6 +12,7 @@ add_executable(kolsky_tests
   test_time_step.cpp
   test_scene_errors.cpp
   test_output.cpp
+  test_checkpoint.cpp
   test_pipeline.cpp
   test_neighbours.cpp
   test_sphere_csv.cpp

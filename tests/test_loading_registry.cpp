@@ -60,6 +60,9 @@ class ToyPress final : public Loading<D> {
 
   std::vector<std::pair<std::string, double>> start_attributes() const override { return {{"toy_speed_m_s", spec_.speed_m_s}}; }
 
+  void save_state(StateWriter& out) const override { out.put("toy_peak_Pa", peak_Pa_); }
+  void restore_state(StateReader& in) override { in.get("toy_peak_Pa", peak_Pa_); }
+
   Measurement finish(RunFile& file, const RunEnd&, std::vector<std::string>& lines) override {
     file.set_number_attribute("/meta", "toy_peak_stress_Pa", peak_Pa_);
     lines.push_back("  toy press: peak stress " + num(peak_Pa_ / 1e6) + " MPa");

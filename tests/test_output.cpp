@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <catch2/catch.hpp>
 #include <cerrno>
 #include <cmath>
@@ -16,7 +17,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/bounded_read.hpp"
 #include "io/run_file.hpp"
+#include "io/run_file_reader.hpp"
 #include "io/series_recorder.hpp"
 #include "support.hpp"
 
@@ -415,4 +418,32 @@ TEST_CASE("rows reach the run file within the flush interval even when a batch i
   rec.close("completed");
   file.close_series();
   file.close();
+}
+
+TEST_CASE("a read that does not finish is cut off within its bound; a damaged run file is an error, not a hang",
+          "[output]") {
+  // The bound itself: a child that never returns is killed when its time is up.
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK(run_bounded([] {
+          for (;;) pause();
+          return true;
+        },
+                    0.3) == BoundedResult::timed_out);
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 10.0);
+  CHECK(run_bounded([] { return true; }, 5.0) == BoundedResult::ok);
+  CHECK(run_bounded([] { return false; }, 5.0) == BoundedResult::failed);
+  // A run file whose metadata was overwritten (what two writers at once leave): an error naming it.
+  const std::string scene = test::write_scene(test::platen_scene(2, 6.0, "", 24, 48, 100.0, 0.002), "damaged");
+  const auto out = test::temp_dir("damaged-h5");
+  REQUIRE(test::run_kolsky(scene, out).status == 0);
+  const std::string h5 = out + "/run.h5";
+  {
+    std::fstream f(h5, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(512);
+    const std::string garbage(8192, '\x7f');
+    f.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(RunFileReader(h5), Catch::Contains(h5) && (Catch::Contains("damaged")));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() < 12.0);  // the 10 s bound
 }

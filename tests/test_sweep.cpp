@@ -1,6 +1,7 @@
 // Sweeps: the plan a sweep file makes (product of the vary tables, explicit cases, groups),
 // its errors, and a real sweep of the small concrete under both loadings: its tables hold the runs'
 // own numbers, a second call reruns nothing, and `mpirun -np 2` gives the same tables from two ranks.
+#include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -189,4 +190,65 @@ TEST_CASE("every sweep file shipped in cases/sweeps reads, and every case's scen
     ++seen;
   }
   CHECK(seen >= 3);  // small-rates, paper, paper-variants
+}
+
+TEST_CASE("a sweep killed with SIGKILL stops its running case; the next sweep resumes that case from its checkpoint",
+          "[sweep][checkpoint]") {
+  const auto dir = test::temp_dir("sweep-orphan");
+  const std::string scene = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml";
+  const auto path = write_file(dir, "slow.toml",
+                               "[sweep]\nbase = \"" + scene + "\"\noutput = \"" + dir + "/out\"\n"
+                               "set = [\"platen.strain_rate=2 1/s\", \"checkpoint.every_steps=500\"]\n"
+                               "[cases.slow]\n");
+  const pid_t sweep = fork();
+  REQUIRE(sweep >= 0);
+  if (sweep == 0) {
+    const std::string log = dir + "/sweep.log";
+    freopen(log.c_str(), "w", stdout);
+    execl(KOLSKY_BINARY, KOLSKY_BINARY, "sweep", path.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  const std::string case_dir = dir + "/out/cases/slow";
+  for (int k = 0; k < 6000 && !std::filesystem::exists(case_dir + "/checkpoint.kck"); ++k) usleep(10000);
+  REQUIRE(std::filesystem::exists(case_dir + "/checkpoint.kck"));
+  kill(sweep, SIGKILL);
+  waitpid(sweep, nullptr, 0);
+  // The case learns of it (SIGTERM, from the kernel), writes a checkpoint and stops.
+  auto log = [&] {
+    std::ifstream f(case_dir + "/log.txt");
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  for (int k = 0; k < 3000 && log().find("run STOPPED") == std::string::npos; ++k) usleep(10000);
+  INFO(log());
+  REQUIRE_THAT(log(), Catch::Contains("interrupted by SIGTERM") && Catch::Contains("checkpoint written"));
+  SweepOptions o;
+  o.sweep_path = path;
+  std::string text;
+  REQUIRE(sweep_quiet(o, &text) == 0);
+  INFO(text);
+  CHECK_THAT(log(), Catch::Contains("after resuming at step"));
+  const RunFileReader run(case_dir + "/run.h5");
+  CHECK(run.text("/meta", "status") == "completed");
+}
+
+TEST_CASE("a sweep never runs more threads than the cores it may use", "[sweep]") {
+  const auto dir = test::temp_dir("sweep-cores");
+  const std::string scene = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml";
+  const auto path = write_file(dir, "wide.toml",
+                               "[sweep]\nbase = \"" + scene + "\"\noutput = \"" + dir + "/out\"\nparallel_runs = 64\n"
+                               "threads_per_run = 1024\nset = [\"stop.strain=0.0005\"]\n[cases.one]\n");
+  SweepOptions o;
+  o.sweep_path = path;
+  std::string text;
+  const int status = sweep_quiet(o, &text);
+  INFO(text);
+  CHECK(status == 0);
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  REQUIRE(sched_getaffinity(0, sizeof set, &set) == 0);
+  const int cores = CPU_COUNT(&set);
+  CHECK_THAT(text, Catch::Contains("64 run(s) at once x 1024 thread(s) is more than the " + std::to_string(cores) +
+                                   " core(s) this process may use: 1 x " + std::to_string(cores) + " instead"));
+  const RunFileReader run(dir + "/out/cases/one/run.h5");
+  CHECK(run.number("/meta", "threads") == cores);
 }

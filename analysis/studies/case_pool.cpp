@@ -1,11 +1,15 @@
 #include "case_pool.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <sched.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -17,8 +21,7 @@
 #include "run/interrupt.hpp"
 #include "io/run_file_reader.hpp"
 #include "io/scene_reader.hpp"
-
-extern char** environ;
+#include "run/checkpoint.hpp"
 
 namespace kolsky {
 
@@ -33,7 +36,10 @@ std::string self_path() {
   return p.string();
 }
 
-// Starts `kolsky run` for a case with its output and log in `dir`; returns the child's pid.
+// Starts `kolsky run` for a case with its output and log in `dir`; returns the child's pid. A case
+// with a checkpoint of this build, scene and overrides goes on from it (--resume). The child is
+// sent SIGTERM when this process ends, however it ends: it then writes a checkpoint and stops, and
+// no orphan goes on writing into a directory that the next sweep will use.
 pid_t spawn_case(const std::string& self, const SweepCase& c, const std::string& dir, int threads) {
   fs::create_directories(dir);
   std::vector<std::string> args = {self, "run", c.scene, "-o", dir, "-q", "--threads", std::to_string(threads)};
@@ -41,19 +47,31 @@ pid_t spawn_case(const std::string& self, const SweepCase& c, const std::string&
     args.push_back("--set");
     args.push_back(o);
   }
+  if (checkpoint_resumable(dir, c.scene, c.overrides)) args.push_back("--resume");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
   const std::string log = dir + "/log.txt";
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int err = posix_spawn(&pid, self.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (err != 0) throw std::runtime_error("cannot start " + self + " for case " + c.name);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("cannot start " + self + " for case " + c.name + ": " + std::strerror(errno));
+  if (pid == 0) {
+    // Between fork and exec only async-signal-safe calls.
+    if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(127);  // the parent is gone already
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || dup2(fd, STDERR_FILENO) < 0) _exit(127);
+    execv(self.c_str(), argv.data());
+    _exit(127);
+  }
   return pid;
+}
+
+// Cores this process may run on (its affinity mask, which batch systems set), at least 1.
+int usable_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, CPU_COUNT(&set));
 }
 
 }  // namespace
@@ -74,7 +92,17 @@ bool run_completed(const std::string& dir, const SweepCase& c) {
   }
 }
 
-void run_case_pool(const std::vector<const SweepCase*>& cases, const PoolOptions& o) {
+void run_case_pool(const std::vector<const SweepCase*>& cases, const PoolOptions& options) {
+  PoolOptions o = options;
+  const int cores = usable_cores();
+  if (o.parallel * o.threads_per_run > cores) {
+    // More threads than cores: every barrier of every step waits for a thread that is not running.
+    const int threads = std::min(o.threads_per_run, cores), parallel = std::max(1, cores / threads);
+    std::cout << o.tag << o.parallel << " run(s) at once x " << o.threads_per_run << " thread(s) is more than the " << cores
+              << " core(s) this process may use: " << parallel << " x " << threads << " instead (results do not depend on it)\n";
+    o.parallel = parallel;
+    o.threads_per_run = threads;
+  }
   const std::string self = o.program.empty() ? self_path() : o.program;
   std::map<pid_t, const SweepCase*> running;
   std::size_t next = 0;

@@ -4,6 +4,7 @@ add_library(kolsky_engine
   clump_mass.cpp
   rigid_clumps.cpp
   simulation.cpp
+  simulation_state.cpp
   neighbours.cpp
   time_step.cpp
   contact_forces.cpp

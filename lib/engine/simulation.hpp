@@ -23,6 +23,9 @@
 
 namespace kolsky {
 
+class StateWriter;
+class StateReader;
+
 struct TimeStepRule {
   double safety_factor = 0.5;       // dt = s * min_i sqrt(m_i / k_i), docs/model.md section 3
   std::optional<double> fixed_s;    // a fixed step instead (e.g. the paper's 1e-8 / rate)
@@ -88,6 +91,10 @@ class Simulation {
   // Kinetic and elastic energy now, into the ledger (called by the sample stage).
   void sample_energy();
   std::string describe_instability(const std::string& what) const;
+  // The state a step reads that earlier steps wrote, for checkpoints (simulation_state.cpp); restore
+  // into a run built from the same scene, after initialise().
+  void save_state(StateWriter& out) const;
+  void restore_state(StateReader& in);
 
  private:
   template <bool Bonds, bool Shear>

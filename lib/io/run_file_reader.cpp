@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bounded_read.hpp"
 #include "input_error.hpp"
 #include "input_file.hpp"
 
@@ -10,6 +11,7 @@ namespace kolsky {
 
 RunFileReader::RunFileReader(const std::string& path) : path_(path) {
   require_input_file(path, "a kolsky run file (HDF5)");
+  require_readable_run_file(path);  // a damaged file is an error within seconds, never a hang
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our messages, not HDF5's error stack
   // SWMR read: a run still being written (or killed while writing) is readable.
   file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);

@@ -56,7 +56,7 @@ std::optional<double> parse_quantity(const std::string& s, Unit unit) {
   if (in >> rest) return std::nullopt;
   static const std::map<Unit, std::map<std::string, double>> table = {
       {Unit::length, {{"m", 1.0}, {"cm", 1e-2}, {"mm", 1e-3}, {"um", 1e-6}}},
-      {Unit::time, {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}, {"ns", 1e-9}}},
+      {Unit::time, {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}, {"ns", 1e-9}, {"min", 60.0}, {"h", 3600.0}}},
       {Unit::pressure, {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}}},
       {Unit::density, {{"kg/m^3", 1.0}, {"kg/m3", 1.0}, {"g/cm^3", 1e3}, {"g/cm3", 1e3}}},
       {Unit::velocity, {{"m/s", 1.0}, {"mm/s", 1e-3}, {"mm/ms", 1.0}}},
@@ -91,6 +91,7 @@ SceneReader::SceneReader(const std::string& path, const std::vector<std::string>
   std::ostringstream ss;
   ss << in.rdbuf();
   text_ = ss.str();
+  file_text_ = text_;
   if (const auto nul = text_.find('\0'); nul != std::string::npos) {
     const auto line = 1 + std::count(text_.begin(), text_.begin() + static_cast<long>(nul), '\n');
     throw InputError(path + ":" + std::to_string(line) + ": expected a TOML text file, found binary data (a NUL byte)");

@@ -37,6 +37,8 @@ class SceneReader {
 
   const std::string& path() const { return path_; }
   const std::string& text() const { return text_; }
+  // The file as read, without the --set lines text() adds.
+  const std::string& file_text() const { return file_text_; }
 
   bool has(const std::string& key) const;
   double quantity(const std::string& key, Unit unit, Range range, std::optional<double> fallback = {});
@@ -75,7 +77,7 @@ class SceneReader {
 
   void apply_override(const std::string& key_value);
 
-  std::string path_, text_;
+  std::string path_, text_, file_text_;
   toml::table* root_ = nullptr;
   std::set<std::string> known_;
   std::set<std::string> overridden_;

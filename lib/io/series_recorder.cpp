@@ -69,21 +69,49 @@ void SeriesRecorder::open(RunFile* file, const std::string& csv_path) {
     for (std::size_t k = 0; k < columns_.size(); ++k)
       head += (k ? "," : "") + columns_[k].name + (columns_[k].unit.empty() ? "" : " [" + columns_[k].unit + "]");
     write_csv(head + "\n");
+    for (const auto& row : rows_) write_csv(csv_line(row));  // restored from a checkpoint
   }
+  if (!rows_.empty()) flush();
+}
+
+std::string SeriesRecorder::csv_line(const std::vector<double>& row) const {
+  std::string line;
+  char number[32];
+  for (std::size_t k = 0; k < row.size(); ++k) {
+    std::snprintf(number, sizeof number, "%s%.10g", k ? "," : "", row[k]);
+    line += number;
+  }
+  return line + "\n";
+}
+
+void SeriesRecorder::save_state(StateWriter& out) const {
+  StateWriter::Scope scope(out, "series");
+  std::vector<double> flat;
+  flat.reserve(rows_.size() * columns_.size());
+  for (const auto& row : rows_) flat.insert(flat.end(), row.begin(), row.end());
+  out.put("columns", static_cast<std::uint64_t>(columns_.size()));
+  out.put("rows", flat);
+}
+
+void SeriesRecorder::restore_state(StateReader& in) {
+  StateReader::Scope scope(in, "series");
+  const auto columns = in.value<std::uint64_t>("columns");
+  if (columns != columns_.size())
+    throw StateMismatch("the checkpoint's series has " + std::to_string(columns) + " columns where the run has " +
+                        std::to_string(columns_.size()));
+  std::vector<double> flat;
+  in.get("rows", flat);
+  if (columns == 0 || flat.size() % columns != 0) throw StateMismatch("the checkpoint's series is not whole rows");
+  rows_.clear();
+  for (std::size_t at = 0; at < flat.size(); at += columns)
+    rows_.emplace_back(flat.begin() + static_cast<long>(at), flat.begin() + static_cast<long>(at + columns));
+  written_ = 0;
 }
 
 void SeriesRecorder::sample() {
   std::vector<double> row(values_.size());
   for (std::size_t k = 0; k < values_.size(); ++k) row[k] = values_[k]();
-  if (csv_) {
-    std::string line;
-    char number[32];
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      std::snprintf(number, sizeof number, "%s%.10g", k ? "," : "", row[k]);
-      line += number;
-    }
-    write_csv(line + "\n");
-  }
+  if (csv_) write_csv(csv_line(row));
   rows_.push_back(std::move(row));
   const auto now = std::chrono::steady_clock::now();
   if (rows_.size() - written_ >= batch_rows || std::chrono::duration<double>(now - last_flush_).count() >= flush_interval_s)

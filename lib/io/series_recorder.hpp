@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "run_file.hpp"
+#include "state_archive.hpp"
 
 namespace kolsky {
 
@@ -31,6 +32,10 @@ class SeriesRecorder {
   void close(const std::string& status);
 
   const std::vector<std::vector<double>>& rows() const { return rows_; }
+  // The rows recorded so far, for checkpoints. Restored before open(), they are written to both files
+  // first, as if just sampled.
+  void save_state(StateWriter& out) const;
+  void restore_state(StateReader& in);
   int column(const std::string& name) const;
   std::size_t batch_rows = 200;
   double flush_interval_s = 10.0;
@@ -40,6 +45,7 @@ class SeriesRecorder {
 
  private:
   void write_csv(const std::string& text);
+  std::string csv_line(const std::vector<double>& row) const;
 
   std::vector<SeriesColumn> columns_;
   std::vector<std::function<double()>> values_;

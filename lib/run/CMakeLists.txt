@@ -4,6 +4,8 @@ add_library(kolsky_run
   snapshot.cpp
   loading_registry.cpp
   scene_run.cpp
+  checkpoint.cpp
+  output_lock.cpp
   run.cpp
   run_output.cpp
   run_summary.cpp

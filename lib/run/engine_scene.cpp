@@ -65,6 +65,9 @@ EngineScene read_engine_scene(SceneReader& r) {
   if (r.has("output.sample_every")) s.sample_every = r.integer("output.sample_every", 1, INT64_MAX / 2);
   s.samples = r.integer("output.samples", 10, 10000000, 2000);
   s.output_directory = r.text_value("output.directory", {}, "");
+  if (r.has("checkpoint.every_steps")) s.checkpoint.every_steps = r.integer("checkpoint.every_steps", 1, INT64_MAX / 2);
+  s.checkpoint.interval_wall_s = r.quantity("checkpoint.interval", Unit::time, {0.0, 1e9}, 1800.0);
+  s.checkpoint.on_signal = r.boolean("checkpoint.on_signal", true);
   return s;
 }
 

@@ -19,6 +19,13 @@ struct WallSpec {
   double E_c_Pa = 0.0, nu_c = 0.0, mu_deg = 0.0;
 };
 
+// [checkpoint]: when a run writes the state it can be resumed from (checkpoint.hpp).
+struct CheckpointSettings {
+  std::optional<std::int64_t> every_steps;
+  double interval_wall_s = 1800.0;  // of wall time; 0: none by the clock
+  bool on_signal = true;            // SIGTERM or SIGINT: write one, then stop
+};
+
 struct EngineScene : SpecimenScene {
   std::string path, text;
   std::vector<WallSpec> walls;
@@ -33,6 +40,7 @@ struct EngineScene : SpecimenScene {
   std::optional<std::int64_t> sample_every;
   std::int64_t samples = 2000;  // target number of series rows when the run length is known
   std::string output_directory;
+  CheckpointSettings checkpoint;
 };
 
 EngineScene read_engine_scene(SceneReader& reader);

@@ -10,6 +10,7 @@
 //   attach   stages, series columns, stop rules      after it
 //   header   what it is, for --explain and the log
 //   start    attributes the run file holds from its first row
+//   save_state / restore_state   what it accumulated while the run went on, for checkpoints
 //   finish   what it measured: /meta attributes and groups of its own, console lines, and the
 //            Measurement that tables, figures, studies and calibration read back from /summary.
 //
@@ -25,6 +26,7 @@
 #include "io/run_file.hpp"
 #include "io/scene_reader.hpp"
 #include "io/series_recorder.hpp"
+#include "io/state_archive.hpp"
 #include "measurement.hpp"
 #include "runner.hpp"
 #include "snapshot.hpp"
@@ -69,6 +71,11 @@ class Loading {
   // Attributes of the end snapshot (e.g. strain and stress), and snapshots of its own (peak, ...).
   virtual std::vector<std::pair<std::string, double>> end_attributes() const { return {}; }
   virtual std::vector<std::pair<std::string, const Snapshot*>> snapshots() const { return {}; }
+  // Everything it accumulated since attach() that later steps or finish() read (peaks, curves,
+  // snapshots, bars' waves): written into a checkpoint, and read back into a loading built and
+  // attached from the same scene, so that the resumed run goes on bit for bit (checkpoint.hpp).
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual void restore_state(StateReader& in) = 0;
   // At the end, completed or stopped: writes what it measured into the run file and appends its
   // console lines; returns the Measurement for /summary.
   virtual Measurement finish(RunFile& file, const RunEnd& end, std::vector<std::string>& lines) = 0;

@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <sstream>
 
+#include "checkpoint.hpp"
 #include "interrupt.hpp"
+#include "io/run_file_reader.hpp"
+#include "output_lock.hpp"
 #include "io/csv_field.hpp"  // join_overrides: a run names the variant it was
 #include "io/output_error.hpp"
 #include "io/run_file.hpp"
@@ -19,6 +22,17 @@
 namespace kolsky {
 
 namespace {
+
+// The step count of a completed run in `path`, or nullopt (not completed, or not readable).
+std::optional<std::int64_t> completed_run_step(const std::string& path) {
+  try {
+    const RunFileReader f(path);
+    if (f.text_or("/meta", "status", "") != "completed") return std::nullopt;
+    return static_cast<std::int64_t>(f.number_if("/meta", "steps").value_or(0.0));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
 
 template <int D>
 int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ostream& out, std::ostream& err) {
@@ -46,13 +60,47 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw InputError("output directory " + dir.string() + ": cannot be created (" + ec.message() + ")");
+  // One writer per directory, from before anything is read or written there until the end.
+  const OutputLock lock(dir);
+  std::vector<std::string> notes;
+  if (!lock.takeover().empty()) notes.push_back("took over " + dir.string() + " from a writer that ended without releasing it (" + lock.takeover() + ")");
   const std::string h5 = (dir / "run.h5").string(), csv = (dir / "series.csv").string();
+
+  // A resumed run is rebuilt from the scene, then given the checkpoint's state; the initial state,
+  // written like any run's, is the rebuilt one.
+  const CheckpointIdentity identity = checkpoint_identity(parsed, request.overrides);
+  Snapshot initial = take_snapshot(sim);
+  std::optional<CheckpointProgress> resumed;
+  if (request.resume) {
+    resumed = resume_from_checkpoint(dir, run, identity, notes);
+    if (!resumed) {
+      if (std::filesystem::exists(h5, ec) && completed_run_step(h5)) {
+        out << "run already completed: " << h5 << " (step " << *completed_run_step(h5) << "); nothing to resume\n";
+        return 0;
+      }
+      notes.push_back("no checkpoint in " + dir.string() + ": starting from step 0");
+    }
+  } else {
+    remove_checkpoints(dir);  // of an earlier run there: they are not of this one
+  }
+  const std::int64_t first_step = sim.step;
+  const double wall_before = resumed ? resumed->wall_seconds : 0.0;
+  if (!request.quiet)
+    for (const auto& n : notes) err << "kolsky: " << n << "\n";
+  if (resumed && !request.quiet)
+    err << "resuming at step " << resumed->step << " (t = " << resumed->time_s << " s) from " << checkpoint_path(dir).string()
+        << (resumed->threads != omp_get_max_threads()
+                ? " (written on " + std::to_string(resumed->threads) + " threads; results do not depend on the count)"
+                : std::string())
+        << "\n";
+
   RunFile file;
   std::vector<std::pair<std::string, double>> numbers = {
       {"seed", static_cast<double>(scene.seed)}, {"threads", static_cast<double>(omp_get_max_threads())},
       {"dt", sim.dt_s}, {"damping_alpha", sim.damping_alpha}, {"sample_every", static_cast<double>(sim.sample_every)},
       {"depth", rep.depth_m}, {"particles", static_cast<double>(rep.particles)},
       {"bonds", static_cast<double>(rep.bonds)}, {"coordination", rep.coordination}, {"porosity", rep.porosity}};
+  if (resumed) numbers.push_back({"resumed_from_step", static_cast<double>(resumed->step)});
   if (loading)
     for (const auto& a : loading->start_attributes()) numbers.push_back(a);
   file.create(h5,
@@ -67,7 +115,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   try {
     file.reserve(rec.run_file_reserve_bytes);
     write_specimen(file, sim);
-    write_snapshot(file, "initial", take_snapshot(sim));
+    write_snapshot(file, "initial", initial);
     file.start_series();
     rec.open(&file, csv);
   } catch (const OutputError& e) {
@@ -80,9 +128,20 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
     throw OutputError(std::string(e.what()) + "; the run's output needs about " +
                       std::to_string(rec.run_file_reserve_bytes / (1 << 20) + 1) + " MiB there, and nothing was written");
   }
+  const auto& cp = scene.checkpoint;
+  run.runner.checkpoints = {cp.every_steps, cp.interval_wall_s, cp.on_signal,
+                            [&, path = checkpoint_path(dir)](double wall_s) {
+                              write_checkpoint(path, run, identity, wall_before + wall_s);
+                            }};
   if (!request.quiet) err << run.header() << std::flush;
 
-  const RunResult res = run.runner.run();
+  RunResult res = run.runner.run();
+  const double part_seconds = res.wall_seconds;
+  res.wall_seconds += wall_before;
+  // An interrupted run keeps its checkpoints to resume from, and so does one whose output failed
+  // (free the space, then resume); a finished one, or one the watchdog stopped, needs none.
+  const bool resumable = res.status.rfind("aborted: interrupted", 0) == 0 || !res.output_error.empty();
+  if (!resumable) remove_checkpoints(dir);
   // From here every write is attempted even when one fails (a full disk: what was reserved must
   // do); the first failure is the run's output error.
   std::string output_error = res.output_error;
@@ -123,8 +182,10 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   attempt([&] { file.close(); });
 
   out << (res.aborted() ? "run STOPPED: " + res.status.substr(9) : "run completed: " + res.stop_reason) << "\n";
-  out << "  " << sim.step << " steps in " << res.wall_seconds << " s ("
-      << (res.wall_seconds > 0 ? sim.step * static_cast<double>(sim.particles.size()) / res.wall_seconds / 1e6 : 0.0)
+  const double part_steps = static_cast<double>(sim.step - first_step);
+  out << "  " << sim.step << " steps in " << res.wall_seconds << " s";
+  if (resumed) out << " (" << part_steps << " of them in " << part_seconds << " s after resuming at step " << first_step << ")";
+  out << " (" << (part_seconds > 0 ? part_steps * static_cast<double>(sim.particles.size()) / part_seconds / 1e6 : 0.0)
       << " M particle-steps/s, " << omp_get_max_threads() << " threads), simulated time " << sim.time_s << " s\n";
   for (const auto& l : lines) out << l << "\n";
   out << broken_fractions_line(sim) << "\n";
@@ -133,7 +194,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   out << "  broken bonds " << nb << " of " << sim.bonds.size() << ", energy balance error " << sim.ledger.sampled_error
       << " (relative, at the last sample, step " << sim.ledger.sampled_step << ")\n";
   out << "  output: " << h5 << " and " << csv << "\n";
-  out << sim.pipeline.timing_table(res.wall_seconds);
+  out << sim.pipeline.timing_table(part_seconds);
   if (!output_error.empty()) {
     err << "kolsky: " << output_error << " (the run stopped at step " << sim.step
         << "; what was written before is kept)\n";

@@ -15,10 +15,14 @@ struct RunRequest {
   int threads = 0;                     // 0: OpenMP's default
   bool explain = false;                // print the specimen, time step and pipeline, and stop
   bool quiet = false;                  // no progress line
+  // Continue from the output directory's latest checkpoint (checkpoint.hpp); without one, start
+  // from step 0 (a batch job's first try and its requeued ones run the same command).
+  bool resume = false;
 };
 
-// Exit status: 0 completed, 1 output failed (disk full, ...), 2 bad input (nothing written),
-// 3 stopped (watchdog or interrupt: what was recorded is kept).
+// Exit status: 0 completed (or, with resume, already completed), 1 output failed (disk full, ...),
+// 2 bad input or an output directory another run is writing (nothing written), 3 stopped (watchdog
+// or interrupt: what was recorded is kept, and an interrupt leaves a checkpoint to resume from).
 int run_scene(const RunRequest& request, std::ostream& out, std::ostream& err);
 
 }  // namespace kolsky

@@ -22,6 +22,15 @@ struct StopCondition {
   std::function<double()> fraction;                      // how far towards it, 0..1 (progress)
 };
 
+// When the loop writes a checkpoint (checkpoint.hpp): every N steps, every T seconds of wall time,
+// and when a signal asks the run to stop. `write` gets the wall seconds of this part of the run.
+struct CheckpointSchedule {
+  std::optional<std::int64_t> every_steps;
+  double interval_wall_s = 0.0;  // 0: not by the clock
+  bool on_signal = false;
+  std::function<void(double wall_seconds)> write;  // empty: no checkpoints
+};
+
 struct RunResult {
   std::string status = "completed";  // or "aborted: <why>"
   std::string stop_reason;
@@ -37,6 +46,7 @@ class Runner {
   std::vector<StopCondition> stops;
   bool progress = true;
   double progress_interval_s = 10.0;  // for a non-terminal stderr
+  CheckpointSchedule checkpoints;
 
   void install_recorder() {
     sim_.pipeline.add({"record_series", "samples " + std::to_string(rec_.columns().size()) + " series columns",
@@ -48,7 +58,19 @@ class Runner {
     const auto t0 = std::chrono::steady_clock::now();
     auto last = t0;
     const bool tty = isatty(fileno(stderr));
-    std::int64_t last_step = 0;
+    std::int64_t last_step = sim_.step;
+    auto last_checkpoint = t0;
+    const auto fraction = [this] {
+      double frac = 0.0;
+      for (auto& s : stops) frac = std::max(frac, s.fraction());
+      return frac;
+    };
+    const double start_fraction = fraction();  // above 0 for a resumed run
+    const auto since = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+    auto checkpoint = [&](std::chrono::steady_clock::time_point now) {
+      checkpoints.write(since(t0, now));
+      last_checkpoint = now;
+    };
     try {
       for (;;) {
         std::optional<std::string> why;
@@ -60,18 +82,29 @@ class Runner {
         }
         if (const int sig = interrupt_signal().load(std::memory_order_relaxed)) [[unlikely]] {
           res.status = std::string("aborted: interrupted by ") + signal_name(sig) + " at step " + std::to_string(sim_.step);
+          if (checkpoints.write && checkpoints.on_signal) {
+            checkpoint(std::chrono::steady_clock::now());
+            res.status += " (checkpoint written: continue with --resume)";
+          }
           break;
         }
         sim_.advance();
+        if (checkpoints.write) [[unlikely]] {
+          if (checkpoints.every_steps && sim_.step % *checkpoints.every_steps == 0) {
+            checkpoint(std::chrono::steady_clock::now());
+          } else if (checkpoints.interval_wall_s > 0.0 && (sim_.step & 255) == 0) {
+            const auto now = std::chrono::steady_clock::now();
+            if (since(last_checkpoint, now) >= checkpoints.interval_wall_s) checkpoint(now);
+          }
+        }
         if (progress && (sim_.step & 255) == 0) {
           const auto now = std::chrono::steady_clock::now();
-          const double since = std::chrono::duration<double>(now - last).count();
-          if (since >= (tty ? 0.5 : progress_interval_s)) {
-            double frac = 0.0;
-            for (auto& s : stops) frac = std::max(frac, s.fraction());
-            const double elapsed = std::chrono::duration<double>(now - t0).count();
-            const double rate = (sim_.step - last_step) / since;
-            const double left = frac > 0.0 ? elapsed * (1.0 - frac) / frac : 0.0;
+          const double interval = since(last, now);
+          if (interval >= (tty ? 0.5 : progress_interval_s)) {
+            const double frac = fraction();
+            const double elapsed = since(t0, now);
+            const double rate = (sim_.step - last_step) / interval;
+            const double left = frac > start_fraction ? elapsed * (1.0 - frac) / (frac - start_fraction) : 0.0;
             std::fprintf(stderr, "%s[%5.1f %%] t = %.4g s, step %lld, %.0f steps/s, about %.0f s left%s",
                          tty ? "\r" : "", 100.0 * frac, sim_.time_s, static_cast<long long>(sim_.step), rate, left,
                          tty ? "   " : "\n");

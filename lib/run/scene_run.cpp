@@ -123,6 +123,27 @@ std::string SceneRun<D>::header() const {
   return head.str();
 }
 
+template <int D>
+void SceneRun<D>::save_state(StateWriter& out) const {
+  sim.save_state(out);
+  {
+    StateWriter::Scope scope(out, "loading");
+    if (loading) loading->save_state(out);
+  }
+  recorder.save_state(out);
+}
+
+template <int D>
+void SceneRun<D>::restore_state(StateReader& in) {
+  sim.restore_state(in);
+  {
+    StateReader::Scope scope(in, "loading");
+    if (loading) loading->restore_state(in);
+  }
+  recorder.restore_state(in);
+  if (!in.at_end()) throw StateMismatch("the checkpoint holds more state than this run has");
+}
+
 template class SceneRun<2>;
 template class SceneRun<3>;
 

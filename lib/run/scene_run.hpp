@@ -39,6 +39,10 @@ class SceneRun {
   Runner<D> runner{sim, recorder};
   // Text shown before a run and by --explain: specimen, time step, loading.
   std::string header() const;
+  // The engine's, the loading's and the recorder's state, for checkpoints (checkpoint.hpp); restore
+  // into a run built from the same scene.
+  void save_state(StateWriter& out) const;
+  void restore_state(StateReader& in);
   // The loading as its own type (tests and the loading's own commands), or null.
   template <class L>
   L* loading_as() const {

@@ -41,4 +41,53 @@ void write_snapshot(RunFile& f, const std::string& name, const Snapshot& s) {
 template Snapshot take_snapshot<2>(const Simulation<2>&);
 template Snapshot take_snapshot<3>(const Simulation<3>&);
 
+void save_snapshot(StateWriter& out, std::string_view key, const Snapshot& s) {
+  StateWriter::Scope scope(out, key);
+  out.put("time_s", s.time_s);
+  out.put("step", s.step);
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (const auto& [name, value] : s.attributes) {
+    names.push_back(name);
+    values.push_back(value);
+  }
+  out.put("attribute_names", names);
+  out.put("attribute_values", values);
+  out.put("position", s.position_m);
+  out.put("velocity", s.velocity_m_s);
+  out.put("angular_velocity", s.angular_velocity_rad_s);
+  out.put("bond_failure", s.bond_failure);
+}
+
+void restore_snapshot(StateReader& in, std::string_view key, Snapshot& s) {
+  StateReader::Scope scope(in, key);
+  in.get("time_s", s.time_s);
+  in.get("step", s.step);
+  std::vector<std::string> names;
+  std::vector<double> values;
+  in.get("attribute_names", names);
+  in.get("attribute_values", values);
+  if (names.size() != values.size()) throw StateMismatch("snapshot " + std::string(key) + ": attribute names and values differ in number");
+  s.attributes.clear();
+  for (std::size_t k = 0; k < names.size(); ++k) s.attributes.emplace_back(names[k], values[k]);
+  in.get("position", s.position_m);
+  in.get("velocity", s.velocity_m_s);
+  in.get("angular_velocity", s.angular_velocity_rad_s);
+  in.get("bond_failure", s.bond_failure);
+}
+
+void save_snapshot(StateWriter& out, std::string_view key, const std::optional<Snapshot>& s) {
+  out.put(std::string(key) + ".present", static_cast<std::uint8_t>(s.has_value()));
+  if (s) save_snapshot(out, key, *s);
+}
+
+void restore_snapshot(StateReader& in, std::string_view key, std::optional<Snapshot>& s) {
+  if (!in.value<std::uint8_t>(std::string(key) + ".present")) {
+    s.reset();
+    return;
+  }
+  s.emplace();
+  restore_snapshot(in, key, *s);
+}
+
 }  // namespace kolsky

@@ -3,10 +3,13 @@
 // numbers), for displacement fields, crack maps and fragment counts. Radii, phases, clumps and the
 // bond pairs do not change and are written once, under /particles and /bonds.
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
 #include "io/run_file.hpp"
+#include "io/state_archive.hpp"
 #include "engine/simulation.hpp"
 
 namespace kolsky {
@@ -25,5 +28,11 @@ Snapshot take_snapshot(const Simulation<D>& sim);
 // Writes /snapshots/<name>/{position, velocity, angular_velocity, bond_failure} with time and step
 // (and the snapshot's attributes) as attributes of the group.
 void write_snapshot(RunFile& file, const std::string& name, const Snapshot& s);
+
+// A snapshot a loading holds (its peak) in a checkpoint, under `key`.
+void save_snapshot(StateWriter& out, std::string_view key, const Snapshot& s);
+void restore_snapshot(StateReader& in, std::string_view key, Snapshot& s);
+void save_snapshot(StateWriter& out, std::string_view key, const std::optional<Snapshot>& s);
+void restore_snapshot(StateReader& in, std::string_view key, std::optional<Snapshot>& s);
 
 }  // namespace kolsky

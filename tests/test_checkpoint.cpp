@@ -1,0 +1,354 @@
+// Checkpoints and --resume: a run killed (SIGKILL, at any moment) and resumed from its latest
+// checkpoint ends with the same series, final state and snapshots, bit for bit, as one that was
+// never interrupted, whatever the thread counts of its parts; a checkpoint of another scene, other
+// overrides or another build is refused; a damaged one falls back to the previous one; one writer
+// per output directory.
+#include <fcntl.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <thread>
+
+#include "io/checkpoint_file.hpp"
+#include "run/checkpoint.hpp"
+#include "support.hpp"
+
+using namespace kolsky;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSmallPlaten = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml";
+const std::string kSmallShpb = std::string(KOLSKY_SOURCE_DIR) + "/cases/shpb/small-2d.toml";
+const std::string kCube = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/cube-3d.toml";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// `kolsky run SCENE -o DIR ARGS...` in a child process (exec: OpenMP's threads do not survive a
+// fork), its output into DIR.log.
+pid_t spawn_run(const std::string& scene, const std::string& dir, const std::vector<std::string>& args) {
+  fs::create_directories(fs::path(dir).parent_path());
+  const std::string log = dir + ".log";
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    std::vector<std::string> all = {KOLSKY_BINARY, "run", scene, "-o", dir, "-q"};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(KOLSKY_BINARY, argv.data());
+    std::_Exit(127);
+  }
+  return child;
+}
+
+int wait_status(pid_t child) {
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// The step a checkpoint file holds (its progress record), or -1 while there is none.
+std::int64_t checkpoint_step(const std::string& dir) {
+  try {
+    const std::string state = read_checkpoint_file(checkpoint_path(dir));
+    // The identity comes first; skip it by reading it whole.
+    StateReader in(state);
+    {
+      StateReader::Scope scope(in, "identity");
+      std::string s;
+      int d = 0;
+      std::vector<std::string> v;
+      in.get("build", s);
+      in.get("dimension", d);
+      in.get("loading", s);
+      in.get("scene_path", s);
+      in.get("scene_text", s);
+      in.get("overrides", v);
+    }
+    StateReader::Scope scope(in, "progress");
+    return in.value<std::int64_t>("step");
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+// Waits until DIR's checkpoint is past `after` (a new one was written), up to a minute.
+std::int64_t wait_for_checkpoint(const std::string& dir, std::int64_t after) {
+  for (int k = 0; k < 6000; ++k) {
+    const auto s = checkpoint_step(dir);
+    if (s > after) return s;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  FAIL("no new checkpoint in " << dir << " within a minute");
+  return -1;
+}
+
+int visit_dataset(hid_t, const char* name, const H5O_info_t* info, void* data) {
+  if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back(std::string("/") + name);
+  return 0;
+}
+
+std::vector<unsigned char> raw(hid_t f, const std::string& name) {
+  const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+  REQUIRE(d >= 0);
+  const hid_t type = H5Dget_type(d), space = H5Dget_space(d);
+  const hid_t native = H5Tget_native_type(type, H5T_DIR_ASCEND);
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)) * H5Tget_size(native));
+  if (H5Tget_class(type) != H5T_STRING && !H5Tis_variable_str(type) && !bytes.empty())
+    H5Dread(d, native, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+  H5Tclose(native);
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Dclose(d);
+  return bytes;
+}
+
+// Every dataset of A's run file (the wall-clock timings of /pipeline aside) equal byte for byte to
+// B's, and the two CSVs equal; returns how many datasets were compared.
+std::size_t require_identical_runs(const std::string& a, const std::string& b) {
+  const hid_t fa = H5Fopen((a + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t fb = H5Fopen((b + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(fa >= 0);
+  REQUIRE(fb >= 0);
+  std::vector<std::string> names;
+  H5Ovisit2(fa, H5_INDEX_NAME, H5_ITER_INC, visit_dataset, &names, H5O_INFO_BASIC);
+  std::size_t compared = 0;
+  for (const auto& n : names) {
+    if (n.rfind("/pipeline/", 0) == 0) continue;
+    INFO("dataset " << n);
+    REQUIRE(H5Lexists(fb, n.c_str(), H5P_DEFAULT) > 0);
+    CHECK(raw(fa, n) == raw(fb, n));
+    ++compared;
+  }
+  H5Fclose(fa);
+  H5Fclose(fb);
+  CHECK(slurp(a + "/series.csv") == slurp(b + "/series.csv"));
+  return compared;
+}
+
+// The run of SCENE uninterrupted into DIR/whole (on `threads`), then killed with SIGKILL `kills`
+// times into DIR/parts (each time soon after a new checkpoint, at a random moment), resumed on
+// alternating thread counts, and finished; both ends compared.
+void check_kill_and_resume(const std::string& scene, const std::vector<std::string>& sets, int kills, int threads,
+                           std::int64_t every_steps) {
+  const auto dir = test::temp_dir("resume");
+  std::vector<std::string> args = sets;
+  args.push_back("--set");
+  args.push_back("checkpoint.every_steps=" + std::to_string(every_steps));
+  auto with_threads = [&](std::vector<std::string> a, int t, bool resume) {
+    a.push_back("--threads");
+    a.push_back(std::to_string(t));
+    if (resume) a.push_back("--resume");
+    return a;
+  };
+  REQUIRE(wait_status(spawn_run(scene, dir + "/whole", with_threads(args, threads, false))) == 0);
+  std::mt19937 random(12345);
+  std::int64_t last = -1;
+  for (int k = 0; k < kills; ++k) {
+    const pid_t child = spawn_run(scene, dir + "/parts", with_threads(args, k % 2 ? threads : 3 - threads, k > 0));
+    last = wait_for_checkpoint(dir + "/parts", last);
+    std::this_thread::sleep_for(std::chrono::milliseconds(random() % 60));
+    kill(child, SIGKILL);
+    INFO("part " << k << " (" << slurp(dir + "/parts.log") << ")");
+    REQUIRE(wait_status(child) == 128 + SIGKILL);  // killed while running, not ended on its own
+    last = checkpoint_step(dir + "/parts");
+  }
+  REQUIRE(wait_status(spawn_run(scene, dir + "/parts", with_threads(args, threads, true))) == 0);
+  const std::string log = slurp(dir + "/parts.log");
+  INFO(log);
+  REQUIRE_THAT(log, Catch::Contains("run completed") && Catch::Contains("after resuming at step"));
+  CHECK(require_identical_runs(dir + "/whole", dir + "/parts") > 20);
+  // A completed run keeps no checkpoint.
+  CHECK_FALSE(fs::exists(checkpoint_path(dir + "/parts")));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+TEST_CASE("a platen run with rigid clumps, killed and resumed on 1 and 2 threads, ends bit-identical", "[checkpoint]") {
+  check_kill_and_resume(kSmallPlaten, {"--set", "concrete.aggregates=rigid"}, 1, 2, 500);
+}
+
+TEST_CASE("an SHPB run with rigid clumps and a pulse shaper, killed at random 5 times, ends bit-identical",
+          "[checkpoint]") {
+  check_kill_and_resume(kSmallShpb,
+                        {"--set", "concrete.aggregates=rigid", "--set", "shpb.pulse_shaper.diameter=30 mm", "--set",
+                         "shpb.pulse_shaper.thickness=3 mm", "--set", "particles.generate.r_min=0.2 mm", "--set",
+                         "particles.generate.r_max=0.4 mm"},
+                        5, 1, 300);
+}
+
+TEST_CASE("a 3D platen run with rigid clumps, frictional platens and strain snapshots resumes bit-identical",
+          "[checkpoint]") {
+  check_kill_and_resume(kCube, {"--set", "concrete.aggregates=rigid", "--set", "platen.mu_c=10", "--set",
+                                "platen.snapshot_strains=[0.001, 0.002]"},
+                        2, 1, 500);
+}
+
+TEST_CASE("SIGTERM writes a checkpoint and stops the run with status 3, and a resumed run goes on from it", "[checkpoint]") {
+  const auto dir = test::temp_dir("sigterm");
+  const pid_t child = spawn_run(kSmallPlaten, dir, {"--set", "checkpoint.every_steps=100000"});
+  // Wait until the run is stepping (its series has rows), then ask it to stop as a batch system does.
+  for (int k = 0; k < 6000 && !(fs::exists(dir + "/series.csv") && fs::file_size(dir + "/series.csv") > 20000); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(child, SIGTERM);
+  CHECK(wait_status(child) == 3);
+  const std::string log = slurp(dir + ".log");
+  CHECK_THAT(log, Catch::Contains("interrupted by SIGTERM") && Catch::Contains("checkpoint written: continue with --resume"));
+  const auto step = checkpoint_step(dir);
+  CHECK(step > 0);
+  CHECK_THAT(slurp(dir + "/series.csv"), Catch::Contains("# run aborted: interrupted by SIGTERM"));
+  REQUIRE(wait_status(spawn_run(kSmallPlaten, dir, {"--set", "checkpoint.every_steps=100000", "--resume"})) == 0);
+  CHECK_THAT(slurp(dir + ".log"), Catch::Contains("after resuming at step " + std::to_string(step)));
+  CHECK_THAT(slurp(dir + "/series.csv"), !Catch::Contains("# run"));  // the resumed CSV is whole
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a checkpoint of another scene, other overrides or another build is refused, naming the difference",
+          "[checkpoint]") {
+  const auto dir = test::temp_dir("refuse");
+  const auto scene = test::write_scene(slurp(kSmallPlaten), "refuse");
+  const pid_t child = spawn_run(scene, dir, {"--set", "checkpoint.every_steps=200", "--set", "damping.alpha=0.05"});
+  wait_for_checkpoint(dir, -1);
+  kill(child, SIGKILL);
+  wait_status(child);
+  const std::string checkpoint = slurp(checkpoint_path(dir));
+
+  SECTION("another scene text: the first line that differs") {
+    std::ofstream(scene, std::ios::app) << "# an edit\n";
+    RunRequest q;
+    q.scene_path = scene;
+    q.output_dir = dir;
+    q.overrides = {"checkpoint.every_steps=200", "damping.alpha=0.05"};
+    q.resume = true;
+    q.quiet = true;
+    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    CHECK(res.status == 2);
+    CHECK_THAT(res.err, Catch::Contains("written for another scene text") && Catch::Contains("'# an edit' in the scene") &&
+                            Catch::Contains("start again without --resume"));
+  }
+  SECTION("other overrides, checkpoint.* aside") {
+    RunRequest q;
+    q.scene_path = scene;
+    q.output_dir = dir;
+    q.overrides = {"checkpoint.every_steps=999", "damping.alpha=0.06"};
+    q.resume = true;
+    q.quiet = true;
+    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    CHECK(res.status == 2);
+    CHECK_THAT(res.err, Catch::Contains("--set damping.alpha=0.05") && Catch::Contains("--set damping.alpha=0.06"));
+    CHECK(slurp(checkpoint_path(dir)) == checkpoint);  // a refused resume leaves the checkpoint alone
+  }
+  SECTION("another build") {
+    // The same state under another build's name, written as that build would have.
+    const ParsedScene parsed = parse_scene(scene, {"damping.alpha=0.05"});
+    SceneRun<2> run(parsed);
+    CheckpointIdentity id = checkpoint_identity(parsed, {"damping.alpha=0.05"});
+    id.build = "kolsky 0.0 (git 000000000000, x86-64, GCC 1.0)";
+    write_checkpoint(checkpoint_path(dir), run, id, 0.0);
+    RunRequest q;
+    q.scene_path = scene;
+    q.output_dir = dir;
+    q.overrides = {"damping.alpha=0.05"};
+    q.resume = true;
+    q.quiet = true;
+    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    CHECK(res.status == 2);
+    CHECK_THAT(res.err, Catch::Contains("written by kolsky 0.0 (git 000000000000") && Catch::Contains("and this is kolsky") &&
+                            Catch::Contains("would not go on exactly"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a damaged latest checkpoint falls back to the previous one, and two damaged ones are refused", "[checkpoint]") {
+  const auto dir = test::temp_dir("damaged");
+  const std::vector<std::string> sets = {"checkpoint.every_steps=300"};
+  const pid_t child = spawn_run(kSmallPlaten, dir, {"--set", sets[0]});
+  wait_for_checkpoint(dir, 300);  // so that there is a previous one too
+  kill(child, SIGKILL);
+  wait_status(child);
+  REQUIRE(fs::exists(previous_checkpoint_path(checkpoint_path(dir))));
+  auto flip_a_byte = [](const fs::path& p) {
+    std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+    const auto middle = static_cast<std::streamoff>(fs::file_size(p) / 2);
+    f.seekg(middle);
+    const char c = static_cast<char>(f.get());
+    f.seekp(middle);
+    f.put(static_cast<char>(~c));
+  };
+  flip_a_byte(checkpoint_path(dir));
+  RunRequest q;
+  q.scene_path = kSmallPlaten;
+  q.output_dir = dir;
+  q.overrides = sets;
+  q.resume = true;
+  SECTION("the previous one is used, and the run says why") {
+    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    CHECK(res.status == 0);
+    CHECK_THAT(res.err, Catch::Contains("damaged (its CRC-32 does not match") && Catch::Contains("resuming from the previous checkpoint"));
+  }
+  SECTION("both damaged: refused, nothing written") {
+    flip_a_byte(previous_checkpoint_path(checkpoint_path(dir)));
+    const auto before = fs::last_write_time(dir + "/run.h5");
+    q.quiet = true;
+    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    CHECK(res.status == 2);
+    CHECK_THAT(res.err, Catch::Contains("damaged") && Catch::Contains("and the previous one"));
+    CHECK(fs::last_write_time(dir + "/run.h5") == before);
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("resuming without a checkpoint starts from step 0, and resuming a completed run does nothing", "[checkpoint]") {
+  const auto dir = test::temp_dir("fresh");
+  RunRequest q;
+  q.scene_path = kSmallPlaten;
+  q.output_dir = dir;
+  q.resume = true;
+  auto first = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+  CHECK(first.status == 0);
+  CHECK_THAT(first.err, Catch::Contains("no checkpoint in " + dir + ": starting from step 0"));
+  auto again = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+  CHECK(again.status == 0);
+  CHECK_THAT(again.out, Catch::Contains("run already completed") && Catch::Contains("nothing to resume"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("one writer per output directory: a live writer's directory is refused, a dead writer's lock taken over",
+          "[checkpoint]") {
+  const auto dir = test::temp_dir("lock");
+  const pid_t child = spawn_run(kSmallPlaten, dir, {"--set", "checkpoint.every_steps=200", "--set", "platen.strain_rate=2"});
+  wait_for_checkpoint(dir, -1);
+  const auto second = test::run_kolsky(kSmallPlaten, dir);
+  CHECK(second.status == 2);
+  CHECK_THAT(second.err, Catch::Contains("another run is writing there (kolsky pid " + std::to_string(child) + " on host") &&
+                             Catch::Contains("give this run another output directory"));
+  kill(child, SIGKILL);  // the lock file keeps its text, but the lock is gone with the process
+  wait_status(child);
+  RunRequest q;
+  q.scene_path = kSmallPlaten;
+  q.output_dir = dir;
+  q.overrides = {"checkpoint.every_steps=200", "platen.strain_rate=2"};
+  q.resume = true;
+  q.threads = 2;
+  const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+  CHECK(res.status == 0);
+  CHECK_THAT(res.err, Catch::Contains("took over " + dir + " from a writer that ended without releasing it (kolsky pid " +
+                                      std::to_string(child)));
+  fs::remove_all(dir);
+}
