@@ -31,8 +31,10 @@ int main(int argc, char** argv) {
   cmd->add_option("--set", run.overrides, "KEY=VALUE over the scene's value (repeatable), e.g. --set platen.strain_rate=\"100 1/s\"")
       ->allow_extra_args(false);
   cmd->add_option("-o,--output", run.output_dir, "output directory (default: [output] directory, else out/<scene name>)");
-  cmd->add_option("--threads", run.threads, "OpenMP threads (results are identical for any number)")
+  cmd->add_option("--threads", run.threads,
+                  "the most OpenMP threads (results are identical for any number); fewer while a busy core makes that faster")
       ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--fixed-threads", run.fixed_threads, "always --threads threads, even when fewer would be faster");
   cmd->add_flag("--explain", run.explain, "print the specimen, time step and step pipeline with the reason for each stage, and stop");
   cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
   cmd->add_flag("--resume", run.resume,

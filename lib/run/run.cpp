@@ -48,6 +48,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   const auto& rep = run.specimen;
   Loading<D>* loading = run.loading.get();
   run.runner.progress = !request.quiet;
+  run.runner.adapt_threads = !request.fixed_threads;
   if (request.explain) {
     out << run.header() << sim.pipeline.explain();
     return 0;
@@ -186,7 +187,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   out << "  " << sim.step << " steps in " << res.wall_seconds << " s";
   if (resumed) out << " (" << part_steps << " of them in " << part_seconds << " s after resuming at step " << first_step << ")";
   out << " (" << (part_seconds > 0 ? part_steps * static_cast<double>(sim.particles.size()) / part_seconds / 1e6 : 0.0)
-      << " M particle-steps/s, " << omp_get_max_threads() << " threads), simulated time " << sim.time_s << " s\n";
+      << " M particle-steps/s, " << res.threads << "), simulated time " << sim.time_s << " s\n";
   for (const auto& l : lines) out << l << "\n";
   out << broken_fractions_line(sim) << "\n";
   std::int64_t nb = 0;

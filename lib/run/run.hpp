@@ -12,7 +12,9 @@ struct RunRequest {
   std::string scene_path;
   std::vector<std::string> overrides;  // --set KEY=VALUE
   std::string output_dir;              // empty: the scene's [output] directory, else out/<scene name>
-  int threads = 0;                     // 0: OpenMP's default
+  int threads = 0;                     // the most threads; 0: OpenMP's default
+  // Always `threads` threads; otherwise fewer while that is faster (a busy core, thread_governor.hpp).
+  bool fixed_threads = false;
   bool explain = false;                // print the specimen, time step and pipeline, and stop
   bool quiet = false;                  // no progress line
   // Continue from the output directory's latest checkpoint (checkpoint.hpp); without one, start

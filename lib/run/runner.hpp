@@ -1,6 +1,7 @@
 #pragma once
 // The run loop: advances the pipeline until a stop condition holds, samples the series, shows
 // progress on stderr, and turns an abort into a status that the output keeps.
+#include <omp.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "interrupt.hpp"
+#include "engine/thread_governor.hpp"
 #include "io/output_error.hpp"
 #include "io/series_recorder.hpp"
 #include "engine/simulation.hpp"
@@ -36,6 +38,7 @@ struct RunResult {
   std::string stop_reason;
   double wall_seconds = 0.0;
   std::string output_error;  // the run stopped because its output could not be written (exit status 1)
+  std::string threads = "1 thread";  // how many it used (thread_governor.hpp)
   bool aborted() const { return status != "completed"; }
 };
 
@@ -47,6 +50,8 @@ class Runner {
   bool progress = true;
   double progress_interval_s = 10.0;  // for a non-terminal stderr
   CheckpointSchedule checkpoints;
+  // Let the thread governor use fewer threads than OpenMP's maximum while that is faster.
+  bool adapt_threads = false;
 
   void install_recorder() {
     sim_.pipeline.add({"record_series", "samples " + std::to_string(rec_.columns().size()) + " series columns",
@@ -66,6 +71,8 @@ class Runner {
       return frac;
     };
     const double start_fraction = fraction();  // above 0 for a resumed run
+    const int most_threads = omp_get_max_threads();
+    ThreadGovernor governor(adapt_threads ? most_threads : 1);
     const auto since = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
     auto checkpoint = [&](std::chrono::steady_clock::time_point now) {
       checkpoints.write(since(t0, now));
@@ -89,6 +96,7 @@ class Runner {
           break;
         }
         sim_.advance();
+        governor.after_step();
         if (checkpoints.write) [[unlikely]] {
           if (checkpoints.every_steps && sim_.step % *checkpoints.every_steps == 0) {
             checkpoint(std::chrono::steady_clock::now());
@@ -120,6 +128,8 @@ class Runner {
       res.output_error = e.what();
     }
     if (progress && tty) std::fprintf(stderr, "\n");
+    governor.finish();
+    res.threads = adapt_threads ? governor.account() : std::to_string(most_threads) + (most_threads > 1 ? " threads" : " thread");
     res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
   }

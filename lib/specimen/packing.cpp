@@ -8,6 +8,7 @@
 #include <random>
 
 #include "engine/cell_list.hpp"
+#include "engine/thread_governor.hpp"
 
 namespace kolsky {
 
@@ -88,6 +89,7 @@ PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
   build();
   PackingReport rep;
   int sweeps = 0;
+  ThreadGovernor governor(omp_get_max_threads());  // a busy core: one thread, if that is faster
   auto sweep = [&](double lambda) {
     double worst = 0.0, moved = 0.0;
 #pragma omp parallel for reduction(max : worst) schedule(static)
@@ -122,6 +124,7 @@ PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
     }
     if (4.0 * moved > skin * skin) build();
     ++sweeps;
+    governor.after_step();
     return worst;
   };
   for (int s = 1; s <= stages; ++s) {
@@ -131,6 +134,7 @@ PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
   }
   double worst = 1.0;
   while (sweeps < spec.max_sweeps && worst > spec.overlap_tolerance) worst = sweep(1.0);
+  governor.finish();
   rep.max_overlap_ratio = worst;
   rep.sweeps = sweeps;
   rep.neighbour_builds = builds;
