@@ -37,6 +37,20 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")  # -march is a Release flag; say wha
 endif()
 message(STATUS "kolsky: instruction set ${KOLSKY_INSTRUCTION_SET}")
 add_compile_options(-Wall -Wextra)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything (the program, the tests, the fuzz
+# targets): tests/sanitize.sh builds this way into build-sanitize and runs the fast tests. Any
+# finding ends the test that made it (no recovery), so the label is clean or red.
+option(KOLSKY_SANITIZE "build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets (clang): everything instrumented for coverage, with both sanitizers.
+option(KOLSKY_FUZZ "build tests/fuzz as libFuzzer programs (clang)" OFF)
+if(KOLSKY_FUZZ)
+  set(KOLSKY_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(KOLSKY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Changes no value: std::sqrt need not set errno (no argument is negative), so it is one instruction
 # instead of one with a branch to the library for negative arguments.
 add_compile_options(-fno-math-errno)

@@ -53,3 +53,4 @@ catch_discover_tests(kolsky_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} EXTRA_AR
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/label_tests_include.cmake
      CONTENT "set(KOLSKY_TESTS \"$<TARGET_FILE:kolsky_tests>\")\ninclude(\"${CMAKE_CURRENT_SOURCE_DIR}/label_tests.cmake\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/label_tests_include.cmake)
+add_subdirectory(fuzz)
