@@ -165,43 +165,36 @@ void PlatenTest<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::vector<
 }
 
 template <int D>
-void PlatenTest<D>::save_state(StateWriter& out) const {
-  StateWriter::Scope scope(out, "platen");
-  out.put("peak", peak_);
-  out.put("transient_peak", transient_peak_);
-  out.put("arrival_time_s", arrival_time_s_);
-  out.put("curve_arrival_index", static_cast<std::uint64_t>(curve_arrival_index_));
-  out.put("max_top_stress_Pa", max_top_stress_Pa_);
-  out.put("curve_strain", curve_strain_);
-  out.put("curve_stress", curve_stress_);
-  save_snapshot(out, "peak_snapshot", peak_snapshot_);
-  out.put("peak_snapshot_stress_Pa", peak_snapshot_stress_Pa_);
+template <class Archive>
+void PlatenTest<D>::transfer_state(Archive& a) {
+  typename Archive::Scope scope(a, "platen");
+  a.field("peak", peak_);
+  a.field("transient_peak", transient_peak_);
+  a.field("arrival_time_s", arrival_time_s_);
+  a.field("curve_arrival_index", curve_arrival_index_);
+  a.field("max_top_stress_Pa", max_top_stress_Pa_);
+  a.field("curve_strain", curve_strain_);
+  a.field("curve_stress", curve_stress_);
+  transfer_snapshot(a, "peak_snapshot", peak_snapshot_);
+  a.field("peak_snapshot_stress_Pa", peak_snapshot_stress_Pa_);
   std::vector<std::string> names;
   for (const auto& [name, snap] : strain_snapshots_) names.push_back(name);
-  out.put("strain_snapshot_names", names);
-  for (const auto& [name, snap] : strain_snapshots_) save_snapshot(out, name, snap);
+  a.field("strain_snapshot_names", names);
+  if constexpr (Archive::reading) strain_snapshots_.assign(names.size(), {});
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    strain_snapshots_[k].first = names[k];
+    transfer_snapshot(a, names[k], strain_snapshots_[k].second);
+  }
+}
+
+template <int D>
+void PlatenTest<D>::save_state(StateWriter& out) const {
+  const_cast<PlatenTest&>(*this).transfer_state(out);  // the writer only reads the fields
 }
 
 template <int D>
 void PlatenTest<D>::restore_state(StateReader& in) {
-  StateReader::Scope scope(in, "platen");
-  in.get("peak", peak_);
-  in.get("transient_peak", transient_peak_);
-  in.get("arrival_time_s", arrival_time_s_);
-  curve_arrival_index_ = static_cast<std::size_t>(in.value<std::uint64_t>("curve_arrival_index"));
-  in.get("max_top_stress_Pa", max_top_stress_Pa_);
-  in.get("curve_strain", curve_strain_);
-  in.get("curve_stress", curve_stress_);
-  restore_snapshot(in, "peak_snapshot", peak_snapshot_);
-  in.get("peak_snapshot_stress_Pa", peak_snapshot_stress_Pa_);
-  std::vector<std::string> names;
-  in.get("strain_snapshot_names", names);
-  strain_snapshots_.clear();
-  for (const auto& name : names) {
-    Snapshot snap;
-    restore_snapshot(in, name, snap);
-    strain_snapshots_.emplace_back(name, std::move(snap));
-  }
+  transfer_state(in);
 }
 
 template <int D>

@@ -106,6 +106,8 @@ class PlatenTest {
   void restore_state(StateReader& in);
 
  private:
+  template <class Archive>
+  void transfer_state(Archive& a);
   PlatenSpec spec_;
   double height_m_ = 0.0, area_m2_ = 0.0;
   double disc_diameter_m_ = 0.0, disc_thickness_m_ = 0.0, flat_half_angle_rad_ = 0.0;

@@ -68,22 +68,17 @@ double end_contact_force(const ElasticBar& a, const ElasticBar& b) {
   return F > 0.0 ? F : 0.0;
 }
 
-void ElasticBar::save_state(StateWriter& out) const {
-  StateWriter::Scope scope(out, name_);
-  out.put("f", f_);
-  out.put("g", g_);
-  out.put("f_origin", static_cast<std::uint64_t>(f_origin_));
-  out.put("g_origin", static_cast<std::uint64_t>(g_origin_));
+template <class Archive>
+void ElasticBar::transfer_state(Archive& a) {
+  typename Archive::Scope scope(a, name_);
+  a.field("f", f_, n_);
+  a.field("g", g_, n_);
+  a.field("f_origin", f_origin_);
+  a.field("g_origin", g_origin_);
+  if (f_origin_ >= n_ || g_origin_ >= n_) throw StateMismatch("bar " + name_ + ": the checkpoint's wave origins are outside its nodes");
 }
 
-void ElasticBar::restore_state(StateReader& in) {
-  StateReader::Scope scope(in, name_);
-  in.get("f", f_);
-  in.get("g", g_);
-  f_origin_ = static_cast<std::size_t>(in.value<std::uint64_t>("f_origin"));
-  g_origin_ = static_cast<std::size_t>(in.value<std::uint64_t>("g_origin"));
-  if (f_.size() != n_ || g_.size() != n_ || f_origin_ >= n_ || g_origin_ >= n_)
-    throw StateMismatch("bar " + name_ + ": the checkpoint's waves do not fit its " + std::to_string(n_) + " nodes");
-}
+void ElasticBar::save_state(StateWriter& out) const { const_cast<ElasticBar&>(*this).transfer_state(out); }
+void ElasticBar::restore_state(StateReader& in) { transfer_state(in); }
 
 }  // namespace kolsky

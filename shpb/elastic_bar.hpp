@@ -63,6 +63,8 @@ class ElasticBar {
   void restore_state(StateReader& in);
 
  private:
+  template <class Archive>
+  void transfer_state(Archive& a);
   std::string name_;
   BarMaterial material_;
   double area_m2_, length_m_, dx_m_, dt_s_, c_m_s_, impedance_;

@@ -52,20 +52,16 @@ double PulseShaper::step_force(const ElasticBar& a, const ElasticBar& b, double 
   return F;
 }
 
-void PulseShaper::save_state(StateWriter& out) const {
-  StateWriter::Scope scope(out, "pulse_shaper");
-  out.put("compression_m", compression_m_);
-  out.put("plastic_strain", plastic_strain_);
-  out.put("stress_Pa", stress_Pa_);
-  out.put("work_J", work_J_);
+template <class Archive>
+void PulseShaper::transfer_state(Archive& a) {
+  typename Archive::Scope scope(a, "pulse_shaper");
+  a.field("compression_m", compression_m_);
+  a.field("plastic_strain", plastic_strain_);
+  a.field("stress_Pa", stress_Pa_);
+  a.field("work_J", work_J_);
 }
 
-void PulseShaper::restore_state(StateReader& in) {
-  StateReader::Scope scope(in, "pulse_shaper");
-  in.get("compression_m", compression_m_);
-  in.get("plastic_strain", plastic_strain_);
-  in.get("stress_Pa", stress_Pa_);
-  in.get("work_J", work_J_);
-}
+void PulseShaper::save_state(StateWriter& out) const { const_cast<PulseShaper&>(*this).transfer_state(out); }
+void PulseShaper::restore_state(StateReader& in) { transfer_state(in); }
 
 }  // namespace kolsky

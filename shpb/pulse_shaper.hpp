@@ -36,6 +36,8 @@ class PulseShaper {
   void restore_state(StateReader& in);
 
  private:
+  template <class Archive>
+  void transfer_state(Archive& a);
   PulseShaperSpec spec_;
   double area_m2_;
   double compression_m_ = 0.0, plastic_strain_ = 0.0, stress_Pa_ = 0.0, work_J_ = 0.0;

@@ -206,44 +206,40 @@ void SplitHopkinsonBar<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::
 }
 
 template <int D>
+template <class Archive>
+void SplitHopkinsonBar<D>::transfer_state(Archive& a) {
+  typename Archive::Scope scope(a, "shpb");
+  for (auto* bar : {&*striker_, &*incident_, &*transmitted_}) {
+    if constexpr (Archive::reading) bar->restore_state(a);
+    else bar->save_state(a);
+  }
+  std::uint8_t shaper = shaper_.has_value();
+  a.field("pulse_shaper", shaper);
+  if (shaper != shaper_.has_value()) throw StateMismatch("the checkpoint's SHPB and the scene's differ in having a pulse shaper");
+  if (shaper_) {
+    if constexpr (Archive::reading) shaper_->restore_state(a);
+    else shaper_->save_state(a);
+  }
+  a.field("time_offset_s", time_offset_s_);
+  a.field("bar_time_s", bar_time_s_);
+  a.field("next_sample_s", next_sample_s_);
+  a.field("last_in_strain", last_in_strain_);
+  a.field("last_tr_strain", last_tr_strain_);
+  a.field("last_bar_time", last_bar_time_);
+  a.field("gauge_time", gauges_.time_s);
+  a.field("gauge_incident", gauges_.incident_strain, gauges_.time_s.size());
+  a.field("gauge_transmitted", gauges_.transmitted_strain, gauges_.time_s.size());
+  a.field("bar_seconds", bar_seconds_);
+}
+
+template <int D>
 void SplitHopkinsonBar<D>::save_state(StateWriter& out) const {
-  StateWriter::Scope scope(out, "shpb");
-  striker_->save_state(out);
-  incident_->save_state(out);
-  transmitted_->save_state(out);
-  out.put("pulse_shaper", static_cast<std::uint8_t>(shaper_.has_value()));
-  if (shaper_) shaper_->save_state(out);
-  out.put("time_offset_s", time_offset_s_);
-  out.put("bar_time_s", bar_time_s_);
-  out.put("next_sample_s", next_sample_s_);
-  out.put("last_in_strain", last_in_strain_);
-  out.put("last_tr_strain", last_tr_strain_);
-  out.put("last_bar_time", last_bar_time_);
-  out.put("gauge_time", gauges_.time_s);
-  out.put("gauge_incident", gauges_.incident_strain);
-  out.put("gauge_transmitted", gauges_.transmitted_strain);
-  out.put("bar_seconds", bar_seconds_);
+  const_cast<SplitHopkinsonBar&>(*this).transfer_state(out);  // the writer only reads the fields
 }
 
 template <int D>
 void SplitHopkinsonBar<D>::restore_state(StateReader& in) {
-  StateReader::Scope scope(in, "shpb");
-  striker_->restore_state(in);
-  incident_->restore_state(in);
-  transmitted_->restore_state(in);
-  if (in.value<std::uint8_t>("pulse_shaper") != shaper_.has_value())
-    throw StateMismatch("the checkpoint's SHPB and the scene's differ in having a pulse shaper");
-  if (shaper_) shaper_->restore_state(in);
-  in.get("time_offset_s", time_offset_s_);
-  in.get("bar_time_s", bar_time_s_);
-  in.get("next_sample_s", next_sample_s_);
-  in.get("last_in_strain", last_in_strain_);
-  in.get("last_tr_strain", last_tr_strain_);
-  in.get("last_bar_time", last_bar_time_);
-  in.get("gauge_time", gauges_.time_s);
-  in.get("gauge_incident", gauges_.incident_strain);
-  in.get("gauge_transmitted", gauges_.transmitted_strain);
-  in.get("bar_seconds", bar_seconds_);
+  transfer_state(in);
 }
 
 template <int D>

@@ -102,6 +102,8 @@ class SplitHopkinsonBar {
   void restore_state(StateReader& in);
 
  private:
+  template <class Archive>
+  void transfer_state(Archive& a);
   void advance_bars(double F_in, double F_tr, double& disp_in, double& disp_tr);
   void record_gauges(double t);
 

@@ -156,6 +156,21 @@ TEST_CASE("every case of the bad-input corpus gives exit status 2, a located mes
       {"NRRD volume beyond 4 Gi voxels", [] { return image_scene(write_file("vol", ".nrrd", "NRRD0004\ntype: uint8\ndimension: 2\nsizes: 100000 100000\nencoding: raw\n\n")); }, {},
        {".nrrd:", "4 Gi"}},
       {"a truncated PGM", [] { return image_scene(write_file("short", ".pgm", "P5\n4 4\n255\nabc")); }, {}, {".pgm:", "truncated"}},
+      // A few bytes that claim gigabytes of pixels: refused before anything is allocated.
+      {"a PGM header of 4 Gi pixels in 20 bytes", [] { return image_scene(write_file("claim", ".pgm", "P5\n16777216 255\n255\n")); }, {},
+       {".pgm:", "truncated: expected 4278190080 bytes"}},
+      {"an ASCII PGM claiming more values than its text holds",
+       [] { return image_scene(write_file("claim", ".pgm", "P2\n4000 4000\n255\n1 2 3\n")); }, {},
+       {".pgm:", "16000000 pixel values", "room for at most"}},
+      {"a PNG header of 100000 x 100000 pixels in 70 bytes",
+       [] {
+         const char png[] =
+             "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x01\x86\xa0\x00\x01\x86\xa0\x08\x00"
+             "\x00\x00\x00\x8d\x39\x54\x14\x00\x00\x00\x0b\x49\x44\x41\x54\x78\x9c\x63\x60\x80\x01\x00\x00\x0a\x00\x01\x7f"
+             "\x80\x74\x5e\x00\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82";
+         return image_scene(write_file("claim", ".png", std::string(png, sizeof png - 1)));
+       },
+       {}, {".png:", "a 100000 x 100000 image needs at least"}},
       // Walls, engine settings.
       {"a wall with a zero normal", [] { return base() + "[walls.floor]\npoint = [0, 0]\nnormal = [0, 0]\nE_c = 1e9\n"; }, {},
        {"'walls.floor.normal'", "non-zero"}},

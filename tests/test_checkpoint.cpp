@@ -62,29 +62,10 @@ int wait_status(pid_t child) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-// The step a checkpoint file holds (its progress record), or -1 while there is none.
+// The step of DIR's latest checkpoint, or -1 while there is none.
 std::int64_t checkpoint_step(const std::string& dir) {
-  try {
-    const std::string state = read_checkpoint_file(checkpoint_path(dir));
-    // The identity comes first; skip it by reading it whole.
-    StateReader in(state);
-    {
-      StateReader::Scope scope(in, "identity");
-      std::string s;
-      int d = 0;
-      std::vector<std::string> v;
-      in.get("build", s);
-      in.get("dimension", d);
-      in.get("loading", s);
-      in.get("scene_path", s);
-      in.get("scene_text", s);
-      in.get("overrides", v);
-    }
-    StateReader::Scope scope(in, "progress");
-    return in.value<std::int64_t>("step");
-  } catch (const std::exception&) {
-    return -1;
-  }
+  const auto p = checkpoint_progress(dir);
+  return p ? p->step : -1;
 }
 
 // Waits until DIR's checkpoint is past `after` (a new one was written), up to a minute.
@@ -181,7 +162,7 @@ void check_kill_and_resume(const std::string& scene, const std::vector<std::stri
 }  // namespace
 
 TEST_CASE("a platen run with rigid clumps, killed and resumed on 1 and 2 threads, ends bit-identical", "[checkpoint]") {
-  check_kill_and_resume(kSmallPlaten, {"--set", "concrete.aggregates=rigid"}, 1, 2, 500);
+  check_kill_and_resume(kSmallPlaten, {"--set", "concrete.aggregates=rigid", "--set", "platen.strain_rate=3"}, 1, 2, 500);
 }
 
 TEST_CASE("an SHPB run with rigid clumps and a pulse shaper, killed at random 5 times, ends bit-identical",
@@ -202,7 +183,8 @@ TEST_CASE("a 3D platen run with rigid clumps, frictional platens and strain snap
 
 TEST_CASE("SIGTERM writes a checkpoint and stops the run with status 3, and a resumed run goes on from it", "[checkpoint]") {
   const auto dir = test::temp_dir("sigterm");
-  const pid_t child = spawn_run(kSmallPlaten, dir, {"--set", "checkpoint.every_steps=100000"});
+  // At 2 1/s the run takes some 30,000 steps: the signal arrives well before its end.
+  const pid_t child = spawn_run(kSmallPlaten, dir, {"--set", "checkpoint.every_steps=100000", "--set", "platen.strain_rate=2"});
   // Wait until the run is stepping (its series has rows), then ask it to stop as a batch system does.
   for (int k = 0; k < 6000 && !(fs::exists(dir + "/series.csv") && fs::file_size(dir + "/series.csv") > 20000); ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -213,7 +195,8 @@ TEST_CASE("SIGTERM writes a checkpoint and stops the run with status 3, and a re
   const auto step = checkpoint_step(dir);
   CHECK(step > 0);
   CHECK_THAT(slurp(dir + "/series.csv"), Catch::Contains("# run aborted: interrupted by SIGTERM"));
-  REQUIRE(wait_status(spawn_run(kSmallPlaten, dir, {"--set", "checkpoint.every_steps=100000", "--resume"})) == 0);
+  REQUIRE(wait_status(spawn_run(kSmallPlaten, dir,
+                                {"--set", "checkpoint.every_steps=100000", "--set", "platen.strain_rate=2", "--resume"})) == 0);
   CHECK_THAT(slurp(dir + ".log"), Catch::Contains("after resuming at step " + std::to_string(step)));
   CHECK_THAT(slurp(dir + "/series.csv"), !Catch::Contains("# run"));  // the resumed CSV is whole
   fs::remove_all(dir);
@@ -222,7 +205,10 @@ TEST_CASE("SIGTERM writes a checkpoint and stops the run with status 3, and a re
 TEST_CASE("a checkpoint of another scene, other overrides or another build is refused, naming the difference",
           "[checkpoint]") {
   const auto dir = test::temp_dir("refuse");
-  const auto scene = test::write_scene(slurp(kSmallPlaten), "refuse");
+  // The small concrete at 2 1/s (some 30,000 steps): killed long before its end.
+  std::string text = slurp(kSmallPlaten);
+  text.replace(text.find("strain_rate = \"10 1/s\""), 22, "strain_rate = \"2 1/s\"");
+  const auto scene = test::write_scene(text, "refuse");
   const pid_t child = spawn_run(scene, dir, {"--set", "checkpoint.every_steps=200", "--set", "damping.alpha=0.05"});
   wait_for_checkpoint(dir, -1);
   kill(child, SIGKILL);
@@ -277,8 +263,8 @@ TEST_CASE("a checkpoint of another scene, other overrides or another build is re
 
 TEST_CASE("a damaged latest checkpoint falls back to the previous one, and two damaged ones are refused", "[checkpoint]") {
   const auto dir = test::temp_dir("damaged");
-  const std::vector<std::string> sets = {"checkpoint.every_steps=300"};
-  const pid_t child = spawn_run(kSmallPlaten, dir, {"--set", sets[0]});
+  const std::vector<std::string> sets = {"checkpoint.every_steps=300", "platen.strain_rate=2"};
+  const pid_t child = spawn_run(kSmallPlaten, dir, {"--set", sets[0], "--set", sets[1]});
   wait_for_checkpoint(dir, 300);  // so that there is a previous one too
   kill(child, SIGKILL);
   wait_status(child);

@@ -118,7 +118,7 @@ TEST_CASE("kolsky dif refuses what is not a set of runs, naming it", "[dif][inpu
   CHECK(err.find("no run.h5") != std::string::npos);
   std::ofstream(dir + "/run.h5") << "not hdf5";
   CHECK(dif_quiet(o, &err) == 2);
-  CHECK(err.find(dir + "/run.h5: cannot open as HDF5") != std::string::npos);
+  CHECK(err.find(dir + "/run.h5: cannot be read as a kolsky run file (HDF5)") != std::string::npos);
   o.f_cm = "strong";
   CHECK(dif_quiet(o, &err) == 2);
   CHECK(err.find("--f-cm") != std::string::npos);

@@ -132,7 +132,11 @@ TEST_CASE("bad images: truncated, wrong depth or colour, unknown label, size mis
   expect_error(pgm, {"depth", "65535", "70000"});
   write_bytes(pgm, "P6\n3 2\n255\n");
   expect_error(pgm, {"grayscale", "P6 (a colour PPM)"});
+  // Too short to hold 6 values at all (refused before the pixels are allocated), and long enough
+  // but with 4 of them.
   write_bytes(pgm, "P2\n3 2\n255\n0 1 2 3\n");
+  expect_error(pgm, {"truncated", "6 pixel values", "room for at most 5"});
+  write_bytes(pgm, "P2\n3 2\n255\n0 1 2 3          \n");
   expect_error(pgm, {"truncated", "6 pixel values", "found 4"});
 
   const auto png = temp_file("t.png");

@@ -420,7 +420,7 @@ TEST_CASE("rows reach the run file within the flush interval even when a batch i
   file.close();
 }
 
-TEST_CASE("a read that does not finish is cut off within its bound; a damaged run file is an error, not a hang",
+TEST_CASE("a read that does not finish is cut off within its bound, and a damaged run file is an error, not a hang",
           "[output]") {
   // The bound itself: a child that never returns is killed when its time is up.
   const auto t0 = std::chrono::steady_clock::now();

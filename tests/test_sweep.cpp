@@ -192,7 +192,7 @@ TEST_CASE("every sweep file shipped in cases/sweeps reads, and every case's scen
   CHECK(seen >= 3);  // small-rates, paper, paper-variants
 }
 
-TEST_CASE("a sweep killed with SIGKILL stops its running case; the next sweep resumes that case from its checkpoint",
+TEST_CASE("a sweep killed with SIGKILL stops its running case, and the next sweep resumes that case from its checkpoint",
           "[sweep][checkpoint]") {
   const auto dir = test::temp_dir("sweep-orphan");
   const std::string scene = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml";

@@ -30,17 +30,18 @@ class CellList {
       lo_.setZero();
       hi.setZero();
     }
-    // Never more cells than about 2 per particle (sparse scenes stay cheap).
+    // Never more cells than about 2 per particle (sparse scenes stay cheap). Counted in double: a
+    // scene spread over a huge box (a far-off sphere) would overflow an int per axis.
     double h = cell_size;
+    const bool finite = (hi - lo_).allFinite();
     for (;;) {
-      std::size_t total = 1;
-      for (int k = 0; k < D; ++k) {
-        dims_[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo_[k]) / h)) + 1);
-        total *= static_cast<std::size_t>(dims_[k]);
-      }
-      if (total <= 2 * n + 8) break;
+      double total = 1.0;
+      for (int k = 0; k < D; ++k) total *= finite ? std::floor((hi[k] - lo_[k]) / h) + 1.0 : 1.0;
+      if (total <= 2.0 * static_cast<double>(n) + 8.0) break;
       h *= 1.25;
     }
+    for (int k = 0; k < D; ++k)
+      dims_[k] = finite ? std::max(1, static_cast<int>(std::floor((hi[k] - lo_[k]) / h)) + 1) : 1;
     inv_h_ = 1.0 / h;
     std::size_t total = 1;
     for (int k = 0; k < D; ++k) total *= static_cast<std::size_t>(dims_[k]);
@@ -79,8 +80,9 @@ class CellList {
   std::int64_t cell_index(const Vec& p) const {
     std::int64_t idx = 0, stride = 1;
     for (int k = 0; k < D; ++k) {
-      int c = static_cast<int>((p[k] - lo_[k]) * inv_h_);
-      c = std::clamp(c, 0, dims_[k] - 1);
+      // Clamped as a double (a NaN or a far-off point would overflow the conversion to int).
+      const double x = (p[k] - lo_[k]) * inv_h_;
+      const int c = x >= 0.0 ? static_cast<int>(std::min(x, static_cast<double>(dims_[k] - 1))) : 0;
       idx += stride * c;
       stride *= dims_[k];
     }

@@ -97,6 +97,8 @@ class Simulation {
   void restore_state(StateReader& in);
 
  private:
+  template <class Archive>
+  void transfer_state(Archive& a);  // both directions of save_state / restore_state
   template <bool Bonds, bool Shear>
   void contact_forces();
   // What one force block adds to the ledger and the broken-bond counts; summed in block order.

@@ -97,7 +97,7 @@ SceneReader::SceneReader(const std::string& path, const std::vector<std::string>
     throw InputError(path + ":" + std::to_string(line) + ": expected a TOML text file, found binary data (a NUL byte)");
   }
   try {
-    root_ = new toml::table(toml::parse(text_, path));
+    root_ = std::make_unique<toml::table>(toml::parse(text_, path));
   } catch (const toml::parse_error& e) {
     std::ostringstream m;
     m << path << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
@@ -126,7 +126,7 @@ void SceneReader::apply_override(const std::string& o) {
   }
   if (parsed.size() != 1 || !parsed.contains("v"))
     throw InputError("--set " + key + ": expected one value (a number, string, boolean or array), found \"" + value + "\"");
-  toml::table* t = root_;
+  toml::table* t = root_.get();
   std::size_t start = 0;
   for (;;) {
     const auto dot = key.find('.', start);
@@ -147,11 +147,11 @@ void SceneReader::apply_override(const std::string& o) {
   text_ += "\n# --set " + o;  // the scene text kept with the results says what was overridden
 }
 
-SceneReader::~SceneReader() { delete root_; }
+SceneReader::~SceneReader() = default;
 
 void SceneReader::drop(const std::string& key) {
   const auto dot = key.rfind('.');
-  toml::table* t = root_;
+  toml::table* t = root_.get();
   if (dot != std::string::npos) {
     auto* parent = root_->at_path(key.substr(0, dot)).as_table();
     if (!parent) return;

@@ -3,6 +3,7 @@
 // key, what was expected and what was found; keys nobody asked for are errors that suggest the
 // nearest valid key. Values are SI inside; a string value may carry a unit ("11.2 GPa", "18 deg").
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -78,7 +79,7 @@ class SceneReader {
   void apply_override(const std::string& key_value);
 
   std::string path_, text_, file_text_;
-  toml::table* root_ = nullptr;
+  std::unique_ptr<toml::table> root_;  // owned even when the constructor throws (a bad --set)
   std::set<std::string> known_;
   std::set<std::string> overridden_;
 };

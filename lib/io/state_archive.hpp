@@ -61,6 +61,20 @@ class StateWriter {
     if (v) put(key, *v);
   }
 
+  // The one-definition form: a component lists its state once, in `template <class Archive> void
+  // transfer(Archive&)`, and the same list writes it (here) and reads it (StateReader::field).
+  template <class T>
+  void field(std::string_view key, const T& value) {
+    put(key, value);
+  }
+  // As field(); the reader also checks the length (the rebuilt run's).
+  template <class T>
+  void field(std::string_view key, const std::vector<T>& v, std::size_t expected_size) {
+    (void)expected_size;
+    put(key, v);
+  }
+  static constexpr bool reading = false;
+
   const std::string& bytes() const { return bytes_; }
 
  private:
@@ -138,7 +152,22 @@ class StateReader {
     get(key, v);
     return v;
   }
-  // A record read whole (for sizes the caller checks itself).
+  template <class T>
+  void field(std::string_view key, T& value) {
+    get(key, value);
+  }
+  // A vector that must have the length the rebuilt run gives it: another length means another
+  // specimen (the checkpoint's scene check should have refused it).
+  template <class T>
+  void field(std::string_view key, std::vector<T>& v, std::size_t expected_size) {
+    get(key, v);
+    if (v.size() != expected_size)
+      throw StateMismatch("state record '" + prefix_ + std::string(key) + "' holds " + std::to_string(v.size()) +
+                          " values where the run has " + std::to_string(expected_size));
+  }
+  static constexpr bool reading = true;
+
+  // Whether every record was read.
   bool at_end() const { return offset_ == bytes_.size(); }
 
  private:

@@ -25,26 +25,30 @@ std::string this_build() {
          + __VERSION__ + ")";
 }
 
-void put_identity(StateWriter& out, const CheckpointIdentity& id) {
-  StateWriter::Scope scope(out, "identity");
-  out.put("build", id.build);
-  out.put("dimension", id.dimension);
-  out.put("loading", id.loading);
-  out.put("scene_path", id.scene_path);
-  out.put("scene_text", id.scene_text);
-  out.put("overrides", id.overrides);
+template <class Archive>
+void transfer_identity(Archive& a, CheckpointIdentity& id) {
+  typename Archive::Scope scope(a, "identity");
+  a.field("build", id.build);
+  a.field("dimension", id.dimension);
+  a.field("loading", id.loading);
+  a.field("scene_path", id.scene_path);
+  a.field("scene_text", id.scene_text);
+  a.field("overrides", id.overrides);
 }
 
 CheckpointIdentity get_identity(StateReader& in) {
-  StateReader::Scope scope(in, "identity");
   CheckpointIdentity id;
-  in.get("build", id.build);
-  in.get("dimension", id.dimension);
-  in.get("loading", id.loading);
-  in.get("scene_path", id.scene_path);
-  in.get("scene_text", id.scene_text);
-  in.get("overrides", id.overrides);
+  transfer_identity(in, id);
   return id;
+}
+
+template <class Archive>
+void transfer_progress(Archive& a, CheckpointProgress& p) {
+  typename Archive::Scope scope(a, "progress");
+  a.field("step", p.step);
+  a.field("time_s", p.time_s);
+  a.field("wall_seconds", p.wall_seconds);
+  a.field("threads", p.threads);
 }
 
 // The first line where two texts differ, as "line N: 'a' here, 'b' there".
@@ -105,14 +109,10 @@ template <int D>
 void write_checkpoint(const std::filesystem::path& path, const SceneRun<D>& run, const CheckpointIdentity& id,
                       double wall_seconds) {
   StateWriter out;
-  put_identity(out, id);
-  {
-    StateWriter::Scope scope(out, "progress");
-    out.put("step", run.sim.step);
-    out.put("time_s", run.sim.time_s);
-    out.put("wall_seconds", wall_seconds);
-    out.put("threads", omp_get_max_threads());
-  }
+  CheckpointIdentity written = id;
+  transfer_identity(out, written);
+  CheckpointProgress p{run.sim.step, run.sim.time_s, wall_seconds, omp_get_max_threads()};
+  transfer_progress(out, p);
   run.save_state(out);
   write_checkpoint_file(path, out.bytes());
 }
@@ -143,18 +143,25 @@ std::optional<CheckpointProgress> resume_from_checkpoint(const std::filesystem::
   CheckpointProgress p;
   try {
     check_identity(used, id, get_identity(in));
-    {
-      StateReader::Scope scope(in, "progress");
-      in.get("step", p.step);
-      in.get("time_s", p.time_s);
-      in.get("wall_seconds", p.wall_seconds);
-      in.get("threads", p.threads);
-    }
+    transfer_progress(in, p);
     run.restore_state(in);
   } catch (const StateMismatch& e) {
     throw InputError(used.string() + ": does not fit the run this scene builds (" + e.what() + ")" + kStartAgain);
   }
   return p;
+}
+
+std::optional<CheckpointProgress> checkpoint_progress(const std::filesystem::path& output_dir) {
+  try {
+    const std::string state = read_checkpoint_file(checkpoint_path(output_dir));
+    StateReader in(state);
+    get_identity(in);
+    CheckpointProgress p;
+    transfer_progress(in, p);
+    return p;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 bool checkpoint_resumable(const std::filesystem::path& output_dir, const std::string& scene_path,

@@ -46,6 +46,9 @@ template <int D>
 std::optional<CheckpointProgress> resume_from_checkpoint(const std::filesystem::path& output_dir, SceneRun<D>& run,
                                                          const CheckpointIdentity& id, std::vector<std::string>& notes);
 
+// Where OUT's latest checkpoint is, if it has a whole one.
+std::optional<CheckpointProgress> checkpoint_progress(const std::filesystem::path& output_dir);
+
 // Whether OUT holds a checkpoint that `kolsky run SCENE --resume` with these overrides (this
 // build) would accept: what a sweep asks before resuming a case rather than starting it again.
 bool checkpoint_resumable(const std::filesystem::path& output_dir, const std::string& scene_path,

@@ -29,10 +29,38 @@ Snapshot take_snapshot(const Simulation<D>& sim);
 // (and the snapshot's attributes) as attributes of the group.
 void write_snapshot(RunFile& file, const std::string& name, const Snapshot& s);
 
-// A snapshot a loading holds (its peak) in a checkpoint, under `key`.
-void save_snapshot(StateWriter& out, std::string_view key, const Snapshot& s);
-void restore_snapshot(StateReader& in, std::string_view key, Snapshot& s);
-void save_snapshot(StateWriter& out, std::string_view key, const std::optional<Snapshot>& s);
-void restore_snapshot(StateReader& in, std::string_view key, std::optional<Snapshot>& s);
+// A snapshot a loading holds (its peak) in a checkpoint, under `key`; Archive is StateWriter or
+// StateReader (state_archive.hpp).
+template <class Archive>
+void transfer_snapshot(Archive& a, std::string_view key, Snapshot& s) {
+  typename Archive::Scope scope(a, key);
+  a.field("time_s", s.time_s);
+  a.field("step", s.step);
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (const auto& [name, value] : s.attributes) {
+    names.push_back(name);
+    values.push_back(value);
+  }
+  a.field("attribute_names", names);
+  a.field("attribute_values", values, names.size());
+  if constexpr (Archive::reading) {
+    s.attributes.clear();
+    for (std::size_t k = 0; k < names.size(); ++k) s.attributes.emplace_back(names[k], values[k]);
+  }
+  a.field("position", s.position_m);
+  a.field("velocity", s.velocity_m_s);
+  a.field("angular_velocity", s.angular_velocity_rad_s);
+  a.field("bond_failure", s.bond_failure);
+}
+
+template <class Archive>
+void transfer_snapshot(Archive& a, std::string_view key, std::optional<Snapshot>& s) {
+  std::uint8_t present = s.has_value();
+  a.field(std::string(key) + ".present", present);
+  if (present && !s) s.emplace();
+  if (!present) s.reset();
+  if (s) transfer_snapshot(a, key, *s);
+}
 
 }  // namespace kolsky

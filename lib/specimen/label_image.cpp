@@ -1,5 +1,7 @@
 #include "label_image.hpp"
 
+#include <sys/stat.h>
+
 #include <hdf5.h>
 #include <png.h>
 
@@ -108,7 +110,6 @@ LabelImage read_label_pgm(const std::string& path) {
   img.nx = static_cast<int>(w);
   img.ny = static_cast<int>(h);
   const std::size_t n = static_cast<std::size_t>(w * h);
-  img.labels.resize(n);
   if (magic == "P5") {
     ++at;  // the single whitespace after maxval
     const std::size_t bytes = maxval < 256 ? 1 : 2;
@@ -116,11 +117,19 @@ LabelImage read_label_pgm(const std::string& path) {
       fail(path, "truncated: expected " + std::to_string(n * bytes) + " bytes of pixel data (" + std::to_string(w) + " x " +
                      std::to_string(h) + " x " + std::to_string(bytes) + "), found " +
                      std::to_string(data.size() > at ? data.size() - at : 0));
+    img.labels.resize(n);
     for (std::size_t p = 0; p < n; ++p) {
       const auto* b = reinterpret_cast<const unsigned char*>(data.data() + at + p * bytes);
       img.labels[p] = bytes == 1 ? b[0] : static_cast<std::uint16_t>(b[0] << 8 | b[1]);  // big-endian
     }
   } else {
+    // Each value takes a digit and a separator: a header claiming more than the text holds is
+    // refused before the pixels are allocated.
+    const std::size_t room = data.size() > at ? (data.size() - at + 1) / 2 : 0;
+    if (n > room)
+      fail(path, "truncated: expected " + std::to_string(n) + " pixel values (" + std::to_string(w) + " x " + std::to_string(h) +
+                     "), the file has room for at most " + std::to_string(room));
+    img.labels.resize(n);
     for (std::size_t p = 0; p < n; ++p) {
       const std::string t = token();
       if (t.empty())
@@ -164,6 +173,7 @@ struct PngContext {
   png_uint_32 width = 0, height = 0;
   int depth = 0, colour = 0;
   bool labels_type = false;  // grayscale or palette
+  char refusal[256] = "";    // a header refused before any pixel is allocated
   std::vector<unsigned char> buffer;
   std::vector<png_bytep> rows;
 };
@@ -183,6 +193,16 @@ bool png_read_labels(png_structp png, png_infop info, FILE* f, PngContext* c) {
   if (c->depth == 16) png_set_swap(png);   // host (little-endian) order
   png_read_update_info(png, info);
   const std::size_t row_bytes = png_get_rowbytes(png, info);
+  // Deflate packs at most 1032 bytes into one: a header whose pixels could not fit in this file is
+  // refused before a buffer for them is allocated (a few bytes must not claim gigabytes).
+  struct stat st {};
+  const double raw = (static_cast<double>(row_bytes) + 1.0) * c->height;
+  if (fstat(fileno(f), &st) == 0 && raw > 1032.0 * static_cast<double>(st.st_size) + 4096.0) {
+    std::snprintf(c->refusal, sizeof c->refusal,
+                  "truncated: a %u x %u image needs at least %.0f bytes of compressed pixel data, the file has %lld bytes",
+                  static_cast<unsigned>(c->width), static_cast<unsigned>(c->height), raw / 1032.0, static_cast<long long>(st.st_size));
+    return false;
+  }
   c->buffer.resize(row_bytes * c->height);
   c->rows.resize(c->height);
   for (png_uint_32 y = 0; y < c->height; ++y) c->rows[y] = c->buffer.data() + y * row_bytes;
@@ -225,6 +245,7 @@ LabelImage read_label_png(const std::string& path) {
   png_destroy_read_struct(png ? &png : nullptr, info ? &info : nullptr, nullptr);  // sets them to null
   std::fclose(f);
   if (!started) fail(path, "libpng could not start");
+  if (c.refusal[0]) fail(path, c.refusal);
   if (!ok) fail(path, std::string("truncated or corrupt PNG (libpng: ") + c.err.message + ")");
   if (!c.labels_type) {
     const char* name = c.colour == PNG_COLOR_TYPE_RGB          ? "RGB colour"
@@ -294,8 +315,19 @@ LabelImage read_label_hdf5(const std::string& path, const std::string& dataset) 
         const long long nz = rank == 3 ? static_cast<long long>(dims[0]) : 1;
         const long long ny = static_cast<long long>(dims[rank - 2]), nx = static_cast<long long>(dims[rank - 1]);
         check_size(path, nx, ny, nz);
-        std::vector<long long> v(static_cast<std::size_t>(nx * ny * nz));
-        if (H5Dread(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
+        // Deflate packs at most 1032 bytes into one: a dataset that stores less than its voxels
+        // could hold (never written, or truncated) is refused before they are allocated.
+        const double raw = static_cast<double>(nx) * static_cast<double>(ny) * static_cast<double>(nz) *
+                           static_cast<double>(H5Tget_size(type));
+        const hsize_t stored = H5Dget_storage_size(d);
+        std::vector<long long> v;
+        if (stored == 0 || raw > 1032.0 * static_cast<double>(stored) + 4096.0)
+          problem = "dataset \"" + dataset + "\": " + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) +
+                    " labels, but only " + std::to_string(stored) + " bytes stored (never written, or truncated)";
+        else
+          v.resize(static_cast<std::size_t>(nx * ny * nz));
+        if (!problem.empty()) {
+        } else if (H5Dread(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
           problem = "dataset \"" + dataset + "\": reading failed (truncated file?)";
         } else {
           img.nx = static_cast<int>(nx);
