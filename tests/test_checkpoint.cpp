@@ -159,6 +159,20 @@ void check_kill_and_resume(const std::string& scene, const std::vector<std::stri
   fs::remove_all(dir);
 }
 
+// `kolsky run SCENE -o DIR --resume` in-process, its output captured (quiet: no progress line;
+// otherwise the notes on stderr are there too).
+test::CommandResult resume_in_process(const std::string& scene, const std::string& dir, const std::vector<std::string>& overrides,
+                                      bool quiet = true, int threads = 0) {
+  RunRequest q;
+  q.scene_path = scene;
+  q.output_dir = dir;
+  q.overrides = overrides;
+  q.resume = true;
+  q.quiet = quiet;
+  q.threads = threads;
+  return test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+}
+
 }  // namespace
 
 TEST_CASE("a platen run with rigid clumps, killed and resumed on 1 and 2 threads, ends bit-identical", "[checkpoint]") {
@@ -217,25 +231,13 @@ TEST_CASE("a checkpoint of another scene, other overrides or another build is re
 
   SECTION("another scene text: the first line that differs") {
     std::ofstream(scene, std::ios::app) << "# an edit\n";
-    RunRequest q;
-    q.scene_path = scene;
-    q.output_dir = dir;
-    q.overrides = {"checkpoint.every_steps=200", "damping.alpha=0.05"};
-    q.resume = true;
-    q.quiet = true;
-    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    const auto res = resume_in_process(scene, dir, {"checkpoint.every_steps=200", "damping.alpha=0.05"});
     CHECK(res.status == 2);
     CHECK_THAT(res.err, Catch::Contains("written for another scene text") && Catch::Contains("'# an edit' in the scene") &&
                             Catch::Contains("start again without --resume"));
   }
   SECTION("other overrides, checkpoint.* aside") {
-    RunRequest q;
-    q.scene_path = scene;
-    q.output_dir = dir;
-    q.overrides = {"checkpoint.every_steps=999", "damping.alpha=0.06"};
-    q.resume = true;
-    q.quiet = true;
-    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    const auto res = resume_in_process(scene, dir, {"checkpoint.every_steps=999", "damping.alpha=0.06"});
     CHECK(res.status == 2);
     CHECK_THAT(res.err, Catch::Contains("--set damping.alpha=0.05") && Catch::Contains("--set damping.alpha=0.06"));
     CHECK(slurp(checkpoint_path(dir)) == checkpoint);  // a refused resume leaves the checkpoint alone
@@ -247,13 +249,7 @@ TEST_CASE("a checkpoint of another scene, other overrides or another build is re
     CheckpointIdentity id = checkpoint_identity(parsed, {"damping.alpha=0.05"});
     id.build = "kolsky 0.0 (git 000000000000, x86-64, GCC 1.0)";
     write_checkpoint(checkpoint_path(dir), run, id, 0.0);
-    RunRequest q;
-    q.scene_path = scene;
-    q.output_dir = dir;
-    q.overrides = {"damping.alpha=0.05"};
-    q.resume = true;
-    q.quiet = true;
-    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    const auto res = resume_in_process(scene, dir, {"damping.alpha=0.05"});
     CHECK(res.status == 2);
     CHECK_THAT(res.err, Catch::Contains("written by kolsky 0.0 (git 000000000000") && Catch::Contains("and this is kolsky") &&
                             Catch::Contains("would not go on exactly"));
@@ -278,21 +274,15 @@ TEST_CASE("a damaged latest checkpoint falls back to the previous one, and two d
     f.put(static_cast<char>(~c));
   };
   flip_a_byte(checkpoint_path(dir));
-  RunRequest q;
-  q.scene_path = kSmallPlaten;
-  q.output_dir = dir;
-  q.overrides = sets;
-  q.resume = true;
   SECTION("the previous one is used, and the run says why") {
-    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    const auto res = resume_in_process(kSmallPlaten, dir, sets, false);
     CHECK(res.status == 0);
     CHECK_THAT(res.err, Catch::Contains("damaged (its CRC-32 does not match") && Catch::Contains("resuming from the previous checkpoint"));
   }
   SECTION("both damaged: refused, nothing written") {
     flip_a_byte(previous_checkpoint_path(checkpoint_path(dir)));
     const auto before = fs::last_write_time(dir + "/run.h5");
-    q.quiet = true;
-    const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+    const auto res = resume_in_process(kSmallPlaten, dir, sets);
     CHECK(res.status == 2);
     CHECK_THAT(res.err, Catch::Contains("damaged") && Catch::Contains("and the previous one"));
     CHECK(fs::last_write_time(dir + "/run.h5") == before);
@@ -302,14 +292,10 @@ TEST_CASE("a damaged latest checkpoint falls back to the previous one, and two d
 
 TEST_CASE("resuming without a checkpoint starts from step 0, and resuming a completed run does nothing", "[checkpoint]") {
   const auto dir = test::temp_dir("fresh");
-  RunRequest q;
-  q.scene_path = kSmallPlaten;
-  q.output_dir = dir;
-  q.resume = true;
-  auto first = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+  const auto first = resume_in_process(kSmallPlaten, dir, {}, false);
   CHECK(first.status == 0);
   CHECK_THAT(first.err, Catch::Contains("no checkpoint in " + dir + ": starting from step 0"));
-  auto again = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+  const auto again = resume_in_process(kSmallPlaten, dir, {});
   CHECK(again.status == 0);
   CHECK_THAT(again.out, Catch::Contains("run already completed") && Catch::Contains("nothing to resume"));
   fs::remove_all(dir);
@@ -326,13 +312,7 @@ TEST_CASE("one writer per output directory: a live writer's directory is refused
                              Catch::Contains("give this run another output directory"));
   kill(child, SIGKILL);  // the lock file keeps its text, but the lock is gone with the process
   wait_status(child);
-  RunRequest q;
-  q.scene_path = kSmallPlaten;
-  q.output_dir = dir;
-  q.overrides = {"checkpoint.every_steps=200", "platen.strain_rate=2"};
-  q.resume = true;
-  q.threads = 2;
-  const auto res = test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+  const auto res = resume_in_process(kSmallPlaten, dir, {"checkpoint.every_steps=200", "platen.strain_rate=2"}, false, 2);
   CHECK(res.status == 0);
   CHECK_THAT(res.err, Catch::Contains("took over " + dir + " from a writer that ended without releasing it (kolsky pid " +
                                       std::to_string(child)));

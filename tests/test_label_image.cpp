@@ -171,6 +171,20 @@ TEST_CASE("bad images: truncated, wrong depth or colour, unknown label, size mis
   const auto h5 = temp_file("t.h5");
   H5Fclose(H5Fcreate(h5.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
   expect_error(h5, {"no dataset \"/labels\""}, "/labels");
+  {
+    // A chunked 1000^3 dataset that was created and never written: a few KB that claim a gigabyte
+    // of labels, refused before they are allocated.
+    hid_t f = H5Fcreate(h5.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t dims[3] = {1000, 1000, 1000}, chunk[3] = {100, 100, 100};
+    hid_t space = H5Screate_simple(3, dims, nullptr);
+    hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(plist, 3, chunk);
+    H5Dclose(H5Dcreate2(f, "/labels", H5T_STD_U8LE, space, H5P_DEFAULT, plist, H5P_DEFAULT));
+    H5Pclose(plist);
+    H5Sclose(space);
+    H5Fclose(f);
+  }
+  expect_error(h5, {"1000 x 1000 x 1000 labels, but only 0 bytes stored"}, "/labels");
 
   // Through a scene: exit status 2, the message names the image and the pixel or the key, no output.
   auto expect_scene_error = [](const std::string& text, const std::vector<std::string>& words) {

@@ -115,6 +115,25 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
     clump.push_back(static_cast<std::int32_t>(cl));
   }
   if (rows.empty()) fail(ln, "expected at least one sphere after the header, found none");
+  // A specimen a million times wider than its largest sphere is a unit mistake (mm for m) or a
+  // stray row: named with the sphere farthest from the first one.
+  double r_max = 0.0, far = 0.0;
+  std::size_t farthest = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    r_max = std::max(r_max, rows[i][3]);
+    double d2 = 0.0;
+    for (int k = 0; k < D; ++k) d2 += (rows[i][k] - rows[0][k]) * (rows[i][k] - rows[0][k]);
+    if (d2 > far) {
+      far = d2;
+      farthest = i;
+    }
+  }
+  if (std::sqrt(far) > 1e6 * 2.0 * r_max) {
+    std::ostringstream m;
+    m << "expected spheres within a million diameters of each other (" << 2e6 * r_max << " m), found sphere " << farthest
+      << " at " << std::sqrt(far) << " m from the first (a unit mistake, or a stray row?)";
+    fail(lines[farthest], m.str());
+  }
   out.resize(rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     for (int k = 0; k < D; ++k) out.position[i][k] = rows[i][k];
