@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "io/bounded_read.hpp"
 #include "io/run_file.hpp"
@@ -115,12 +116,16 @@ pid_t start_run_until_recorded(const std::string& scene, const std::string& out)
     execl(KOLSKY_BINARY, KOLSKY_BINARY, "run", scene.c_str(), "-o", out.c_str(), "-q", static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  const auto h5 = out + "/run.h5";
-  for (int k = 0; k < 200; ++k) {
+  // Until the CSV holds more than one batch of rows (SeriesRecorder::batch_rows = 200): the first
+  // batch has then reached the run file too (it is flushed as its last row is sampled). Counted, not
+  // timed: a slow machine or a sanitizer build takes longer, not fewer rows.
+  const auto csv = out + "/series.csv";
+  for (int k = 0; k < 1200; ++k) {
     usleep(50000);
-    if (std::filesystem::exists(h5) && std::filesystem::file_size(h5) > 200000) break;
+    std::ifstream in(csv);
+    const auto lines = std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n');
+    if (lines > 1 + 220) break;
   }
-  usleep(300000);
   return child;
 }
 
