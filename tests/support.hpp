@@ -124,9 +124,17 @@ CommandResult captured(Command&& command) {
 }
 
 // Runs `kolsky run` in-process (the run layer's run_scene) with its output and errors captured.
+inline CommandResult run_request(const RunRequest& request) {
+  std::ostringstream o, e;
+  CommandResult r;
+  r.status = run_scene(request, o, e);
+  r.out = o.str();
+  r.err = e.str();
+  return r;
+}
+
 inline CommandResult run_kolsky(const std::string& scene, const std::string& out_dir, int threads = 0,
                                 const std::vector<std::string>& overrides = {}, bool explain = false) {
-  std::ostringstream o, e;
   RunRequest request;
   request.scene_path = scene;
   request.output_dir = out_dir;
@@ -134,11 +142,7 @@ inline CommandResult run_kolsky(const std::string& scene, const std::string& out
   request.overrides = overrides;
   request.quiet = true;
   request.explain = explain;
-  CommandResult r;
-  r.status = run_scene(request, o, e);
-  r.out = o.str();
-  r.err = e.str();
-  return r;
+  return run_request(request);
 }
 
 // A 6 mm 2D mortar plate (past its peak to 0.7 of it) run at 1, 100 and 1000 1/s into

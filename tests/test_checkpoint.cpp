@@ -170,7 +170,7 @@ test::CommandResult resume_in_process(const std::string& scene, const std::strin
   q.resume = true;
   q.quiet = quiet;
   q.threads = threads;
-  return test::captured([&] { return run_scene(q, std::cout, std::cerr); });
+  return test::run_request(q);
 }
 
 }  // namespace

@@ -75,8 +75,8 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   if (request.resume) {
     resumed = resume_from_checkpoint(dir, run, identity, notes);
     if (!resumed) {
-      if (std::filesystem::exists(h5, ec) && completed_run_step(h5)) {
-        out << "run already completed: " << h5 << " (step " << *completed_run_step(h5) << "); nothing to resume\n";
+      if (const auto done = std::filesystem::exists(h5, ec) ? completed_run_step(h5) : std::nullopt) {
+        out << "run already completed: " << h5 << " (step " << *done << "); nothing to resume\n";
         return 0;
       }
       notes.push_back("no checkpoint in " + dir.string() + ": starting from step 0");
