@@ -25,6 +25,13 @@ std::string BendingLoading<D>::header() const {
   if (spec_.cmod_control())
     o << "CMOD at " << spec_.cmod_rate_m_s << " m/s (feedback time " << rig_.feedback_time_s() << " s, speed limit "
       << spec_.speed_m_s << " m/s)";
+  else if (spec_.hopkinson_bar())
+    o << "Hopkinson bar: a " << spec_.hopkinson.striker_length_m * 1e3 << " mm striker at " << spec_.speed_m_s
+      << " m/s on a " << spec_.hopkinson.bar_length_m * 1e3 << " mm incident bar of " << spec_.hopkinson.bar_diameter_m * 1e3
+      << " mm (E " << spec_.hopkinson.bar.E_Pa / 1e9 << " GPa, c_0 " << spec_.hopkinson.bar.wave_speed()
+      << " m/s) whose end is the loading roller; gauge " << rig_.hopkinson_nose()->gauge_m() * 1e3 << " mm from it";
+  else if (spec_.drop_weight())
+    o << "drop weight of " << spec_.impactor_mass_kg << " kg at " << spec_.speed_m_s << " m/s";
   else
     o << "load point at " << spec_.speed_m_s << " m/s (flexural strain rate "
       << flexural_strain_per_deflection(g) * spec_.speed_m_s << " 1/s)";
@@ -80,6 +87,38 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
   file.write_doubles("/bending/reactions", rig_.curve_reactions(), 1, "N");
   file.write_doubles("/bending/beam_momentum", rig_.curve_momentum(), 1, "N s");
   file.write_doubles("/bending/support_impulse_less_load", rig_.curve_net_impulse(), 1, "N s");
+  std::optional<double> bar_peak_N, bar_mismatch;
+  if (const auto& nose = rig_.hopkinson_nose()) {
+    // The lab's view: the nose force from the incident bar's gauge (1-wave), against the roller's own.
+    const NoseReduction red = nose->reduce();
+    file.write_doubles("/bending/hopkinson/gauge_time", nose->gauge_time_s(), 1, "s");
+    file.write_doubles("/bending/hopkinson/gauge_strain", nose->gauge_strain_record(), 1, "");
+    file.write_doubles("/bending/hopkinson/nose_time", red.time_s, 1, "s");
+    file.write_doubles("/bending/hopkinson/nose_force_1wave", red.force_N, 1, "N");
+    file.set_number_attribute("/bending/hopkinson", "valid_until_s", red.valid_until_s);
+    file.set_number_attribute("/bending/hopkinson", "time_offset_s", nose->time_offset_s());
+    if (!red.force_N.empty()) {
+      bar_peak_N = *std::max_element(red.force_N.begin(), red.force_N.end());
+      // The roller's force at the samples within the reduction's window, interpolated onto them.
+      const auto& t = rig_.curve_time();
+      const auto& P = rig_.curve_load();
+      // As an rms over the samples where the nose is loaded: where the force steps (the pulse's end,
+      // the nose leaving the beam) a part of a gauge sample's misalignment is a one-sample spike.
+      double sum2 = 0.0;
+      std::size_t count = 0;
+      for (std::size_t k = 0; k < red.time_s.size(); ++k) {
+        const auto it = std::lower_bound(t.begin(), t.end(), red.time_s[k]);
+        if (it == t.begin() || it == t.end() || red.time_s[k] > t.back()) continue;
+        const auto j = static_cast<std::size_t>(it - t.begin());
+        const double w = (red.time_s[k] - t[j - 1]) / (t[j] - t[j - 1]);
+        const double roller = P[j - 1] + w * (P[j] - P[j - 1]);
+        if (std::max(roller, red.force_N[k]) < 0.05 * *bar_peak_N) continue;
+        sum2 += (red.force_N[k] - roller) * (red.force_N[k] - roller);
+        ++count;
+      }
+      bar_mismatch = count && *bar_peak_N > 0.0 ? std::sqrt(sum2 / static_cast<double>(count)) / *bar_peak_N : 0.0;
+    }
+  }
   if (notched && !in.round_bar) {
     // The R-curve: K of the load on the crack as measured (LEFM with the crack length of the sample),
     // while the ligament is long enough for the geometry function (a < 0.9 W).
@@ -123,6 +162,16 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
   number("reaction_ratio_at_peak", r.reaction_ratio_at_peak);
   number("reaction_mismatch_rising", r.reaction_mismatch_rising);
   number("mass_scale", sim_->mass_scale);
+  number("hopkinson_nose_peak_1wave_N", bar_peak_N);
+  number("hopkinson_nose_mismatch", bar_mismatch);
+  std::string hopkinson_line;
+  if (bar_peak_N) {
+    std::ostringstream h;
+    h << "  Hopkinson bar: the nose force from the gauge (1-wave) peaks at " << *bar_peak_N
+      << " N; it departs from the roller's own by " << 100.0 * *bar_mismatch << " % of that peak (rms where loaded, up to "
+      << rig_.hopkinson_nose()->reduce().valid_until_s * 1e3 << " ms, while the pulses are apart at the gauge)";
+    hopkinson_line = h.str();
+  }
 
   std::ostringstream o;
   o << (end.aborted ? "  highest load before the stop (not a confirmed peak) P = " : "  peak load P = ")
@@ -140,7 +189,8 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
       << (in.round_bar ? "32 M / (pi D^3)" : "6 M / (B W^2)") << ")";
   }
   lines.push_back(o.str());
-  if (notched && r.K_IC_Pa_sqrt_m && (spec_.drop_weight() || r.dynamic)) {
+  if (!hopkinson_line.empty()) lines.push_back(hopkinson_line);
+  if (notched && r.K_IC_Pa_sqrt_m && (spec_.drop_weight() || spec_.hopkinson_bar() || r.dynamic)) {
     // A dynamic bend: the load point's peak includes the beam's inertia; the supports carry what
     // bends it. K_Id from their peak, K-dot = K_Id over the time to it.
     const auto& R = rig_.curve_reactions();
@@ -161,7 +211,8 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
   o.str("");
   o << "  E from the beam's midspan stiffness = "
     << (r.E_beam_Pa ? num(*r.E_beam_Pa / 1e9) + " GPa" : std::string("n/a"))
-    << " (Timoshenko with nu = " << spec_.poisson_ratio << (notched ? ", plus the notch's LEFM compliance" : "") << ")";
+    << " (Timoshenko with nu = " << spec_.poisson_ratio << (notched ? ", plus the notch's LEFM compliance" : "")
+    << (specimen_.bars.empty() ? ")" : "; a plain section's: the bars' steel is not in it, nor their slip)");
   lines.push_back(o.str());
   if (!in.round_bar) {
     o.str("");

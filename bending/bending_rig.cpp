@@ -74,7 +74,7 @@ void BendingRig<D>::add_rollers(Simulation<D>& sim, const SceneReader& reader) {
   const double half = 0.5 * spec_.span_m;
   supports_ = {add("support_left", centre_m_ - half, seated(centre_m_ - half, true), 0.0, spec_.pinned_support),
                add("support_right", centre_m_ + half, seated(centre_m_ + half, true), 0.0, false)};
-  const double v0 = spec_.ramp_time_s > 0.0 || spec_.cmod_control() ? 0.0 : spec_.speed_m_s;
+  const double v0 = spec_.ramp_time_s > 0.0 || spec_.cmod_control() || spec_.hopkinson_bar() ? 0.0 : spec_.speed_m_s;
   if (spec_.four_point()) {
     const double l = 0.5 * spec_.load_span_m;
     noses_ = {add("load_left", centre_m_ - l, seated(centre_m_ - l, false), v0, false),
@@ -91,6 +91,10 @@ void BendingRig<D>::add_rollers(Simulation<D>& sim, const SceneReader& reader) {
     ++bonds_of[sim.bonds.j[b]];
   }
   const int least_bonds = sim.bonds.size() > 0 ? 3 : 0;
+  // A rigid aggregate's spheres hold no bonds among themselves but move with their body.
+  if (sim.interfaces.clumps_rigid())
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.clump[i] >= 0) bonds_of[i] = std::max(bonds_of[i], least_bonds);
   // The bottom-face spheres of an x window: those within three diameters of the window's lowest
   // point (a clip gauge's knife edge on a face as rough as the packing, and as loose: the face's own
   // spheres hold fewer bonds than those inside).
@@ -301,6 +305,24 @@ void BendingRig<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::vector<
                         const double g_down = -sim_->gravity_m_s2[h_];
                         set_roller_speed(load_point_speed_m_s() + (g_down - load_N() / spec_.impactor_mass_kg) * sim_->dt_s);
                       }});
+  } else if (spec_.hopkinson_bar()) {
+    // 2D: the bar's area is its diameter times the beam's depth, as the SHPB's (docs/model.md section 6).
+    const double d_b = spec_.hopkinson.bar_diameter_m;
+    nose_.emplace(spec_.hopkinson, D == 2 ? d_b * beam_.breadth_m : 0.25 * M_PI * d_b * d_b);
+    nose_->build(sim.dt_s);
+    sim.pipeline.add({"hopkinson_bar",
+                      "striker and incident bar (" + std::to_string(nose_->substeps()) + " bar step(s) per DEM step, " +
+                          std::to_string(nose_->bar().nodes()) + " nodes); the loading roller moves with the bar's end",
+                      Hook::after_forces, [this](std::int64_t) {
+                        const double travel = nose_->advance(nose_->time_offset_s() + sim_->time_s + sim_->dt_s, load_N());
+                        set_roller_speed(travel / sim_->dt_s);
+                      }});
+    rec.add({"hopkinson_gauge_strain", "", "incident bar's gauge, compression positive"},
+            [this] { return nose_->gauge_strain(); });
+    rec.add({"hopkinson_nose_velocity", "m/s", "the bar's end (the loading roller), towards the beam"},
+            [this] { return nose_->nose_velocity_m_s(); });
+    rec.add({"hopkinson_bar_energy", "J", "kinetic + strain energy of striker and incident bar"},
+            [this] { return nose_->bar_energy_J(); });
   } else if (spec_.ramp_time_s > 0.0) {
     sim.pipeline.add({"bending_ramp", "loading speed ramps in over " + num(spec_.ramp_time_s) + " s", Hook::integrate,
                       [this](std::int64_t) {
@@ -405,6 +427,10 @@ void BendingRig<D>::transfer_state(Archive& a) {
   transfer_snapshot(a, "peak_snapshot", peak_snapshot_);
   a.field("peak_snapshot_load_N", peak_snapshot_load_N_);
   transfer_snapshots(a, "deflection_snapshots", deflection_snapshots_);
+  if (nose_) {
+    if constexpr (Archive::reading) nose_->restore_state(a);
+    else nose_->save_state(a);
+  }
 }
 
 template <int D>

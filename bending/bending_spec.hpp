@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "hopkinson_nose.hpp"
+
 #include "io/scene_reader.hpp"
 
 namespace kolsky {
@@ -42,6 +44,10 @@ struct BendingSpec {
   bool four_point() const { return layout == "four_point"; }
   bool cmod_control() const { return control == "cmod"; }
   bool drop_weight() const { return control == "drop_weight"; }
+  bool hopkinson_bar() const { return control == "hopkinson_bar"; }
+  // control = "hopkinson_bar": the loading roller is the nose of an incident bar hit by a striker at
+  // `speed` (hopkinson_nose.hpp).
+  HopkinsonNoseSpec hopkinson;
 };
 
 BendingSpec read_bending_scene(SceneReader& reader);

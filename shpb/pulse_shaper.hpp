@@ -6,7 +6,7 @@
 // force is found implicitly from the waves arriving at the two bar ends, so a disc much stiffer than
 // the bars' impedance allows stays stable at Courant number 1. It takes compression only. Small
 // strains at constant area: squeezed to half its thickness, it stops the run with a message.
-#include "elastic_bar.hpp"
+#include "bars/elastic_bar.hpp"
 #include "io/state_archive.hpp"
 
 namespace kolsky {

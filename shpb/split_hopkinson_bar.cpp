@@ -133,10 +133,11 @@ void SplitHopkinsonBar<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::
   sim_ = &sim;
   // Bar cells: a whole number of bar steps per DEM step, cells no longer than max_cell.
   const double c0 = spec_.bar.wave_speed();
-  substeps_ = static_cast<std::size_t>(std::max(1.0, std::ceil(c0 * sim.dt_s / spec_.max_cell_m)));
-  const double dt_b = sim.dt_s / static_cast<double>(substeps_);
+  const BarGrid grid = BarGrid::for_step(c0, sim.dt_s, spec_.max_cell_m);
+  substeps_ = grid.substeps;
+  const double dt_b = grid.dt_s;
   const double dx = c0 * dt_b, dx_st = spec_.striker_material.wave_speed() * dt_b;
-  auto cells = [](double L, double h) { return static_cast<std::size_t>(std::max(2.0, std::round(L / h))); };
+  const auto cells = BarGrid::cells;
   const double st_area = bar_area_m2_;
   striker_.emplace("striker", spec_.striker_material, st_area, cells(spec_.striker_length_m, dx_st) * dx_st,
                    cells(spec_.striker_length_m, dx_st));

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "elastic_bar.hpp"
+#include "bars/elastic_bar.hpp"
 #include "pulse_shaper.hpp"
 #include "shpb_design.hpp"
 #include "run/runner.hpp"

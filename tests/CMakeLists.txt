@@ -38,6 +38,7 @@ add_executable(kolsky_tests
   test_brazilian.cpp
   test_bending.cpp
   test_size_effect.cpp
+  test_reinforcement.cpp
   test_loading_registry.cpp
   test_bad_input.cpp
 )

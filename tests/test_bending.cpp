@@ -339,3 +339,70 @@ TEST_CASE("a drop weight's tup force is the supports' reactions plus the beam's 
   CHECK(m * (v0 - v_end) == Approx(load_impulse).epsilon(0.02));
 }
 
+
+TEST_CASE("a Hopkinson-bar bend: the nose force from the bar's gauge is the roller's, and the bar's energy goes to the beam", "[bending]") {
+  // The undamped, unbreakable lattice beam under the nose of a 20 mm steel bar hit by a 0.1 m
+  // striker at 2 m/s; the gauge 0.5 m from the nose, sampled every 5 ns, the series every step.
+  // Independent numbers: the incident pulse's amplitude from the striker's speed (v0 / 2c_0, equal
+  // impedances), the 1-wave reduction of the gauge against the roller's own contact force, and the
+  // energy the bars lose against the work of the roller on the beam.
+  const auto dir = test::temp_dir("lattice-hopkinson");
+  const std::string bending =
+      "[bending]\nspan = \"80 mm\"\nroller_radius = \"5 mm\"\nroller_E_c = \"200 GPa\"\ncontrol = \"hopkinson_bar\"\n"
+      "speed = \"2 m/s\"\nbar_diameter = \"20 mm\"\nbar_length = \"1 m\"\nstriker_length = \"0.1 m\"\n"
+      "gauge_distance = \"0.5 m\"\nsample_rate = \"2e8 1/s\"\npoisson_ratio = 0.333333\n[output]\nsample_every = 1\n"
+      "[stop]\ntime = \"0.12 ms\"\n";
+  const auto parsed = parse_scene(test::write_scene(lattice_scene(dir, 90e-3, 1e5, bending, "", 0.0), "hopkinson"));
+  SceneRun<2> run(parsed);
+  run.runner.progress = false;
+  REQUIRE_FALSE(run.runner.run().aborted());
+  const auto* l = run.loading_as<BendingLoading<2>>();
+  REQUIRE(l != nullptr);
+  const auto& rig = l->rig();
+  REQUIRE(rig.hopkinson_nose());
+  const auto& nose = *rig.hopkinson_nose();
+  // The incident pulse at the gauge: eps = v0 / (2 c_0) while the striker pushes (exact on the grid).
+  const double c0 = nose.bar().wave_speed(), eps_i = 2.0 / (2.0 * c0);
+  const auto& gt = nose.gauge_time_s();
+  const auto& ge = nose.gauge_strain_record();
+  const double t_g = (nose.bar().length_m() - nose.gauge_m()) / c0, pulse = 2.0 * nose.striker().length_m() / c0;
+  double plateau = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < gt.size(); ++k)
+    if (gt[k] > t_g + 0.1 * pulse && gt[k] < t_g + 0.9 * pulse) plateau += ge[k], ++n;
+  REQUIRE(n > 10);
+  CHECK(plateau / n == Approx(eps_i).epsilon(1e-9));
+  // The nose force by the 1-wave reduction against the roller's contact force, sample by sample
+  // while the nose is loaded.
+  const NoseReduction red = nose.reduce();
+  const auto& t = rig.curve_time();
+  const auto& P = rig.curve_load();
+  double peak = 0.0, sum2 = 0.0;
+  std::size_t m = 0;
+  for (double p : P) peak = std::max(peak, p);
+  REQUIRE(peak > 1.0);
+  for (std::size_t k = 0; k < red.time_s.size(); ++k) {
+    if (red.time_s[k] > t.back() || red.time_s[k] < t.front()) continue;
+    const auto it = std::lower_bound(t.begin(), t.end(), red.time_s[k]);
+    if (it == t.begin()) continue;
+    const auto j = static_cast<std::size_t>(it - t.begin());
+    const double roller = P[j - 1] + (red.time_s[k] - t[j - 1]) / (t[j] - t[j - 1]) * (P[j] - P[j - 1]);
+    if (roller < 0.05 * peak) continue;
+    sum2 += (red.force_N[k] - roller) * (red.force_N[k] - roller);
+    ++m;
+  }
+  REQUIRE(m > 100);
+  const double rms = std::sqrt(sum2 / static_cast<double>(m));
+  INFO("nose force: rms departure " << rms << " N of a peak " << peak << " N over " << m << " samples");
+  // The bar is exact 1D and the reduction inverts it: the gauge's samples fall between bar steps,
+  // but within one DEM step the end's load is constant and the waves are linear in time, so what
+  // is left is round-off (measured 3e-11 of the peak; a lab's 10 MHz record of a ringing contact
+  // departs by a few %).
+  CHECK(rms < 1e-6 * peak);
+  // Energy: the striker's kinetic energy is in the bars or was done on the beam by the roller
+  // (1e-3: the wall's work sums force times travel per step, the bar's end a constant load over it;
+  // measured 1.3e-4).
+  const double roller_work = run.sim.ledger.work_walls_J;
+  INFO("striker " << nose.striker_energy_J() << " J, bars now " << nose.bar_energy_J() << " J, roller's work " << roller_work << " J");
+  CHECK(nose.bar_energy_J() + roller_work == Approx(nose.striker_energy_J()).epsilon(1e-3));
+}

@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "elastic_bar.hpp"
+#include "bars/elastic_bar.hpp"
 #include "pulse_shaper.hpp"
 #include "shpb_design.hpp"
 

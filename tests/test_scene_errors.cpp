@@ -32,6 +32,7 @@ TEST_CASE("every malformed scene file gives exit status 2 and a message naming l
       {"safety_above_one.toml", {":22:", "'time_step.safety_factor'", "1.5"}},
       {"shape_of_other_dimension.toml", {":22:", "'mesostructure.shape'", "polyhedron", "polygon"}},
       {"grading_dmax_below_dmin.toml", {":31:", "'mesostructure.grading.d_max'", "d_max > d_min"}},
+      {"bar_outside_specimen.toml", {":41:", "'reinforcement.bar.position'", "inside the specimen", "1 mm"}},
   };
   const std::filesystem::path dir = std::filesystem::path(KOLSKY_SOURCE_DIR) / "tests" / "malformed";
   std::size_t seen = 0;

@@ -27,7 +27,8 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
 # The paper's colours for the interface types (Nitka & Tejchman, Figs. 8-9).
-INTERFACE_COLOURS = {"aggregate": "tab:red", "itz": "tab:blue", "mortar": "tab:green"}
+INTERFACE_COLOURS = {"aggregate": "tab:red", "itz": "tab:blue", "mortar": "tab:green", "steel": "black",
+                     "steel-itz": "tab:purple"}
 # The compression paper's DEM DIF (platen loading, breakable aggregate 2x; docs/model.md section 9).
 PAPER_DEM_DIF = [(1, 1.05), (10, 1.15), (50, 1.80), (100, 2.40), (1000, 18.0)]
 
@@ -219,7 +220,8 @@ def crack_map(r, out_dir, name, written, snapshot="end"):
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("z [mm]" if dim == 3 else "y [mm]")
     ax.set_title(f"Cracks (broken bonds) at the {snapshot}{title_extra}, {r['label']}", fontsize=9)
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=3, frameon=False)
+    # Below the axis label: a wide beam's plot is short, and the label sits lower in the figure.
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, frameon=False)
     save(fig, out_dir, f"cracks_{snapshot}_{name}", written)
 
 
@@ -249,6 +251,38 @@ def fragment_sizes(r, out_dir, name, written):
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
     save(fig, out_dir, f"fragments_{name}", written)
+
+
+def reinforcement(r, out_dir, name, written):
+    """Each bar's axial force along it (at the sample of its largest force and at five times up to
+    the end), and the bond stress between its stations at that largest force."""
+    with h5py.File(r["path"], "r") as f:
+        if "reinforcement" not in f:
+            return
+        bars = {k: (g["station"][()], g["time"][()], g["axial_force"][()], g["bond_stress"][()] if "bond_stress" in g else None)
+                for k, g in f["reinforcement"].items()}
+    for bar, (s, t, N, tau) in bars.items():
+        if len(t) == 0 or N.ndim != 2 or N.shape[1] < 2:
+            continue
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.8))
+        k_max = int(N.max(axis=1).argmax())
+        for k in sorted({int(round(q)) for q in [0.2 * (len(t) - 1) * j for j in range(1, 6)]} | {k_max}):
+            style = dict(color="black", lw=2) if k == k_max else dict(lw=1, alpha=0.8)
+            a1.plot(1e3 * s, N[k], label=f"t = {1e3 * t[k]:.3g} ms" + (" (largest)" if k == k_max else ""), **style)
+        a1.set_xlabel("position along the bar [mm]")
+        a1.set_ylabel("axial force N [N] (tension +)")
+        a1.set_title(f"bar {bar}, {r['label']}", fontsize=9)
+        a1.grid(alpha=0.3)
+        a1.legend(fontsize=7, loc="best")
+        if tau is not None and tau.ndim == 2 and tau.shape[1] > 0:
+            mid = 0.5 * (s[1:] + s[:-1])
+            a2.step(1e3 * mid, 1e-6 * tau[k_max], where="mid", color="tab:red")
+            a2.set_xlabel("position along the bar [mm]")
+            a2.set_ylabel("bond stress dN/ds / perimeter [MPa]")
+            a2.set_title(f"bond stress at the largest force (t = {1e3 * t[k_max]:.3g} ms)", fontsize=9)
+            a2.grid(alpha=0.3)
+        fig.tight_layout()
+        save(fig, out_dir, f"bar_{bar}_{name}", written)
 
 
 def loading_figures(r, out_dir, name, written):
@@ -321,6 +355,7 @@ def main():
         broken_bonds(r, out_dir, name, written)
         crack_map(r, out_dir, name, written, m.get("snapshot", "end"))
         fragment_sizes(r, out_dir, name, written)
+        reinforcement(r, out_dir, name, written)
         loading_figures(r, out_dir, name, written)
     pngs = [p for p in written if p.endswith(".png")]
     print(f"{len(pngs)} figures (PNG and SVG) in {out_dir}: " + ", ".join(os.path.basename(p) for p in pngs[:3]) +

@@ -2,6 +2,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
 add_library(kolsky_run
   engine_scene.cpp
   snapshot.cpp
+  reinforcement_record.cpp
   loading_registry.cpp
   scene_run.cpp
   checkpoint.cpp

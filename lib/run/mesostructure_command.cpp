@@ -12,7 +12,12 @@ namespace {
 template <int D>
 LabelImage generate_image(const ParsedScene& scene, double pixel_m) {
   const auto& spec = *scene.engine.mesostructure;
-  const auto meso = place_mesostructure<D>(spec);
+  // Clear of the scene's bars, as build_specimen places it.
+  std::vector<RibbedBar<D>> bars;
+  for (const auto& b : scene.engine.reinforcement) bars.push_back(make_ribbed_bar<D>(b, scene.engine.particles.box_m));
+  TakenRegion<D> taken;
+  if (!bars.empty()) taken = [&bars](const typename Dim<D>::Vec& x, double g) { return near_bars<D>(bars, x, g); };
+  const auto meso = place_mesostructure<D>(spec, taken);
   if (meso.aggregates.size() > 65533)
     throw InputError(scene.engine.path + ": " + std::to_string(meso.aggregates.size()) +
                      " aggregates do not fit in 16-bit labels (at most 65533)");

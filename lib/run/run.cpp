@@ -113,6 +113,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   // first frame of a ParaView series), before the series: a killed run has them too. Room for them
   // and for what the end will write is reserved first; a disk without it gets no run file at all.
   rec.run_file_reserve_bytes = final_output_bytes(sim);
+  if (run.reinforcement) rec.run_file_reserve_bytes += run.reinforcement->expected_bytes(2 * scene.samples);
   try {
     file.reserve(rec.run_file_reserve_bytes);
     write_specimen(file, sim);
@@ -178,6 +179,9 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
     file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
     file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
     if (loading) write_summary(file, loading->finish(file, RunEnd{res.aborted(), res.wall_seconds}, lines));
+  });
+  attempt([&] {
+    if (run.reinforcement) run.reinforcement->write(file);
   });
   attempt([&] { file.set_text_attribute("/meta", "status", res.status); });
   attempt([&] { file.close(); });

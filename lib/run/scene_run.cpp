@@ -93,6 +93,10 @@ SceneRun<D>::SceneRun(const ParsedScene& scene) {
   install_watchdog(sim);
   add_engine_columns(sim, recorder);
   if (loading) loading->attach(sim, recorder, runner.stops);
+  if (!specimen.bars.empty()) {
+    reinforcement = std::make_unique<ReinforcementRecord<D>>(sim, specimen.bars);
+    reinforcement->attach(sim, recorder);
+  }
   runner.install_recorder();
   if (e.stop_time_s)
     runner.stops.push_back({[this, t = *e.stop_time_s]() -> std::optional<std::string> {
@@ -130,6 +134,7 @@ void SceneRun<D>::save_state(StateWriter& out) const {
     StateWriter::Scope scope(out, "loading");
     if (loading) loading->save_state(out);
   }
+  if (reinforcement) reinforcement->save_state(out);
   recorder.save_state(out);
 }
 
@@ -140,6 +145,7 @@ void SceneRun<D>::restore_state(StateReader& in) {
     StateReader::Scope scope(in, "loading");
     if (loading) loading->restore_state(in);
   }
+  if (reinforcement) reinforcement->restore_state(in);
   recorder.restore_state(in);
   if (!in.at_end()) throw StateMismatch("the checkpoint holds more state than this run has");
 }

@@ -12,6 +12,7 @@
 #include "io/scene_reader.hpp"
 #include "io/series_recorder.hpp"
 #include "loading.hpp"
+#include "reinforcement_record.hpp"
 #include "runner.hpp"
 #include "specimen/specimen.hpp"
 
@@ -35,6 +36,7 @@ class SceneRun {
   Simulation<D> sim;
   SpecimenReport specimen;
   std::unique_ptr<Loading<D>> loading;  // null without a loading section
+  std::unique_ptr<ReinforcementRecord<D>> reinforcement;  // null without bars
   SeriesRecorder recorder;
   Runner<D> runner{sim, recorder};
   // Text shown before a run and by --explain: specimen, time step, loading.

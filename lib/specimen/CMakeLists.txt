@@ -11,5 +11,6 @@ add_library(kolsky_specimen
   image_mesostructure.cpp
   sphere_csv.cpp
   notch.cpp
+  reinforcement.cpp
 )
 target_link_libraries(kolsky_specimen PUBLIC kolsky_engine kolsky_io PRIVATE PNG::PNG)

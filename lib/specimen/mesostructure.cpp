@@ -81,15 +81,11 @@ class OccupancyRaster {
   // Cells whose centres lie outside the specimen's outline are taken, as those beyond the box.
   void mark_outside(const SpecimenShape& outline) {
     if (outline.kind == SpecimenShape::Kind::box) return;
-    Cell c{};
-    for (std::size_t idx = 0; idx < taken_.size(); ++idx) {
-      std::size_t rest = idx;
-      for (int k = 0; k < D; ++k) {
-        c[k] = static_cast<int>(rest % static_cast<std::size_t>(dims_[k]));
-        rest /= static_cast<std::size_t>(dims_[k]);
-      }
-      if (!outline.contains(centre_of(c))) taken_[idx] = 1;
-    }
+    mark_where([&](const Vec& x) { return !outline.contains(x); });
+  }
+  // Cells whose centres lie in a region taken before (grown by `grow` and the cell's slack).
+  void mark_taken(const TakenRegion<D>& taken, double grow) {
+    mark_where([&](const Vec& x) { return taken(x, grow + slack()); });
   }
   void mark(const std::vector<Cell>& mask, const Cell& at) {
     for (const auto& o : mask) {
@@ -100,6 +96,19 @@ class OccupancyRaster {
   }
 
  private:
+  // Every cell whose centre `inside` holds is taken.
+  template <class Inside>
+  void mark_where(const Inside& inside) {
+    Cell c{};
+    for (std::size_t idx = 0; idx < taken_.size(); ++idx) {
+      std::size_t rest = idx;
+      for (int k = 0; k < D; ++k) {
+        c[k] = static_cast<int>(rest % static_cast<std::size_t>(dims_[k]));
+        rest /= static_cast<std::size_t>(dims_[k]);
+      }
+      if (!taken_[idx] && inside(centre_of(c))) taken_[idx] = 1;
+    }
+  }
   std::size_t index(const Cell& c) const {
     std::size_t idx = 0, stride = 1;
     for (int k = 0; k < D; ++k) {
@@ -117,7 +126,7 @@ class OccupancyRaster {
 }  // namespace
 
 template <int D>
-Mesostructure<D> place_mesostructure(const MesostructureSpec& spec) {
+Mesostructure<D> place_mesostructure(const MesostructureSpec& spec, const TakenRegion<D>& taken) {
   using Vec = typename Dim<D>::Vec;
   if (static_cast<int>(spec.box_m.size()) != D) throw std::invalid_argument("mesostructure box needs one size per axis");
   Mesostructure<D> out;
@@ -143,6 +152,7 @@ Mesostructure<D> place_mesostructure(const MesostructureSpec& spec) {
   OccupancyRaster<D> raster(spec.box_m, h);
   if (!spec.outline.box_m.empty()) raster.mark_outside(spec.outline);
   const double half_gap = 0.5 * spec.min_gap_m;
+  if (taken) raster.mark_taken(taken, half_gap);
 
   // One shape and orientation per inclusion, tried at `attempts` random cell centres.
   auto place = [&](double d, const InclusionShapeSpec& shape, std::vector<Inclusion<D>>& into) {
@@ -230,8 +240,8 @@ PhaseAssignment assign_mesostructure(const Mesostructure<D>& meso, std::uint8_t 
   return rep;
 }
 
-template Mesostructure<2> place_mesostructure<2>(const MesostructureSpec&);
-template Mesostructure<3> place_mesostructure<3>(const MesostructureSpec&);
+template Mesostructure<2> place_mesostructure<2>(const MesostructureSpec&, const TakenRegion<2>&);
+template Mesostructure<3> place_mesostructure<3>(const MesostructureSpec&, const TakenRegion<3>&);
 template PhaseAssignment assign_mesostructure<2>(const Mesostructure<2>&, std::uint8_t, ParticleStore<2>&);
 template PhaseAssignment assign_mesostructure<3>(const Mesostructure<3>&, std::uint8_t, ParticleStore<3>&);
 

@@ -5,6 +5,7 @@
 // whose centres fall inside aggregate k become aggregate spheres of clump k; spheres whose centres
 // fall inside a pore are removed. Seeded and reproducible.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,8 +38,12 @@ struct Mesostructure {
   std::size_t aggregates_given_up = 0, pores_given_up = 0;
 };
 
+// `taken(x, grow)`: whether a point lies within `grow` of something placed before (a reinforcing
+// bar), where no inclusion may reach either.
 template <int D>
-Mesostructure<D> place_mesostructure(const MesostructureSpec& spec);
+using TakenRegion = std::function<bool(const typename Dim<D>::Vec&, double grow_m)>;
+template <int D>
+Mesostructure<D> place_mesostructure(const MesostructureSpec& spec, const TakenRegion<D>& taken = {});
 
 struct PhaseAssignment {
   std::size_t aggregate_spheres = 0, removed_in_pores = 0;

@@ -53,11 +53,12 @@ NotchGeometry cut_notch_slot(const NotchSpec& spec, ParticleStore<D>& P) {
 
 template <int D>
 void cut_notch_bonds(NotchGeometry& g, const ParticleStore<D>& P, BondTable& bonds,
-                     std::vector<std::size_t>& per_interface) {
+                     std::vector<std::size_t>& per_interface, std::uint32_t uncut_phases) {
   // Kept as cut bonds, not removed: the pair's contact then starts from its overlap in the packing,
   // as a broken bond's does, instead of pushing the faces apart with it.
   for (std::size_t k = 0; k < bonds.size(); ++k)
-    if (g.cuts(P.position[bonds.i[k]], P.position[bonds.j[k]])) {
+    if (g.cuts(P.position[bonds.i[k]], P.position[bonds.j[k]]) &&
+        !((uncut_phases >> P.phase[bonds.i[k]]) & (uncut_phases >> P.phase[bonds.j[k]]) & 1u)) {
       bonds.failure[k] = FailureMode::cut;
       --per_interface[bonds.interface_type[k]];
       ++g.bonds_cut;
@@ -66,7 +67,7 @@ void cut_notch_bonds(NotchGeometry& g, const ParticleStore<D>& P, BondTable& bon
 
 template NotchGeometry cut_notch_slot<2>(const NotchSpec&, ParticleStore<2>&);
 template NotchGeometry cut_notch_slot<3>(const NotchSpec&, ParticleStore<3>&);
-template void cut_notch_bonds<2>(NotchGeometry&, const ParticleStore<2>&, BondTable&, std::vector<std::size_t>&);
-template void cut_notch_bonds<3>(NotchGeometry&, const ParticleStore<3>&, BondTable&, std::vector<std::size_t>&);
+template void cut_notch_bonds<2>(NotchGeometry&, const ParticleStore<2>&, BondTable&, std::vector<std::size_t>&, std::uint32_t);
+template void cut_notch_bonds<3>(NotchGeometry&, const ParticleStore<3>&, BondTable&, std::vector<std::size_t>&, std::uint32_t);
 
 }  // namespace kolsky

@@ -7,6 +7,7 @@
 // tension, as across a crack. Bending loadings read
 // its geometry (a / W, the mouth's position) from the SpecimenReport.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -47,9 +48,11 @@ struct NotchGeometry {
 template <int D>
 NotchGeometry cut_notch_slot(const NotchSpec& spec, ParticleStore<D>& particles);
 
-// Drops the bonds that cross the notch's plane below its tip; returns how many per interface type.
+// Cuts the bonds that cross the notch's plane below its tip, except those between two spheres of
+// phases in `uncut_phases` (bit k: phase k; a reinforcing bar crosses the notch whole); counts them
+// off the interfaces' totals.
 template <int D>
 void cut_notch_bonds(NotchGeometry& notch, const ParticleStore<D>& particles, BondTable& bonds,
-                     std::vector<std::size_t>& bonds_per_interface);
+                     std::vector<std::size_t>& bonds_per_interface, std::uint32_t uncut_phases = 0);
 
 }  // namespace kolsky

@@ -16,39 +16,63 @@ namespace {
 double sphere_measure(int dim, double r) { return dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r; }
 }  // namespace
 
-template <int D>
-PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
+namespace {
+
+// The generator's core, over populations: each its own radii, target fraction and phase (specs[p])
+// in its own region (regions: lo(p), hi(p) bound the drops, contains(p, x) takes one, measure(p) sets
+// the fraction, confine(p, x, r) the nearest centre allowed). All of them relax together, so spheres
+// of two populations meet as one packing's do. The output holds the populations in order.
+template <int D, class Regions>
+PackingReport pack(const std::vector<PackingSpec>& specs, const Regions& regions, ParticleStore<D>& out) {
   using Vec = typename Dim<D>::Vec;
+  const PackingSpec& spec = specs.front();  // its seed, tolerance and sweeps are the packing's
   std::mt19937_64 rng(spec.seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
-  const double phi = spec.packing_fraction > 0.0 ? spec.packing_fraction : (D == 2 ? 0.80 : 0.58);
-  double box_measure = 1.0;
-  for (int k = 0; k < D; ++k) box_measure *= spec.box_m[k];
+  double box_measure = 0.0;
 
-  // Radii until the solid measure reaches the target fraction.
+  // Radii until the solid measure reaches each population's target fraction.
   std::vector<double> radius;
+  std::vector<std::uint8_t> population;
   double solid = 0.0;
-  while (solid < phi * box_measure) {
-    const double r = spec.r_min_m + (spec.r_max_m - spec.r_min_m) * uni(rng);
-    radius.push_back(r);
-    solid += sphere_measure(D, r);
+  PackingReport rep;
+  for (std::size_t q = 0; q < specs.size(); ++q) {
+    const auto& ps = specs[q];
+    const double phi = ps.packing_fraction > 0.0 ? ps.packing_fraction : (D == 2 ? 0.80 : 0.58);
+    const double measure = regions.measure(q);
+    box_measure += measure;
+    double own = 0.0;
+    const std::size_t before = radius.size();
+    while (own < phi * measure) {
+      const double r = ps.r_min_m + (ps.r_max_m - ps.r_min_m) * uni(rng);
+      radius.push_back(r);
+      population.push_back(static_cast<std::uint8_t>(q));
+      own += sphere_measure(D, r);
+    }
+    solid += own;
+    rep.per_population.push_back(radius.size() - before);
   }
   const std::size_t n = radius.size();
   out.resize(n);
-  Vec hi;
-  for (int k = 0; k < D; ++k) hi[k] = spec.box_m[k];
   for (std::size_t i = 0; i < n; ++i) {
+    const auto q = population[i];
     out.radius[i] = radius[i];
-    for (int k = 0; k < D; ++k) out.position[i][k] = uni(rng) * spec.box_m[k];
-    out.phase[i] = spec.phase;
+    const Vec lo = regions.lo(q), hi = regions.hi_of(q);
+    do {
+      for (int k = 0; k < D; ++k) out.position[i][k] = lo[k] + uni(rng) * (hi[k] - lo[k]);
+    } while (!regions.contains(q, out.position[i]));
+    out.phase[i] = specs[q].phase;
     out.id[i] = static_cast<std::int32_t>(i);
+  }
+  double r_max = 0.0, r_min = INFINITY;
+  for (const auto& ps : specs) {
+    r_max = std::max(r_max, ps.r_max_m);
+    r_min = std::min(r_min, ps.r_min_m);
   }
 
   // Growth from a loose state (half the target fraction) to full size.
   const double lambda0 = std::pow(0.5, 1.0 / D);
   const int stages = 40;
-  const double r_max = spec.r_max_m;
-  const double skin = 0.6 * spec.r_min_m;
+  const double skin = 0.6 * r_min;
   CellList<D> cells;
   std::vector<Vec> shift(n), at_build(n), momentum(n, Vec::Zero());
   // Heavy-ball momentum on the Jacobi sweeps: 3-5x fewer sweeps than plain over-relaxation for the
@@ -87,7 +111,6 @@ PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
     ++builds;
   };
   build();
-  PackingReport rep;
   int sweeps = 0;
   ThreadGovernor governor(omp_get_max_threads());  // a busy core: one thread, if that is faster
   auto sweep = [&](double lambda) {
@@ -116,8 +139,7 @@ PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
       const double ri = lambda * radius[i];
       // Over-relaxed step plus momentum; the momentum keeps only the move actually made, so a
       // sphere held by a box face does not keep pushing into it.
-      Vec x = out.position[i] + beta * momentum[i] + 1.2 * shift[i];
-      for (int k = 0; k < D; ++k) x[k] = std::clamp(x[k], ri, hi[k] - ri);
+      const Vec x = regions.confine(population[i], Vec(out.position[i] + beta * momentum[i] + 1.2 * shift[i]), ri);
       momentum[i] = x - out.position[i];
       out.position[i] = x;
       moved = std::max(moved, (x - at_build[i]).squaredNorm());
@@ -142,6 +164,62 @@ PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
   rep.solid_fraction = solid / box_measure;
   for (std::size_t i = 0; i < n; ++i) out.radius[i] = radius[i];
   return rep;
+}
+
+// The box from the origin (the spheres kept off its faces): one population.
+template <int D>
+struct BoxOnly {
+  using Vec = typename Dim<D>::Vec;
+  Vec hi;
+  double box_measure = 1.0;
+  explicit BoxOnly(const std::vector<double>& box_m) {
+    for (int a = 0; a < D; ++a) {
+      hi[a] = box_m[a];
+      box_measure *= box_m[a];
+    }
+  }
+  double measure(std::size_t) const { return box_measure; }
+  Vec lo(std::size_t) const { return Vec::Zero(); }
+  Vec hi_of(std::size_t) const { return hi; }
+  bool contains(std::size_t, const Vec&) const { return true; }
+  Vec confine(std::size_t, Vec x, double r) const {
+    for (int k = 0; k < D; ++k) x[k] = std::clamp(x[k], r, hi[k] - r);
+    return x;
+  }
+};
+
+// The box less the inclusions (population 0), and each inclusion (populations 1, 2, ...).
+template <int D>
+struct BoxAndInclusions {
+  using Vec = typename Dim<D>::Vec;
+  const BoxOnly<D> box;
+  const KeepOut<D>& keep_out;
+  const std::vector<PackedRegion<D>>& inside;
+  double measure(std::size_t q) const { return q == 0 ? box.box_measure - keep_out.measure : inside[q - 1].region.measure; }
+  Vec lo(std::size_t q) const { return q == 0 ? Vec::Zero() : inside[q - 1].region.lo; }
+  Vec hi_of(std::size_t q) const { return q == 0 ? box.hi : inside[q - 1].region.hi; }
+  bool contains(std::size_t q, const Vec& x) const { return q == 0 ? !keep_out.contains(x) : inside[q - 1].region.contains(x); }
+  Vec confine(std::size_t q, const Vec& x, double r) const {
+    if (q > 0) return inside[q - 1].region.confine(x, r);
+    return box.confine(0, keep_out.push_out(x, r), r);
+  }
+};
+
+}  // namespace
+
+template <int D>
+PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out) {
+  return pack<D>({spec}, BoxOnly<D>(spec.box_m), out);
+}
+
+template <int D>
+PackingReport generate_packing_with(const PackingSpec& spec, const KeepOut<D>& keep_out,
+                                    const std::vector<PackedRegion<D>>& inside, ParticleStore<D>& out) {
+  std::vector<PackingSpec> specs{spec};
+  for (const auto& r : inside) {
+    specs.push_back(r.spec);
+  }
+  return pack<D>(specs, BoxAndInclusions<D>{BoxOnly<D>(spec.box_m), keep_out, inside}, out);
 }
 
 template <int D>
@@ -239,6 +317,10 @@ BondReport make_bonds_to_coordination(const ParticleStore<D>& p, const Interface
 
 template PackingReport generate_packing<2>(const PackingSpec&, ParticleStore<2>&);
 template PackingReport generate_packing<3>(const PackingSpec&, ParticleStore<3>&);
+template PackingReport generate_packing_with<2>(const PackingSpec&, const KeepOut<2>&, const std::vector<PackedRegion<2>>&,
+                                                ParticleStore<2>&);
+template PackingReport generate_packing_with<3>(const PackingSpec&, const KeepOut<3>&, const std::vector<PackedRegion<3>>&,
+                                                ParticleStore<3>&);
 template std::vector<std::int32_t> sort_spatially<2>(ParticleStore<2>&);
 template std::vector<std::int32_t> sort_spatially<3>(ParticleStore<3>&);
 template BondReport make_bonds<2>(const ParticleStore<2>&, const InterfaceTable&, double, BondTable&);

@@ -5,6 +5,7 @@
 // pair apart (Jacobi sweeps with momentum, larger spheres move less). Deterministic for a seed and
 // any thread count.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,10 +33,41 @@ struct PackingReport {
   double max_overlap_ratio = 0.0;  // largest overlap / smaller radius left after relaxation
   int sweeps = 0;
   int neighbour_builds = 0;
+  std::vector<std::size_t> per_population;  // spheres of the box, then of each packed region
 };
 
 template <int D>
 PackingReport generate_packing(const PackingSpec& spec, ParticleStore<D>& out);
+
+// Inclusions packed with spheres of their own (reinforcing bars): the box less the inclusions gets
+// the spec's spheres (no drop where `keep_out.contains`; after every move `push_out(x, r)`), each
+// inclusion its region's, and all relax together. The output holds the box's spheres first, then
+// each inclusion's (PackingReport::per_population).
+template <int D>
+struct KeepOut {
+  using Vec = typename Dim<D>::Vec;
+  double measure = 0.0;
+  std::function<bool(const Vec&)> contains;
+  std::function<Vec(const Vec&, double r)> push_out;
+};
+// A region other than a box: drops in its bounding box that it contains, and after every move the
+// centre put back where its sphere lies inside.
+template <int D>
+struct PackingRegion {
+  using Vec = typename Dim<D>::Vec;
+  Vec lo, hi;            // bounding box
+  double measure = 0.0;  // area (2D) or volume (3D)
+  std::function<bool(const Vec&)> contains;
+  std::function<Vec(const Vec&, double r)> confine;
+};
+template <int D>
+struct PackedRegion {
+  PackingSpec spec;  // its radii, fraction and phase (box_m, seed, tolerance unused)
+  PackingRegion<D> region;
+};
+template <int D>
+PackingReport generate_packing_with(const PackingSpec& spec, const KeepOut<D>& keep_out,
+                                    const std::vector<PackedRegion<D>>& inside, ParticleStore<D>& out);
 
 // Sorts particles along a space-filling order of cells of about 2 r_max (cache-friendly pair loops).
 // Returns the permutation applied (new slot -> old slot).

@@ -8,6 +8,7 @@
 
 #include "mesostructure.hpp"
 #include "packing.hpp"
+#include "reinforcement.hpp"
 #include "sphere_csv.hpp"
 
 namespace kolsky {
@@ -45,6 +46,17 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
                                     " spheres removed), "
                               : std::string("zero width (a cut), "))
       << notch.bonds_cut << " bonds across it cut (contacts without tension)";
+  for (const auto& b : bars) {
+    const auto& ph = table.phases()[b.phase].name;
+    o << "\n  bar '" << b.name << "': " << ph << ", " << b.diameter_m * 1e3 << " mm along " << static_cast<char>('x' + b.axis)
+      << " from " << b.start_m * 1e3 << " to " << b.end_m * 1e3 << " mm, axis at";
+    for (std::size_t k = 0, m = 0; k < box_min.size(); ++k)
+      if (static_cast<int>(k) != b.axis) o << " " << static_cast<char>('x' + k) << " = " << b.position_m[m++] * 1e3 << " mm";
+    if (b.ribs > 0) o << ", " << b.ribs << " ribs " << b.rib_height_m * 1e3 << " mm high every " << b.rib_spacing_m * 1e3 << " mm";
+    o << "; " << b.spheres << " spheres of r " << b.r_min_m * 1e3 << "-" << b.r_max_m * 1e3 << " mm fill "
+      << 100.0 * b.sphere_measure / b.profile_measure << " % of its profile; its axial force every "
+      << b.station_spacing_m * 1e3 << " mm";
+  }
   if (rigid)
     o << "\n  rigid clumps: " << rigid_clumps << " bodies of " << rigid_members << " spheres; "
       << bonds_inside_rigid_clumps << " bonds inside them dropped (coordination counts the bonds left)";
@@ -95,6 +107,30 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
 
 namespace {
 
+// The spheres of `more` after those of `into` (ids as they are).
+template <int D>
+void append(ParticleStore<D>& into, const ParticleStore<D>& more) {
+  ParticleStore<D> joined;
+  joined.resize(into.size() + more.size());
+  auto copy = [&](const ParticleStore<D>& from, std::size_t at) {
+    for (std::size_t s = 0; s < from.size(); ++s) {
+      joined.position[at + s] = from.position[s];
+      joined.velocity[at + s] = from.velocity[s];
+      joined.angular_velocity[at + s] = from.angular_velocity[s];
+      joined.radius[at + s] = from.radius[s];
+      joined.mass[at + s] = from.mass[s];
+      joined.inv_mass[at + s] = from.inv_mass[s];
+      joined.inv_inertia[at + s] = from.inv_inertia[s];
+      joined.phase[at + s] = from.phase[s];
+      joined.clump[at + s] = from.clump[s];
+      joined.id[at + s] = from.id[s];
+    }
+  };
+  copy(into, 0);
+  copy(more, into.size());
+  into = std::move(joined);
+}
+
 // Aggregate spheres' share of the sphere area (2D) or volume (3D).
 template <int D>
 double aggregate_sphere_share(const ParticleStore<D>& P) {
@@ -112,8 +148,8 @@ double aggregate_sphere_share(const ParticleStore<D>& P) {
 // report, with the grading of what was placed next to the requested curve.
 template <int D>
 void apply_mesostructure(const MesostructureSpec& spec, const InterfaceTable& table, ParticleStore<D>& P,
-                            SpecimenReport& rep) {
-  const auto meso = place_mesostructure<D>(spec);
+                         SpecimenReport& rep, const TakenRegion<D>& taken) {
+  const auto meso = place_mesostructure<D>(spec, taken);
   const auto assigned =
       assign_mesostructure<D>(meso, static_cast<std::uint8_t>(table.phase_index("aggregate")), P);
   double box = 1.0;
@@ -182,6 +218,8 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
   using Vec = typename Dim<D>::Vec;
   const auto t0 = std::chrono::steady_clock::now();
   SpecimenReport rep;
+  std::vector<RibbedBar<D>> bars;
+  ParticleStore<D> bar_spheres;  // every bar's, in bar order
   sim.interfaces = scene.interfaces;
   const auto& src = scene.particles;
   auto& P = sim.particles;
@@ -194,7 +232,45 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
     spec.packing_fraction = src.packing_fraction;
     spec.seed = scene.seed;
     spec.phase = static_cast<std::uint8_t>(scene.interfaces.phase_index(src.phase));
-    const auto g = generate_packing<D>(spec, P);
+    // Bars: each profile packed with its own spheres, together with the matrix around them (the
+    // matrix's centres kept out of a profile to within the bars' smallest radius, so that the two
+    // packings meet as one packing's spheres do, not as two faces of a plane).
+    std::vector<PackedRegion<D>> bar_regions;
+    KeepOut<D> around_bars;
+    double reach_in = INFINITY;
+    for (const auto& bs : scene.reinforcement) {
+      bars.push_back(make_ribbed_bar<D>(bs, src.box_m));
+      bar_regions.push_back(
+          bar_packing_region<D>(bs, bars.back(), static_cast<std::uint8_t>(scene.interfaces.phase_index(bs.phase))));
+      around_bars.measure += bars.back().measure();
+      reach_in = std::min(reach_in, bs.r_min_m);
+    }
+    around_bars.contains = [&bars](const Vec& x) {
+      for (const auto& b : bars)
+        if (b.contains(x)) return true;
+      return false;
+    };
+    around_bars.push_out = [&bars, reach_in](Vec x, double r) {
+      for (const auto& b : bars) x = b.push_out(x, std::max(0.0, r - reach_in));
+      return x;
+    };
+    const auto g = bars.empty() ? generate_packing<D>(spec, P) : generate_packing_with<D>(spec, around_bars, bar_regions, P);
+    if (!bars.empty()) {
+      // The matrix's spheres stay in P; each bar's are set aside and join after the mesostructure.
+      std::size_t at = g.per_population[0];
+      for (std::size_t k = 0; k < bars.size(); ++k) {
+        std::vector<std::int32_t> slots(g.per_population[k + 1]);
+        std::iota(slots.begin(), slots.end(), static_cast<std::int32_t>(at));
+        at += slots.size();
+        const auto one = P.select(slots);
+        rep.bars.push_back(bar_report<D>(scene.reinforcement[k], bars[k], one.phase.empty() ? 0 : one.phase[0], one.radius));
+        rep.bars.back().phase = bar_regions[k].spec.phase;
+        append(bar_spheres, one);
+      }
+      std::vector<std::int32_t> matrix(g.per_population[0]);
+      std::iota(matrix.begin(), matrix.end(), 0);
+      P = P.select(matrix);
+    }
     rep.generator_max_overlap = g.max_overlap_ratio;
     rep.generator_sweeps = g.sweeps;
     rep.generator_converged = g.max_overlap_ratio <= spec.overlap_tolerance;
@@ -220,10 +296,29 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
   } else {
     read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
   }
-  if (scene.mesostructure) apply_mesostructure<D>(*scene.mesostructure, scene.interfaces, P, rep);
+  const TakenRegion<D> near_a_bar = [&bars](const Vec& x, double grow) { return near_bars<D>(bars, x, grow); };
+  if (scene.mesostructure)
+    apply_mesostructure<D>(*scene.mesostructure, scene.interfaces, P, rep, bars.empty() ? TakenRegion<D>{} : near_a_bar);
   if (scene.image_mesostructure) apply_image_mesostructure<D>(*scene.image_mesostructure, scene.interfaces, P, rep);
   if (scene.notch) {
     rep.notch = cut_notch_slot<D>(*scene.notch, P);
+    std::iota(P.id.begin(), P.id.end(), 0);
+  }
+  // The matrix's mean diameter: a 2D specimen's default depth, whatever the bars' spheres are.
+  double matrix_diameter = 0.0;
+  for (double r : P.radius) matrix_diameter += 2.0 * r;
+  matrix_diameter = P.size() ? matrix_diameter / static_cast<double>(P.size()) : 0.0;
+  // The bars' spheres after the matrix's, with the ids that follow (a bar crosses a notch whole).
+  std::uint32_t bar_phases = 0;
+  if (!bars.empty()) {
+    std::iota(P.id.begin(), P.id.end(), 0);
+    auto first = static_cast<std::int32_t>(P.size());
+    for (auto& b : rep.bars) {
+      b.first_id = first;
+      first += static_cast<std::int32_t>(b.spheres);
+      bar_phases |= 1u << b.phase;
+    }
+    append(P, bar_spheres);
     std::iota(P.id.begin(), P.id.end(), 0);
   }
   const std::size_t n = P.size();
@@ -258,7 +353,7 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
     rep.rigid_members = static_cast<std::size_t>(std::count_if(P.clump.begin(), P.clump.end(), [](auto c) { return c >= 0; }));
   }
   if (rep.notch.present) {
-    cut_notch_bonds<D>(rep.notch, P, sim.bonds, b.per_interface);
+    cut_notch_bonds<D>(rep.notch, P, sim.bonds, b.per_interface, bar_phases);
     b.bonds = sim.bonds.size() - rep.notch.bonds_cut;
     b.coordination = n ? 2.0 * static_cast<double>(b.bonds) / static_cast<double>(n) : 0.0;
   }
@@ -290,7 +385,13 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
     rep.box_min.push_back(lo[k]);
     rep.box_max.push_back(hi[k]);
   }
-  if (D == 2) rep.depth_m = src.depth_m ? *src.depth_m : rep.mean_diameter_m;
+  if (D == 2) {
+    rep.depth_m = src.depth_m ? *src.depth_m : matrix_diameter;
+    for (auto& b : rep.bars) {  // a 2D bar is a strip of the specimen's depth
+      b.section_m2 = b.diameter_m * rep.depth_m;
+      b.perimeter_m = 2.0 * rep.depth_m;
+    }
+  }
 
   rep.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;

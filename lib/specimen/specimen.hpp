@@ -6,6 +6,7 @@
 
 #include "engine/simulation.hpp"
 #include "notch.hpp"
+#include "reinforcement.hpp"
 #include "specimen_scene.hpp"
 
 namespace kolsky {
@@ -32,6 +33,7 @@ struct SpecimenReport {
   double flat_half_angle_rad = 0.0;      // a flattened disc's flats: each subtends 2 alpha
   std::size_t carved = 0;                // spheres of the box packing left outside the outline
   NotchGeometry notch;                   // a single edge notch, if the scene cut one
+  std::vector<BarReport> bars;           // reinforcing bars (reinforcement.hpp)
   // Cross-section normal to an axis that loading uses (2D: width x depth).
   double cross_section_m2(int axis) const;
   // Mesostructure (when the scene has one): what was asked and what was placed.

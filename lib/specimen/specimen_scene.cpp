@@ -223,6 +223,68 @@ ImageMesostructureSpec read_image_mesostructure(SceneReader& r, int dimension) {
   return spec;
 }
 
+// [reinforcement.NAME]: bars packed with their own spheres before the matrix (reinforcement.hpp).
+std::vector<ReinforcementSpec> read_reinforcement(SceneReader& r, const SpecimenScene& s) {
+  std::vector<ReinforcementSpec> bars;
+  const std::size_t D = static_cast<std::size_t>(s.dimension);
+  const auto& box = s.particles.box_m;
+  for (const auto& name : r.subtables("reinforcement")) {
+    const std::string k = "reinforcement." + name + ".";
+    ReinforcementSpec b;
+    b.name = name;
+    b.phase = r.text_value(k + "phase", {}, std::string("steel"));
+    if (s.interfaces.phase_index(b.phase) < 0)
+      r.fail(k + "phase", "a phase defined under [materials] (the bar's, e.g. steel)", "\"" + b.phase + "\"");
+    if (s.interfaces.phase_index(b.phase) == s.interfaces.phase_index(s.particles.phase))
+      r.fail(k + "phase", "a phase of its own, not the packing's", "\"" + b.phase + "\"");
+    const std::vector<std::string> axes = D == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
+    b.axis = r.text_value(k + "axis", axes, std::string("x"))[0] - 'x';
+    b.diameter_m = r.quantity(k + "diameter", Unit::length, positive);
+    b.rib_height_m = r.quantity(k + "rib_height", Unit::length, non_negative, 0.0);
+    if (b.rib_height_m > 0.0) {
+      b.rib_spacing_m = r.quantity(k + "rib_spacing", Unit::length, positive);
+      b.rib_width_m = r.quantity(k + "rib_width", Unit::length, positive);
+      if (b.rib_width_m >= b.rib_spacing_m)
+        r.fail(k + "rib_width", "a rib narrower than its spacing (" + num(b.rib_spacing_m * 1e3) + " mm)",
+               num(b.rib_width_m * 1e3) + " mm");
+      b.rib_offset_m = r.quantity(k + "rib_offset", Unit::length, {-kBig, kBig}, 0.0);
+    }
+    b.r_min_m = r.quantity(k + "r_min", Unit::length, positive);
+    b.r_max_m = r.quantity(k + "r_max", Unit::length, positive);
+    if (b.r_min_m > b.r_max_m)
+      r.fail(k + "r_max", "r_max >= r_min (" + num(b.r_min_m * 1e3) + " mm)", num(b.r_max_m * 1e3) + " mm");
+    if (b.r_max_m > 0.25 * b.diameter_m)
+      r.fail(k + "r_max", "spheres of at most a quarter of the bar's diameter (" + num(0.25 * b.diameter_m * 1e3) +
+                              " mm), so that at least two fit across it", num(b.r_max_m * 1e3) + " mm");
+    if (b.rib_height_m > 0.0 && 2.0 * b.r_min_m > std::min(b.rib_height_m, b.rib_width_m))
+      r.fail(k + "r_min", "spheres that fit in a rib (2 r_min <= rib height and width, " +
+                              num(std::min(b.rib_height_m, b.rib_width_m) * 1e3) + " mm)",
+             num(b.r_min_m * 1e3) + " mm");
+    b.packing_fraction = r.quantity(k + "packing_fraction", Unit::none, {0.1, D == 2 ? 0.86 : 0.64}, 0.0);
+    b.station_spacing_m = r.quantity(k + "station_spacing", Unit::length, positive, 0.5 * b.diameter_m);
+    const double L = box[static_cast<std::size_t>(b.axis)];
+    if (r.has(k + "start")) b.start_m = r.quantity(k + "start", Unit::length, {0.0, L});
+    if (r.has(k + "end")) b.end_m = r.quantity(k + "end", Unit::length, {0.0, L});
+    if (b.start_m.value_or(0.0) + 4.0 * b.r_max_m >= b.end_m.value_or(L))
+      r.fail(k + "end", "an end beyond the start (" + num(b.start_m.value_or(0.0) * 1e3) + " mm) by more than 4 r_max",
+             num(b.end_m.value_or(L) * 1e3) + " mm");
+    // Across the axis: the bar (ribs included) inside the specimen's box.
+    b.position_m = r.vector(k + "position", Unit::length, D - 1, {-kBig, kBig});
+    const double reach = 0.5 * b.diameter_m + b.rib_height_m;
+    for (std::size_t a = 0, m = 0; a < D; ++a) {
+      if (static_cast<int>(a) == b.axis) continue;
+      const double c = b.position_m[m++];
+      if (c - reach < 0.0 || c + reach > box[a])
+        r.fail(k + "position", std::string("the bar, ribs included, inside the specimen (its axis ") + num(reach * 1e3) +
+                                   " mm or more inside the box across " + static_cast<char>('x' + a) + ", 0 to " +
+                                   num(box[a] * 1e3) + " mm)",
+               num(c * 1e3) + " mm");
+    }
+    bars.push_back(b);
+  }
+  return bars;
+}
+
 }  // namespace
 
 SpecimenScene read_specimen_scene(SceneReader& r) {
@@ -351,6 +413,13 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
   if (r.has("particles.clumps")) {
     if (s.concrete.given) r.fail("particles.clumps", "concrete.aggregates under [concrete]", "particles.clumps");
     s.interfaces.set_clumps_rigid(r.text_value("particles.clumps", {"bonded", "rigid"}) == "rigid");
+  }
+  if (r.has("reinforcement")) {
+    if (ps.kind != "generate")
+      r.fail("reinforcement", "particles.source = \"generate\" (imported spheres carry their own phases)", "\"" + ps.kind + "\"");
+    if (s.particles.shape.kind != SpecimenShape::Kind::box)
+      r.fail("reinforcement", "a box specimen (particles.generate.shape = \"box\")", s.particles.shape.name());
+    s.reinforcement = read_reinforcement(r, s);
   }
   if (D == 2 && r.has("particles.depth")) ps.depth_m = r.quantity("particles.depth", Unit::length, positive);
   if (r.has("particles.notch")) {

@@ -12,6 +12,7 @@
 #include "io/scene_reader.hpp"
 #include "mesostructure.hpp"
 #include "notch.hpp"
+#include "reinforcement.hpp"
 #include "specimen_shape.hpp"
 
 namespace kolsky {
@@ -50,6 +51,7 @@ struct SpecimenScene {
   std::optional<MesostructureSpec> mesostructure;  // aggregates and pores in a generated packing
   std::optional<ImageMesostructureSpec> image_mesostructure;  // or from a labelled image / volume
   std::optional<NotchSpec> notch;  // a single edge notch cut from the bottom face (notch.hpp)
+  std::vector<ReinforcementSpec> reinforcement;  // bars of their own phase (reinforcement.hpp)
 };
 
 SpecimenScene read_specimen_scene(SceneReader& reader);

@@ -1,5 +1,6 @@
 #include "elastic_bar.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -61,6 +62,17 @@ double ElasticBar::momentum() const {
     p += w * (f(k) + g(k));
   }
   return per * p;
+}
+
+BarGrid BarGrid::for_step(double wave_speed_m_s, double dem_dt_s, double max_cell_m) {
+  BarGrid g;
+  g.substeps = static_cast<std::size_t>(std::max(1.0, std::ceil(wave_speed_m_s * dem_dt_s / max_cell_m)));
+  g.dt_s = dem_dt_s / static_cast<double>(g.substeps);
+  return g;
+}
+
+std::size_t BarGrid::cells(double length_m, double dx_m) {
+  return static_cast<std::size_t>(std::max(2.0, std::round(length_m / dx_m)));
 }
 
 double end_contact_force(const ElasticBar& a, const ElasticBar& b) {

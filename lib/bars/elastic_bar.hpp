@@ -79,6 +79,16 @@ class ElasticBar {
   double& g(std::size_t k) { return g_[wrap(k + g_origin_)]; }
 };
 
+// Bars coupled to a DEM specimen step in whole fractions of its step: `substeps` bar steps of dt_s
+// per DEM step, cells of c_0 dt_s no longer than max_cell_m. cells(L) is the whole number of them
+// nearest a bar of length L (at least 2); the bar is then cells(L) * dx_m long.
+struct BarGrid {
+  std::size_t substeps = 1;
+  double dt_s = 0.0;
+  static BarGrid for_step(double wave_speed_m_s, double dem_dt_s, double max_cell_m);
+  static std::size_t cells(double length_m, double dx_m);
+};
+
 // Force between two bar ends pressed together (a's right end on b's left end), from the waves
 // arriving at them this step: continuity of velocity and force, F = 2 (f_a - g_b) / (1/Z_a + 1/Z_b);
 // the contact is unilateral, so a pull (F < 0) separates them (F = 0).
