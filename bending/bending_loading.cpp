@@ -98,7 +98,15 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
     file.set_number_attribute("/bending/hopkinson", "valid_until_s", red.valid_until_s);
     file.set_number_attribute("/bending/hopkinson", "time_offset_s", nose->time_offset_s());
     if (!red.force_N.empty()) {
-      bar_peak_N = *std::max_element(red.force_N.begin(), red.force_N.end());
+      // Peak and departure of the running median of three samples: the striker's pulse ends within
+      // one bar cell, and where that step falls between two gauge samples the shifted pulses leave a
+      // one-sample spike of up to the step's size.
+      std::vector<double> F = red.force_N;
+      for (std::size_t k = 1; k + 1 < F.size(); ++k) {
+        const double a = red.force_N[k - 1], b = red.force_N[k], c = red.force_N[k + 1];
+        F[k] = std::max(std::min(a, b), std::min(std::max(a, b), c));
+      }
+      bar_peak_N = *std::max_element(F.begin(), F.end());
       // The roller's force at the samples within the reduction's window, interpolated onto them.
       const auto& t = rig_.curve_time();
       const auto& P = rig_.curve_load();
@@ -112,8 +120,8 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
         const auto j = static_cast<std::size_t>(it - t.begin());
         const double w = (red.time_s[k] - t[j - 1]) / (t[j] - t[j - 1]);
         const double roller = P[j - 1] + w * (P[j] - P[j - 1]);
-        if (std::max(roller, red.force_N[k]) < 0.05 * *bar_peak_N) continue;
-        sum2 += (red.force_N[k] - roller) * (red.force_N[k] - roller);
+        if (std::max(roller, F[k]) < 0.05 * *bar_peak_N) continue;
+        sum2 += (F[k] - roller) * (F[k] - roller);
         ++count;
       }
       bar_mismatch = count && *bar_peak_N > 0.0 ? std::sqrt(sum2 / static_cast<double>(count)) / *bar_peak_N : 0.0;
@@ -167,7 +175,7 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
   std::string hopkinson_line;
   if (bar_peak_N) {
     std::ostringstream h;
-    h << "  Hopkinson bar: the nose force from the gauge (1-wave) peaks at " << *bar_peak_N
+    h << "  Hopkinson bar: the nose force from the gauge (1-wave, median of 3 samples) peaks at " << *bar_peak_N
       << " N; it departs from the roller's own by " << 100.0 * *bar_mismatch << " % of that peak (rms where loaded, up to "
       << rig_.hopkinson_nose()->reduce().valid_until_s * 1e3 << " ms, while the pulses are apart at the gauge)";
     hopkinson_line = h.str();

@@ -203,6 +203,69 @@ TEST_CASE("a notched beam in bending with a pinned support and deflection snapsh
                         3, 1, 2000);
 }
 
+TEST_CASE("a reinforced beam under a Hopkinson bar's nose, killed 3 times, resumes bit-identical", "[checkpoint]") {
+  // The bars' waves and gauge record (the rig's) and the reinforcement's record of N(s) both go on
+  // from a checkpoint as if never stopped.
+  const auto scene = test::write_scene(R"(dimension = 2
+seed = 2
+[materials.mortar]
+density = "2400 kg/m^3"
+[materials.steel]
+density = "7850 kg/m^3"
+[interfaces.mortar]
+phases = ["mortar", "mortar"]
+E_c = "11.2 GPa"
+nu_c = 0.2
+mu_c = "18 deg"
+C = "48 MPa"
+T = "24 MPa"
+[interfaces.steel]
+phases = ["steel", "steel"]
+E_c = "67.2 GPa"
+nu_c = 0.3
+mu_c = "0 deg"
+C = "3 GPa"
+T = "3 GPa"
+[interfaces.steel-itz]
+phases = ["steel", "mortar"]
+E_c = "7.84 GPa"
+nu_c = 0.2
+mu_c = "18 deg"
+C = "16.8 MPa"
+T = "16.8 MPa"
+[particles]
+source = "generate"
+bond_range = 1.02
+[particles.generate]
+size = ["60 mm", "12 mm"]
+r_min = "0.3 mm"
+r_max = "0.6 mm"
+phase = "mortar"
+[reinforcement.bar]
+diameter = "2 mm"
+position = ["3 mm"]
+rib_height = "0.3 mm"
+rib_width = "0.5 mm"
+rib_spacing = "2 mm"
+r_min = "0.12 mm"
+r_max = "0.15 mm"
+[bending]
+span = "50 mm"
+roller_radius = "5 mm"
+roller_E_c = "200 GPa"
+control = "hopkinson_bar"
+speed = "2 m/s"
+bar_length = "1 m"
+striker_length = "0.1 m"
+[damping]
+alpha = 0.0
+[stop]
+time = "0.15 ms"
+)",
+                                       "reinforced-hopkinson");
+  check_kill_and_resume(scene, {}, 3, 1, 1500);
+}
+
 TEST_CASE("SIGTERM writes a checkpoint and stops the run with status 3, and a resumed run goes on from it", "[checkpoint]") {
   const auto dir = test::temp_dir("sigterm");
   // At 2 1/s the run takes some 30,000 steps: the signal arrives well before its end.

@@ -141,7 +141,10 @@ PackedRegion<D> bar_packing_region(const ReinforcementSpec& spec, const RibbedBa
   region.confine = [bar](const Vec& x, double r) { return bar.confine(x, r); };
   out.spec.r_min_m = spec.r_min_m;
   out.spec.r_max_m = spec.r_max_m;
-  out.spec.packing_fraction = spec.packing_fraction;
+  // 3D: a bar a few spheres across packs looser than a box (its wall is most of it): 0.58, the
+  // box's default, leaves a 3 mm bar of 0.4-0.6 mm spheres jammed at overlaps of 0.85 of a radius;
+  // 0.50 relaxes.
+  out.spec.packing_fraction = spec.packing_fraction > 0.0 ? spec.packing_fraction : (D == 2 ? 0.80 : 0.50);
   out.spec.phase = phase;
   return out;
 }

@@ -29,7 +29,7 @@ struct ReinforcementSpec {
   double rib_height_m = 0.0, rib_width_m = 0.0, rib_spacing_m = 0.0, rib_offset_m = 0.0;
   std::optional<double> start_m, end_m;  // along the axis; default the specimen's box
   double r_min_m = 0.0, r_max_m = 0.0;   // the bar's spheres
-  double packing_fraction = 0.0;         // 0: the generator's default
+  double packing_fraction = 0.0;         // 0: 0.80 (2D), 0.50 (3D)
   double station_spacing_m = 0.0;        // where its axial force is recorded; 0: d_b / 2
 };
 

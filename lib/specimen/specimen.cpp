@@ -100,7 +100,8 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
       << generator_max_overlap << " of a radius)";
     if (!generator_converged)
       o << "\n  note: the packing did not relax below the overlap tolerance: the target fraction is too dense for this box"
-           " (the layer along the walls packs looser); lower particles.generate.packing_fraction";
+           " (the layer along the walls packs looser); lower particles.generate.packing_fraction" +
+           std::string(bars.empty() ? "" : " or a bar's reinforcement.NAME.packing_fraction (its faces are walls too)");
   }
   return o.str();
 }
