@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "engine/number_text.hpp"
 #include "io/csv_field.hpp"
 #include "dif_codes.hpp"
 #include "io/run_file.hpp"
@@ -17,6 +18,17 @@ namespace kolsky {
 std::string normalisation_name(DifNormalisation n) {
   return n == DifNormalisation::raw ? "raw (code DIF relative to its own 30e-6 1/s)"
                                     : "reference (code DIF divided by its value at the reference rate)";
+}
+
+std::optional<std::string> several_sizes(const std::vector<RunSummary>& runs) {
+  double lo = INFINITY, hi = 0.0;
+  for (const auto& r : runs)
+    if (r.size_m && *r.size_m > 0.0) {
+      lo = std::min(lo, *r.size_m);
+      hi = std::max(hi, *r.size_m);
+    }
+  if (!(hi > lo * (1.0 + 1e-6))) return std::nullopt;
+  return "specimens of several sizes (" + num(lo * 1e3) + " to " + num(hi * 1e3) + " mm)";
 }
 
 const RunSummary* default_reference(const std::vector<RunSummary>& runs) {

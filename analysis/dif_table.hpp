@@ -7,6 +7,7 @@
 // the reference run's rate, so that both sides are relative to the same rate. Values above the codes'
 // 300 1/s are labelled extrapolated; each row keeps its inertia or equilibrium indicators, and a row
 // outside the band (ratio to the code outside [1/(1+band), 1+band]) is flagged.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,11 @@ struct DifTable {
 // run quasi-statically (Measurement::reference_candidate), of the kind of strength most of the runs
 // measured; null if there is none.
 const RunSummary* default_reference(const std::vector<RunSummary>& runs);
+
+// Why the runs have no DIF table of their own, if their specimens differ in size (a DIF compares
+// rates at one size; a size series has Bazant's law, size_effect_table.hpp): "specimens of several
+// sizes (20 to 80 mm)"; none if they share one size or say none.
+std::optional<std::string> several_sizes(const std::vector<RunSummary>& runs);
 
 DifTable make_dif_table(const std::vector<RunSummary>& runs, const RunSummary& reference, const DifOptions& options);
 

@@ -9,6 +9,7 @@
 
 #include "fracture_mechanics.hpp"
 #include "size_effect.hpp"
+#include "dif_table.hpp"
 #include "size_effect_table.hpp"
 
 using namespace kolsky;
@@ -116,4 +117,20 @@ TEST_CASE("a sweep's size-effect table takes the quasi-static notched runs of se
   REQUIRE(two);
   CHECK_FALSE(two->fit);
   CHECK_THAT(two->problem, Catch::Contains("three sizes"));
+}
+
+TEST_CASE("runs of several sizes have no DIF table of their own, runs of one size do", "[size_effect][dif]") {
+  const auto run = [](std::optional<double> D) {
+    RunSummary r;
+    r.status = "completed";
+    r.strength_Pa = 2e6;
+    r.rate_per_s = 0.2;
+    r.size_m = D;
+    return r;
+  };
+  const auto why = several_sizes({run(0.02), run(0.08), run(0.04)});
+  REQUIRE(why);
+  CHECK_THAT(*why, Catch::Contains("20 to 80 mm"));
+  CHECK_FALSE(several_sizes({run(0.04), run(0.04)}));
+  CHECK_FALSE(several_sizes({run(std::nullopt), run(std::nullopt)}));  // platen runs say no size
 }

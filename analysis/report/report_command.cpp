@@ -75,7 +75,10 @@ int report_command(const ReportOptions& o) {
       d.reference = o.reference;
       d.f_cm = o.f_cm;
       d.output = (fs::path(o.output_dir) / "dif").string();
-      if (!o.reference.empty() || default_reference(runs)) {
+      const auto sizes = several_sizes(runs);
+      if (o.reference.empty() && sizes) {
+        std::cout << "no DIF table: " << *sizes << ", and a DIF compares rates at one size (name a --reference for one anyway)\n";
+      } else if (!o.reference.empty() || default_reference(runs)) {
         if (dif_command(d) != 0) return 2;
         dif_h5 = d.output + ".h5";
       } else {

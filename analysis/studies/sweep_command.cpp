@@ -108,6 +108,11 @@ int write_tables(const SweepPlan& plan) {
       size_effect_lines.push_back("size effect" + (g.empty() ? std::string() : " of group " + g) + " (" + path +
                                   "): " + size_effect_summary(*se));
     }
+    if (const auto why = several_sizes(runs)) {  // a size series: its table is the size effect's
+      size_effect_lines.push_back("no DIF" + (g.empty() ? std::string() : " for group " + g) + ": " + *why +
+                                  ", and a DIF compares rates at one size");
+      continue;
+    }
     const RunSummary* ref = default_reference(runs);
     if (!ref) continue;
     DifOptions o;
