@@ -2,7 +2,8 @@
 # Benchmark (not a test) of beams in bending to failure: a 2D notched mortar beam of about 20,000
 # spheres (cases/bending/notched-mortar-2d.toml scaled to W = 48 mm: 240 x 48 mm, S = 192 mm, a cut
 # notch of a/W = 0.3, 10 mm/s) and the 3D notched prism of about 50,000 (cases/bending/
-# senb-prism-3d.toml), each quasi-static to the load's fall after its peak. Prints wall time, steps,
+# senb-prism-3d.toml), each quasi-static to the load's fall after its peak, and the reinforced short
+# beam of cases/bending/rc-short-beam-2d.toml to 0.7 mm. Prints wall time, steps,
 # spheres and ns per particle-step of each run (specimen build excluded), and K_IC.
 #   bench/bending.sh [THREADS]       e.g. bench/bending.sh 2
 set -euo pipefail
@@ -29,3 +30,4 @@ run_case "2D notched beam, W = 48 mm" "$root/cases/bending/notched-mortar-2d.tom
   --set 'particles.generate.size=["240 mm", "48 mm"]' --set bending.span="192 mm" --set bending.roller_radius="12 mm" \
   --set particles.notch.width="0 mm" --set stop.deflection="0.72 mm"
 run_case "3D notched prism 30 x 30 x 110 mm" "$root/cases/bending/senb-prism-3d.toml"
+run_case "2D reinforced short beam 80 x 40 mm" "$root/cases/bending/rc-short-beam-2d.toml"
