@@ -47,6 +47,21 @@ std::size_t add_sphere(Simulation<D>& sim, const typename Dim<D>::Vec& x, double
   return i;
 }
 
+// Mortar and steel phases with the RC-beam study's moduli (Table 1: mortar 11.2 GPa, steel 67.2 GPa,
+// their ITZ 7.84 GPa) and the given bond strengths (T = C), as scene text.
+inline std::string mortar_and_steel(const std::string& mortar_strength, const std::string& steel_strength,
+                                    const std::string& itz_strength) {
+  const auto iface = [](const std::string& name, const std::string& a, const std::string& b, const std::string& E,
+                        double nu, const std::string& mu, const std::string& strength) {
+    return "[interfaces." + name + "]\nphases = [\"" + a + "\", \"" + b + "\"]\nE_c = \"" + E + "\"\nnu_c = " +
+           std::to_string(nu) + "\nmu_c = \"" + mu + "\"\nC = \"" + strength + "\"\nT = \"" + strength + "\"\n";
+  };
+  return "[materials.mortar]\ndensity = \"2100 kg/m^3\"\n[materials.steel]\ndensity = \"7850 kg/m^3\"\n" +
+         iface("mortar", "mortar", "mortar", "11.2 GPa", 0.2, "18 deg", mortar_strength) +
+         iface("steel", "steel", "steel", "67.2 GPa", 0.3, "0 deg", steel_strength) +
+         iface("steel-itz", "steel", "mortar", "7.84 GPa", 0.2, "18 deg", itz_strength);
+}
+
 }  // namespace kolsky::test
 
 #include <unistd.h>

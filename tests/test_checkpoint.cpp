@@ -206,33 +206,7 @@ TEST_CASE("a notched beam in bending with a pinned support and deflection snapsh
 TEST_CASE("a reinforced beam under a Hopkinson bar's nose, killed 3 times, resumes bit-identical", "[checkpoint]") {
   // The bars' waves and gauge record (the rig's) and the reinforcement's record of N(s) both go on
   // from a checkpoint as if never stopped.
-  const auto scene = test::write_scene(R"(dimension = 2
-seed = 2
-[materials.mortar]
-density = "2400 kg/m^3"
-[materials.steel]
-density = "7850 kg/m^3"
-[interfaces.mortar]
-phases = ["mortar", "mortar"]
-E_c = "11.2 GPa"
-nu_c = 0.2
-mu_c = "18 deg"
-C = "48 MPa"
-T = "24 MPa"
-[interfaces.steel]
-phases = ["steel", "steel"]
-E_c = "67.2 GPa"
-nu_c = 0.3
-mu_c = "0 deg"
-C = "3 GPa"
-T = "3 GPa"
-[interfaces.steel-itz]
-phases = ["steel", "mortar"]
-E_c = "7.84 GPa"
-nu_c = 0.2
-mu_c = "18 deg"
-C = "16.8 MPa"
-T = "16.8 MPa"
+  const auto scene = test::write_scene("dimension = 2\nseed = 2\n" + test::mortar_and_steel("24 MPa", "3 GPa", "16.8 MPa") + R"(
 [particles]
 source = "generate"
 bond_range = 1.02

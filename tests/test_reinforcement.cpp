@@ -46,38 +46,7 @@ double distance_to_profile(const RibbedBar<D>& bar, double s, double rho) {
 std::string pull_scene() {
   // A 20 x 8 mm block of stiff, strong mortar around a ribbed 3 mm bar (strong bonds: the test is
   // about equilibrium, not about breaking).
-  return R"(dimension = 2
-seed = 4
-
-[materials.mortar]
-density = "2100 kg/m^3"
-[materials.steel]
-density = "7850 kg/m^3"
-
-[interfaces.mortar]
-phases = ["mortar", "mortar"]
-E_c = "11.2 GPa"
-nu_c = 0.2
-mu_c = "18 deg"
-C = "1 GPa"
-T = "1 GPa"
-
-[interfaces.steel]
-phases = ["steel", "steel"]
-E_c = "67.2 GPa"
-nu_c = 0.3
-mu_c = "0 deg"
-C = "3 GPa"
-T = "3 GPa"
-
-[interfaces.steel-itz]
-phases = ["steel", "mortar"]
-E_c = "7.84 GPa"
-nu_c = 0.2
-mu_c = "18 deg"
-C = "1 GPa"
-T = "1 GPa"
-
+  return "dimension = 2\nseed = 4\n" + test::mortar_and_steel("1 GPa", "3 GPa", "1 GPa") + R"(
 [particles]
 source = "generate"
 bond_range = 1.02
