@@ -97,6 +97,7 @@ int write_tables(const SweepPlan& plan) {
   std::map<std::string, std::vector<std::size_t>> groups;
   for (std::size_t k = 0; k < rows.size(); ++k) groups[rows[k].c->group].push_back(k);
   std::vector<std::string> size_effect_lines;
+  int dif_tables = 0;
   for (const auto& [g, members] : groups) {
     std::vector<RunSummary> runs;
     for (auto k : members)
@@ -120,6 +121,7 @@ int write_tables(const SweepPlan& plan) {
     const auto table = make_dif_table(runs, *ref, o);
     const std::string stem = plan.output_dir + "/dif" + (g.empty() ? "" : "-" + g);
     write_dif_csv(table, stem + ".csv");
+    ++dif_tables;
     write_dif_h5(table, stem + ".h5");
     for (auto k : members)
       for (const auto& d : table.rows)
@@ -195,8 +197,9 @@ int write_tables(const SweepPlan& plan) {
     else
       std::printf("%-40s %-10s\n", r.c->name.c_str(), r.status.c_str());
   }
-  std::printf("tables: %s/sweep.csv, %s/sweep.h5 and the DIF tables %s/dif*.csv\n", plan.output_dir.c_str(),
-              plan.output_dir.c_str(), plan.output_dir.c_str());
+  std::printf("tables: %s/sweep.csv, %s/sweep.h5", plan.output_dir.c_str(), plan.output_dir.c_str());
+  if (dif_tables > 0) std::printf(" and the DIF table%s %s/dif*.csv", dif_tables > 1 ? "s" : "", plan.output_dir.c_str());
+  std::printf("\n");
   for (const auto& line : size_effect_lines) std::printf("%s\n", line.c_str());
   return unfinished;
 }
