@@ -145,6 +145,55 @@ TEST_CASE("a bar packed in a block: its spheres fill its profile and ribs, the m
   CHECK(rep.bonds_per_interface[run.sim.interfaces.interface_index("steel-itz")] >= 2 * 20 / 0.6);
 }
 
+TEST_CASE("a 3D ribbed bar packed in a prism: its spheres inside its rings and core, the matrix's outside", "[reinforcement]") {
+  const auto parsed = parse_scene(test::write_scene("dimension = 3\nseed = 6\n" + test::mortar_and_steel("24 MPa", "3 GPa", "16.8 MPa") + R"(
+[particles]
+source = "generate"
+bond_range = 1.03
+[particles.generate]
+size = ["15 mm", "8 mm", "8 mm"]
+r_min = "0.4 mm"
+r_max = "0.6 mm"
+phase = "mortar"
+[reinforcement.bar]
+diameter = "3 mm"
+position = ["4 mm", "4 mm"]
+rib_height = "0.4 mm"
+rib_width = "0.8 mm"
+rib_spacing = "3 mm"
+r_min = "0.2 mm"
+r_max = "0.3 mm"
+[stop]
+steps = 10
+)", "bar-prism"));
+  SceneRun<3> run(parsed);
+  const auto& b = run.specimen.bars.at(0);
+  const auto bar = make_ribbed_bar<3>(parsed.engine.reinforcement[0], parsed.engine.particles.box_m);
+  REQUIRE(bar.ribs_m.size() == 5);  // 1.5, 4.5, ..., 13.5 mm: wholly on the 15 mm bar
+  const auto& P = run.sim.particles;
+  std::vector<int> per_rib(bar.ribs_m.size(), 0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool in_bar = P.id[i] >= b.first_id && P.id[i] < b.first_id + static_cast<std::int32_t>(b.spheres);
+    if (in_bar) {
+      CHECK(bar.contains(P.position[i], P.radius[i] - 1e-12));
+      if (bar.radial(P.position[i]) > bar.core_radius_m)
+        for (std::size_t k = 0; k < bar.ribs_m.size(); ++k)
+          if (std::abs(P.position[i][0] - bar.ribs_m[k]) < 0.5 * bar.rib_width_m) ++per_rib[k];
+    } else {
+      CHECK(bar.push_out(P.position[i], P.radius[i] - b.r_min_m - 1e-9) == P.position[i]);
+    }
+  }
+  // A ring of 0.4 x 0.8 mm around a 3 mm core holds spheres of 0.4-0.6 mm all round it.
+  for (int c : per_rib) CHECK(c >= 5);
+  // The 3D default fraction of the profile, 0.50, to the last sphere's share; the packing relaxed.
+  CHECK(b.sphere_measure / b.profile_measure == Approx(0.50).margin(0.005));
+  INFO("residual overlap " << run.specimen.generator_max_overlap << " of a radius after " << run.specimen.generator_sweeps << " sweeps");
+  CHECK(run.specimen.generator_converged);
+  CHECK(run.specimen.bonds_per_interface[run.sim.interfaces.interface_index("steel-itz")] > 100);
+  REQUIRE(run.reinforcement != nullptr);
+  CHECK(run.reinforcement->stations(0).size() == 9);  // every 1.5 mm, none within 0.6 mm of an end
+}
+
 TEST_CASE("a bar pulled out of a block: its axial force at every station balances the matrix's pull on the bar beyond it",
           "[reinforcement]") {
   const auto parsed = parse_scene(test::write_scene(pull_scene(), "bar-pull"));
