@@ -87,7 +87,7 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
   file.write_doubles("/bending/reactions", rig_.curve_reactions(), 1, "N");
   file.write_doubles("/bending/beam_momentum", rig_.curve_momentum(), 1, "N s");
   file.write_doubles("/bending/support_impulse_less_load", rig_.curve_net_impulse(), 1, "N s");
-  std::optional<double> bar_peak_N, bar_mismatch;
+  std::optional<NoseCheck> nose_check;
   if (const auto& nose = rig_.hopkinson_nose()) {
     // The lab's view: the nose force from the incident bar's gauge (1-wave), against the roller's own.
     const NoseReduction red = nose->reduce();
@@ -97,35 +97,7 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
     file.write_doubles("/bending/hopkinson/nose_force_1wave", red.force_N, 1, "N");
     file.set_number_attribute("/bending/hopkinson", "valid_until_s", red.valid_until_s);
     file.set_number_attribute("/bending/hopkinson", "time_offset_s", nose->time_offset_s());
-    if (!red.force_N.empty()) {
-      // Peak and departure of the running median of three samples: the striker's pulse ends within
-      // one bar cell, and where that step falls between two gauge samples the shifted pulses leave a
-      // one-sample spike of up to the step's size.
-      std::vector<double> F = red.force_N;
-      for (std::size_t k = 1; k + 1 < F.size(); ++k) {
-        const double a = red.force_N[k - 1], b = red.force_N[k], c = red.force_N[k + 1];
-        F[k] = std::max(std::min(a, b), std::min(std::max(a, b), c));
-      }
-      bar_peak_N = *std::max_element(F.begin(), F.end());
-      // The roller's force at the samples within the reduction's window, interpolated onto them.
-      const auto& t = rig_.curve_time();
-      const auto& P = rig_.curve_load();
-      // As an rms over the samples where the nose is loaded: where the force steps (the pulse's end,
-      // the nose leaving the beam) a part of a gauge sample's misalignment is a one-sample spike.
-      double sum2 = 0.0;
-      std::size_t count = 0;
-      for (std::size_t k = 0; k < red.time_s.size(); ++k) {
-        const auto it = std::lower_bound(t.begin(), t.end(), red.time_s[k]);
-        if (it == t.begin() || it == t.end() || red.time_s[k] > t.back()) continue;
-        const auto j = static_cast<std::size_t>(it - t.begin());
-        const double w = (red.time_s[k] - t[j - 1]) / (t[j] - t[j - 1]);
-        const double roller = P[j - 1] + w * (P[j] - P[j - 1]);
-        if (std::max(roller, F[k]) < 0.05 * *bar_peak_N) continue;
-        sum2 += (F[k] - roller) * (F[k] - roller);
-        ++count;
-      }
-      bar_mismatch = count && *bar_peak_N > 0.0 ? std::sqrt(sum2 / static_cast<double>(count)) / *bar_peak_N : 0.0;
-    }
+    nose_check = check_nose_force(red, rig_.curve_time(), rig_.curve_load());
   }
   if (notched && !in.round_bar) {
     // The R-curve: K of the load on the crack as measured (LEFM with the crack length of the sample),
@@ -170,14 +142,15 @@ Measurement BendingLoading<D>::finish(RunFile& file, const RunEnd& end, std::vec
   number("reaction_ratio_at_peak", r.reaction_ratio_at_peak);
   number("reaction_mismatch_rising", r.reaction_mismatch_rising);
   number("mass_scale", sim_->mass_scale);
-  number("hopkinson_nose_peak_1wave_N", bar_peak_N);
-  number("hopkinson_nose_mismatch", bar_mismatch);
   std::string hopkinson_line;
-  if (bar_peak_N) {
+  if (nose_check) {
+    number("hopkinson_nose_peak_1wave_N", nose_check->peak_N);
+    number("hopkinson_nose_mismatch", nose_check->rms_departure);
     std::ostringstream h;
-    h << "  Hopkinson bar: the nose force from the gauge (1-wave, median of 3 samples) peaks at " << *bar_peak_N
-      << " N; it departs from the roller's own by " << 100.0 * *bar_mismatch << " % of that peak (rms where loaded, up to "
-      << rig_.hopkinson_nose()->reduce().valid_until_s * 1e3 << " ms, while the pulses are apart at the gauge)";
+    h << "  Hopkinson bar: the nose force from the gauge (1-wave, median of 3 samples) peaks at " << nose_check->peak_N
+      << " N; it departs from the roller's own by " << 100.0 * nose_check->rms_departure
+      << " % of that peak (rms where loaded, up to " << nose_check->valid_until_s * 1e3
+      << " ms, while the pulses are apart at the gauge)";
     hopkinson_line = h.str();
   }
 

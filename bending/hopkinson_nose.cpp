@@ -83,6 +83,33 @@ NoseReduction HopkinsonNose::reduce() const {
   return out;
 }
 
+std::optional<NoseCheck> check_nose_force(const NoseReduction& red, const std::vector<double>& t,
+                                          const std::vector<double>& P) {
+  if (red.force_N.empty()) return std::nullopt;
+  std::vector<double> F = red.force_N;
+  for (std::size_t k = 1; k + 1 < F.size(); ++k) {
+    const double a = red.force_N[k - 1], b = red.force_N[k], c = red.force_N[k + 1];
+    F[k] = std::max(std::min(a, b), std::min(std::max(a, b), c));
+  }
+  NoseCheck out;
+  out.valid_until_s = red.valid_until_s;
+  out.peak_N = *std::max_element(F.begin(), F.end());
+  double sum2 = 0.0;
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < red.time_s.size(); ++k) {
+    // The roller's force interpolated onto the reduction's sample.
+    const auto it = std::lower_bound(t.begin(), t.end(), red.time_s[k]);
+    if (it == t.begin() || it == t.end()) continue;
+    const auto j = static_cast<std::size_t>(it - t.begin());
+    const double roller = P[j - 1] + (red.time_s[k] - t[j - 1]) / (t[j] - t[j - 1]) * (P[j] - P[j - 1]);
+    if (std::max(roller, F[k]) < 0.05 * out.peak_N) continue;
+    sum2 += (F[k] - roller) * (F[k] - roller);
+    ++count;
+  }
+  out.rms_departure = count && out.peak_N > 0.0 ? std::sqrt(sum2 / static_cast<double>(count)) / out.peak_N : 0.0;
+  return out;
+}
+
 template <class Archive>
 void HopkinsonNose::transfer_state(Archive& a) {
   typename Archive::Scope scope(a, "hopkinson_bar");

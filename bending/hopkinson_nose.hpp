@@ -30,6 +30,17 @@ struct NoseReduction {
   double valid_until_s = 0.0;
 };
 
+// The reduction against the roller's own force (sampled at `time_s`), as a run reports it: peak and
+// rms departure (over the samples where either is above 5 % of the peak, relative to the peak) of
+// the reduction's running median of three samples. The striker's pulse ends within one bar cell,
+// and where that step falls between two gauge samples the shifted pulses leave a one-sample spike of
+// up to the step's size. Null if the reduction is empty.
+struct NoseCheck {
+  double peak_N = 0.0, rms_departure = 0.0, valid_until_s = 0.0;
+};
+std::optional<NoseCheck> check_nose_force(const NoseReduction& reduction, const std::vector<double>& time_s,
+                                          const std::vector<double>& roller_force_N);
+
 class HopkinsonNose {
  public:
   HopkinsonNose(const HopkinsonNoseSpec& spec, double bar_area_m2);

@@ -70,8 +70,6 @@ void ReinforcementRecord<D>::sample() {
     const auto& N = all[k];
     b.time_s.push_back(sim_.time_s);
     b.force_N.insert(b.force_N.end(), N.begin(), N.end());
-    b.max_N = N.empty() ? 0.0 : *std::max_element(N.begin(), N.end());
-    b.middle_N = N.empty() ? 0.0 : N[N.size() / 2];
   }
 }
 
@@ -86,9 +84,15 @@ void ReinforcementRecord<D>::attach(Simulation<D>& sim, SeriesRecorder& recorder
   for (std::size_t k = 0; k < bars_.size(); ++k) {
     const auto& name = bars_[k].report.name;
     recorder.add({name + "_axial_force_max", "N", "largest axial force (tension +) along bar " + name},
-                 [this, k] { return bars_[k].max_N; });
+                 [this, k] {
+                   const auto N = bars_[k].last_sample();
+                   return N.empty() ? 0.0 : *std::max_element(N.begin(), N.end());
+                 });
     recorder.add({name + "_axial_force_middle", "N", "axial force at the middle station of bar " + name},
-                 [this, k] { return bars_[k].middle_N; });
+                 [this, k] {
+                   const auto N = bars_[k].last_sample();
+                   return N.empty() ? 0.0 : N[N.size() / 2];
+                 });
   }
 }
 
@@ -140,8 +144,6 @@ void ReinforcementRecord<D>::save_state(StateWriter& out) const {
     StateWriter::Scope bar(out, b.report.name);
     out.put("time_s", b.time_s);
     out.put("force_N", b.force_N);
-    out.put("max_N", b.max_N);
-    out.put("middle_N", b.middle_N);
   }
 }
 
@@ -152,8 +154,6 @@ void ReinforcementRecord<D>::restore_state(StateReader& in) {
     StateReader::Scope bar(in, b.report.name);
     in.get("time_s", b.time_s);
     in.get("force_N", b.force_N);
-    in.get("max_N", b.max_N);
-    in.get("middle_N", b.middle_N);
   }
 }
 

@@ -5,6 +5,7 @@
 // at s, tension positive: the force the steel carries through that section. The bond stress between
 // two stations is tau = (N_k+1 - N_k) / (ds perimeter): what the matrix transmits to the bar there.
 // Recorded for every loading; written to /reinforcement/NAME in run.h5.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,11 @@ class ReinforcementRecord {
     std::vector<std::int32_t> slots;  // its spheres
     std::vector<double> stations_m;
     std::vector<double> time_s, force_N;  // samples x stations, row by row
-    double max_N = 0.0, middle_N = 0.0;   // of the last sample
+    // N(s) of the last sample (the series columns read it after this sample's stage).
+    std::span<const double> last_sample() const {
+      const std::size_t S = stations_m.size();
+      return time_s.empty() ? std::span<const double>() : std::span<const double>(force_N).subspan(force_N.size() - S, S);
+    }
   };
   void sample();
   const Simulation<D>& sim_;

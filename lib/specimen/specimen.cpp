@@ -264,8 +264,7 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
         std::iota(slots.begin(), slots.end(), static_cast<std::int32_t>(at));
         at += slots.size();
         const auto one = P.select(slots);
-        rep.bars.push_back(bar_report<D>(scene.reinforcement[k], bars[k], one.phase.empty() ? 0 : one.phase[0], one.radius));
-        rep.bars.back().phase = bar_regions[k].spec.phase;
+        rep.bars.push_back(bar_report<D>(scene.reinforcement[k], bars[k], bar_regions[k].spec.phase, one.radius));
         append(bar_spheres, one);
       }
       std::vector<std::int32_t> matrix(g.per_population[0]);
@@ -305,10 +304,6 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
     rep.notch = cut_notch_slot<D>(*scene.notch, P);
     std::iota(P.id.begin(), P.id.end(), 0);
   }
-  // The matrix's mean diameter: a 2D specimen's default depth, whatever the bars' spheres are.
-  double matrix_diameter = 0.0;
-  for (double r : P.radius) matrix_diameter += 2.0 * r;
-  matrix_diameter = P.size() ? matrix_diameter / static_cast<double>(P.size()) : 0.0;
   // The bars' spheres after the matrix's, with the ids that follow (a bar crosses a notch whole).
   std::uint32_t bar_phases = 0;
   if (!bars.empty()) {
@@ -368,15 +363,22 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
   for (auto ph : P.phase) ++rep.per_phase[ph];
 
   Vec lo = Vec::Constant(INFINITY), hi = Vec::Constant(-INFINITY);
-  double solid = 0.0, diam = 0.0;
+  double solid = 0.0, diam = 0.0, matrix_diam = 0.0;
+  std::size_t matrix_spheres = 0;
   for (std::size_t i = 0; i < n; ++i) {
     lo = lo.cwiseMin(P.position[i] - Vec::Constant(P.radius[i]));
     hi = hi.cwiseMax(P.position[i] + Vec::Constant(P.radius[i]));
     const double r = P.radius[i];
     solid += D == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
     diam += 2.0 * r;
+    if (!((bar_phases >> P.phase[i]) & 1u)) {
+      matrix_diam += 2.0 * r;
+      ++matrix_spheres;
+    }
   }
   rep.mean_diameter_m = n ? diam / n : 0.0;
+  // The matrix's mean diameter: a 2D specimen's default depth, whatever the bars' spheres are.
+  const double matrix_diameter = matrix_spheres ? matrix_diam / static_cast<double>(matrix_spheres) : 0.0;
   if (box_measure == 0.0) {
     box_measure = 1.0;
     for (int k = 0; k < D; ++k) box_measure *= hi[k] - lo[k];
