@@ -11,6 +11,7 @@
 #include "report_command.hpp"
 #include "run/mesostructure_command.hpp"
 #include "run/run.hpp"
+#include "run/specimen_command.hpp"
 #include "run/version.hpp"
 #include "shpb_design_command.hpp"
 #include "study_command.hpp"
@@ -45,6 +46,13 @@ int main(int argc, char** argv) {
   mcmd->add_option("scene", meso.scene_path, "scene file with a [mesostructure] grading")->required();
   mcmd->add_option("-o,--output", meso.output_path, "image file: .png (2D) or .nrrd (2D or 3D)")->required();
   mcmd->add_option("--pixel-size", meso.pixel_size, "pixel size, a length such as \"0.1 mm\" (default: half the smallest sphere radius)");
+
+  kolsky::SpecimenOptions specimen;
+  auto* specimen_cmd = app.add_subcommand(
+      "specimen", "build a scene's specimen and write it as text: spheres.csv, bonds.csv (with each bond's law values), phases.csv");
+  specimen_cmd->add_option("scene", specimen.scene_path, "scene file (TOML, docs/scene.md)")->required();
+  specimen_cmd->add_option("--set", specimen.overrides, "KEY=VALUE over the scene's value (repeatable)")->allow_extra_args(false);
+  specimen_cmd->add_option("-o,--output", specimen.output_dir, "output directory (default: out/<scene name>-specimen)");
 
   kolsky::ReduceOptions reduce;
   auto* rcmd = app.add_subcommand("reduce", "SHPB data reduction of recorded signals: a kolsky run.h5, or a .toml describing a lab's CSV");
@@ -147,6 +155,7 @@ int main(int argc, char** argv) {
   }
   if (cmd->parsed()) return kolsky::run_scene(run, std::cout, std::cerr);
   if (mcmd->parsed()) return kolsky::mesostructure_command(meso);
+  if (specimen_cmd->parsed()) return kolsky::specimen_command(specimen);
   if (rcmd->parsed()) return kolsky::reduce_command(reduce);
   if (dcmd->parsed()) return kolsky::design_command(design);
   if (fcmd->parsed()) return kolsky::dif_command(dif);

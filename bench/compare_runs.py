@@ -18,13 +18,19 @@ SKIP_ATTRIBUTES = {"wall_seconds", "git_revision", "threads", "version", "instru
 
 
 def datasets(f):
+    # By walking the groups, not visititems: that visits an object once, and /snapshots/end is a
+    # second name for the final state's datasets.
     out = {}
 
-    def visit(name, obj):
-        if isinstance(obj, h5py.Dataset):
-            out["/" + name] = obj
+    def walk(group, prefix):
+        for key in group:
+            obj = group[key]
+            if isinstance(obj, h5py.Dataset):
+                out[prefix + key] = obj
+            elif isinstance(obj, h5py.Group):
+                walk(obj, prefix + key + "/")
 
-    f.visititems(visit)
+    walk(f, "/")
     return out
 
 

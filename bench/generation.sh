@@ -5,8 +5,8 @@
 # radii scaled by each factor given (1: 0.5-0.8 mm, about 42,000 spheres; N grows as factor^-3), each
 # run for one step. Prints N, bonds, seconds and relaxation sweeps per size, the exponent between
 # each size and the next (log t / log N), and the power law seconds = a N^p fitted over the sizes of
-# 100,000 spheres and more (below them a fixed cost of about 2 s dominates), with what it gives at 2
-# million spheres.
+# 100,000 spheres and more (below them the mesostructure's placement, about 2 s whatever the sphere
+# count, dominates), with what it gives at 2 million spheres.
 #   bench/generation.sh [THREADS] [FACTORS...]     # default 2 threads, factors 2 1.26 1 0.8 0.63 0.5 0.4
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"

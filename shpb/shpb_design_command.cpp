@@ -57,6 +57,11 @@ int design_command(const DesignOptions& o) {
   } catch (const InputError& err) {
     std::cerr << "kolsky: " << err.what() << "\n";
     return 2;
+  } catch (const SimulationAborted& err) {
+    // The bars run alone when the run is built: a scene whose striker crushes its own shaper stops there.
+    std::cerr << "kolsky: " << o.scene_path << ": the scene's bars cannot run as given (" << err.what()
+              << "); design from a scene that runs, e.g. with --set shpb.striker.velocity=... or without the shaper\n";
+    return 2;
   }
 }
 

@@ -19,6 +19,7 @@ add_executable(kolsky_tests
   test_pipeline.cpp
   test_neighbours.cpp
   test_sphere_csv.cpp
+  test_specimen_export.cpp
   test_packing.cpp
   test_platen.cpp
   test_mesostructure.cpp

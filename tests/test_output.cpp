@@ -452,3 +452,64 @@ TEST_CASE("a read that does not finish is cut off within its bound, and a damage
   CHECK_THROWS_WITH(RunFileReader(h5), Catch::Contains(h5) && (Catch::Contains("damaged")));
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() < 12.0);  // the 10 s bound
 }
+
+TEST_CASE("large arrays are stored chunked and deflated, integers in the narrowest type, and read back exactly",
+          "[output]") {
+  const std::string dir = test::temp_dir("run-file-storage");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/tables.h5";
+  // A snapshot-like state of 200,000 spheres: positions on a jittered lattice (what compresses
+  // least), zero velocities, failure modes 0-2 and bond pairs up to 200,000.
+  const std::size_t n = 200000;
+  std::vector<double> position(3 * n), velocity(3 * n, 0.0);
+  std::vector<std::int64_t> failure(3 * n), pairs(2 * n), small(10);
+  for (std::size_t i = 0; i < 3 * n; ++i) {
+    position[i] = 1e-3 * static_cast<double>(i % 1000) + 1e-9 * std::sin(static_cast<double>(i));
+    failure[i] = static_cast<std::int64_t>((i * 7919) % 97 == 0 ? 1 + i % 2 : 0);
+  }
+  for (std::size_t i = 0; i < 2 * n; ++i) pairs[i] = static_cast<std::int64_t>((i * 104729) % n);
+  for (std::size_t i = 0; i < small.size(); ++i) small[i] = -static_cast<std::int64_t>(i) * 1000000000000LL;
+  {
+    RunFile f;
+    f.create_tables(path, "storage test");
+    f.write_doubles("/state/position", position, 3, "m");
+    f.write_doubles("/state/velocity", velocity, 3, "m/s");
+    f.write_ints("/state/failure", failure);
+    f.write_ints("/state/pairs", pairs, 2);
+    f.write_ints("/state/small", small);
+    f.close();
+  }
+  RunFileReader r(path);
+  CHECK(r.doubles("/state/position") == position);
+  CHECK(r.doubles("/state/velocity") == velocity);
+  CHECK(r.ints("/state/failure") == failure);
+  CHECK(r.ints("/state/pairs") == pairs);
+  CHECK(r.ints("/state/small") == small);
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  auto layout = [&](const char* name, std::size_t* stored_bytes, std::size_t* element_bytes) {
+    hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    hid_t plist = H5Dget_create_plist(d);
+    const bool deflated = H5Pget_layout(plist) == H5D_CHUNKED && H5Pget_nfilters(plist) == 2;
+    hid_t t = H5Dget_type(d);
+    *element_bytes = H5Tget_size(t);
+    *stored_bytes = static_cast<std::size_t>(H5Dget_storage_size(d));
+    H5Tclose(t);
+    H5Pclose(plist);
+    H5Dclose(d);
+    return deflated;
+  };
+  std::size_t stored = 0, element = 0;
+  CHECK(layout("/state/position", &stored, &element));
+  CHECK(element == 8);
+  CHECK(stored < 3 * n * 8);
+  CHECK(layout("/state/velocity", &stored, &element));
+  CHECK(stored < 3 * n * 8 / 100);  // zeros: deflate's run lengths leave well under 1 %
+  CHECK(!layout("/state/failure", &stored, &element));  // one byte each: 600 kB, under the 1 MiB for chunks
+  CHECK(element == 1);
+  CHECK(layout("/state/pairs", &stored, &element));
+  CHECK(element == 4);  // 200,000 does not fit 16 bits
+  CHECK(!layout("/state/small", &stored, &element));
+  CHECK(element == 8);  // -9e12 needs 64 bits
+  H5Fclose(f);
+}

@@ -18,7 +18,77 @@ class CellList {
  public:
   using Vec = typename Dim<D>::Vec;
 
-  void build(const std::vector<Vec>& pos, double cell_size) {
+  void build(const std::vector<Vec>& pos, double cell_size) { build(pos, cell_size, nullptr); }
+
+  // The same, with the particles inside a cell in the order they appear in `fill_order` (a
+  // permutation of 0..n-1) instead of the particle order: a caller that keeps its particles in
+  // another layout than its reference order still visits every cell's particles in that order.
+  void build(const std::vector<Vec>& pos, double cell_size, const std::vector<std::int32_t>& fill_order) {
+    build(pos, cell_size, &fill_order);
+  }
+
+  // Every particle, cell after cell (inside a cell in the fill order).
+  const std::vector<std::int32_t>& in_cell_order() const { return items_; }
+
+  // Calls f(j) for every particle j in the cells adjacent to (and including) particle i's cell.
+  template <class F>
+  void for_each_near(std::size_t i, F&& f) const {
+    std::array<int, 3> c{0, 0, 0};
+    std::int64_t rest = cell_of_[i];
+    for (int k = 0; k < D; ++k) {
+      c[k] = static_cast<int>(rest % dims_[k]);
+      rest /= dims_[k];
+    }
+    const int z_lo = D == 3 ? std::max(c[2] - 1, 0) : 0;
+    const int z_hi = D == 3 ? std::min(c[2] + 1, dims_[2] - 1) : 0;
+    for (int z = z_lo; z <= z_hi; ++z)
+      for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, dims_[1] - 1); ++y) {
+        const int x_lo = std::max(c[0] - 1, 0), x_hi = std::min(c[0] + 1, dims_[0] - 1);
+        const std::int64_t row = (static_cast<std::int64_t>(z) * dims_[1] + y) * dims_[0];
+        // Cells x_lo..x_hi of one row are contiguous in items_.
+        for (std::int32_t s = start_[row + x_lo]; s < start_[row + x_hi + 1]; ++s) f(items_[s]);
+      }
+  }
+
+  // Calls f(j) for every particle j in the cells that overlap the box [lo, hi] (a superset of the
+  // particles inside it), cell after cell.
+  template <class F>
+  void for_each_in_box(const Vec& lo, const Vec& hi, F&& f) const {
+    std::array<int, 3> from{0, 0, 0}, to{0, 0, 0};
+    for (int k = 0; k < D; ++k) {
+      from[k] = axis_cell(lo[k], k);
+      to[k] = axis_cell(hi[k], k);
+    }
+    for (int z = from[2]; z <= to[2]; ++z)
+      for (int y = from[1]; y <= to[1]; ++y) {
+        const std::int64_t row = (static_cast<std::int64_t>(z) * dims_[1] + y) * dims_[0];
+        for (std::int32_t s = start_[row + from[0]]; s < start_[row + to[0] + 1]; ++s) f(items_[s]);
+      }
+  }
+
+  std::int64_t cell_index(const Vec& p) const {
+    std::int64_t idx = 0, stride = 1;
+    for (int k = 0; k < D; ++k) {
+      idx += stride * axis_cell(p[k], k);
+      stride *= dims_[k];
+    }
+    return idx;
+  }
+
+  // The cell along axis k that holds coordinate x, clamped to the grid. Clamped as a double (a NaN
+  // or a far-off point would overflow the conversion to int).
+  int axis_cell(double x, int k) const {
+    const double c = (x - lo_[k]) * inv_h_;
+    return c >= 0.0 ? static_cast<int>(std::min(c, static_cast<double>(dims_[k] - 1))) : 0;
+  }
+
+  std::size_t memory_bytes() const {
+    return start_.capacity() * sizeof(std::int32_t) + items_.capacity() * sizeof(std::int32_t) +
+           cell_of_.capacity() * sizeof(std::int64_t);
+  }
+
+ private:
+  void build(const std::vector<Vec>& pos, double cell_size, const std::vector<std::int32_t>* fill_order) {
     const std::size_t n = pos.size();
     lo_ = Vec::Constant(INFINITY);
     Vec hi = Vec::Constant(-INFINITY);
@@ -54,47 +124,12 @@ class CellList {
     for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
     items_.resize(n);
     std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) items_[fill[cell_of_[i]]++] = static_cast<std::int32_t>(i);
+    if (fill_order)
+      for (const std::int32_t i : *fill_order) items_[fill[cell_of_[i]]++] = i;
+    else
+      for (std::size_t i = 0; i < n; ++i) items_[fill[cell_of_[i]]++] = static_cast<std::int32_t>(i);
   }
 
-  // Calls f(j) for every particle j in the cells adjacent to (and including) particle i's cell.
-  template <class F>
-  void for_each_near(std::size_t i, F&& f) const {
-    std::array<int, 3> c{0, 0, 0};
-    std::int64_t rest = cell_of_[i];
-    for (int k = 0; k < D; ++k) {
-      c[k] = static_cast<int>(rest % dims_[k]);
-      rest /= dims_[k];
-    }
-    const int z_lo = D == 3 ? std::max(c[2] - 1, 0) : 0;
-    const int z_hi = D == 3 ? std::min(c[2] + 1, dims_[2] - 1) : 0;
-    for (int z = z_lo; z <= z_hi; ++z)
-      for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, dims_[1] - 1); ++y) {
-        const int x_lo = std::max(c[0] - 1, 0), x_hi = std::min(c[0] + 1, dims_[0] - 1);
-        const std::int64_t row = (static_cast<std::int64_t>(z) * dims_[1] + y) * dims_[0];
-        // Cells x_lo..x_hi of one row are contiguous in items_.
-        for (std::int32_t s = start_[row + x_lo]; s < start_[row + x_hi + 1]; ++s) f(items_[s]);
-      }
-  }
-
-  std::int64_t cell_index(const Vec& p) const {
-    std::int64_t idx = 0, stride = 1;
-    for (int k = 0; k < D; ++k) {
-      // Clamped as a double (a NaN or a far-off point would overflow the conversion to int).
-      const double x = (p[k] - lo_[k]) * inv_h_;
-      const int c = x >= 0.0 ? static_cast<int>(std::min(x, static_cast<double>(dims_[k] - 1))) : 0;
-      idx += stride * c;
-      stride *= dims_[k];
-    }
-    return idx;
-  }
-
-  std::size_t memory_bytes() const {
-    return start_.capacity() * sizeof(std::int32_t) + items_.capacity() * sizeof(std::int32_t) +
-           cell_of_.capacity() * sizeof(std::int64_t);
-  }
-
- private:
   Vec lo_ = Vec::Zero();
   double inv_h_ = 1.0;
   std::array<int, 3> dims_{1, 1, 1};

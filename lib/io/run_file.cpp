@@ -1,6 +1,8 @@
 #include "run_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <stdexcept>
 
 #include "disk_space.hpp"
@@ -170,28 +172,70 @@ void RunFile::close_series() {
   if (file_ < 0) fail("reopening the file");
 }
 
-hid_t RunFile::write_array(const std::string& name, hid_t type, const void* data, std::size_t count,
-                           std::size_t cols) {
+namespace {
+
+// Arrays larger than this are stored in chunks of about kChunkBytes, byte-shuffled and deflated at
+// zlib's fastest level: a 3D specimen of 1.7 million spheres has snapshots of 160 MB each, which
+// would otherwise make a run file of most of a gigabyte. Small arrays stay contiguous (a chunk index
+// would cost more than it saves).
+constexpr std::size_t kCompressAboveBytes = std::size_t{1} << 20;
+constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
+
+// The narrowest little-endian signed type holding every value: phases, failure modes and interface
+// numbers take one byte in the file; readers get them in whatever integer type they ask for.
+hid_t narrowest_integer_type(const std::vector<std::int64_t>& data) {
+  std::int64_t lo = 0, hi = 0;
+  for (const auto v : data) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (lo >= INT8_MIN && hi <= INT8_MAX) return H5T_STD_I8LE;
+  if (lo >= INT16_MIN && hi <= INT16_MAX) return H5T_STD_I16LE;
+  if (lo >= INT32_MIN && hi <= INT32_MAX) return H5T_STD_I32LE;
+  return H5T_STD_I64LE;
+}
+
+}  // namespace
+
+hid_t RunFile::write_array(const std::string& name, hid_t file_type, hid_t memory_type, const void* data,
+                           std::size_t count, std::size_t cols) {
   const auto slash = name.rfind('/');
   H5Gclose(ensure_group(name.substr(0, slash)));
   hsize_t dims[2] = {cols ? count / cols : 0, cols};
-  hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  const int rank = cols == 1 ? 1 : 2;
+  hid_t space = H5Screate_simple(rank, dims, nullptr);
+  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  const std::size_t element_bytes = H5Tget_size(file_type);
+  if (count * element_bytes > kCompressAboveBytes && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
+      H5Zfilter_avail(H5Z_FILTER_SHUFFLE) > 0) {
+    const hsize_t row_bytes = static_cast<hsize_t>(cols * element_bytes);
+    hsize_t chunk[2] = {std::min<hsize_t>(dims[0], std::max<hsize_t>(1, kChunkBytes / row_bytes)), dims[1]};
+    check(H5Pset_chunk(dcpl, rank, chunk), "chunking");
+    check(H5Pset_shuffle(dcpl), "shuffle filter");
+    check(H5Pset_deflate(dcpl, 1), "deflate filter");
+  }
   errno = 0;
-  hid_t d = checked(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "dataset");
-  if (count > 0) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), ("write of " + name).c_str());
+  hid_t d = checked(H5Dcreate2(file_, name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), "dataset");
+  H5Pclose(dcpl);
+  if (count > 0) check(H5Dwrite(d, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), ("write of " + name).c_str());
   H5Sclose(space);
   return d;
 }
 
 void RunFile::write_doubles(const std::string& name, const std::vector<double>& data, std::size_t cols,
                             const std::string& unit) {
-  hid_t d = write_array(name, H5T_NATIVE_DOUBLE, data.data(), data.size(), cols);
+  hid_t d = write_array(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data.data(), data.size(), cols);
   if (!unit.empty()) check(attr_text(d, "unit", unit), "attribute");
   H5Dclose(d);
 }
 
 void RunFile::write_ints(const std::string& name, const std::vector<std::int64_t>& data, std::size_t cols) {
-  H5Dclose(write_array(name, H5T_NATIVE_INT64, data.data(), data.size(), cols));
+  H5Dclose(write_array(name, narrowest_integer_type(data), H5T_NATIVE_INT64, data.data(), data.size(), cols));
+}
+
+void RunFile::write_ints(const std::string& name, const std::vector<std::uint8_t>& data) {
+  const bool small = std::all_of(data.begin(), data.end(), [](std::uint8_t v) { return v <= INT8_MAX; });
+  H5Dclose(write_array(name, small ? H5T_STD_I8LE : H5T_STD_I16LE, H5T_NATIVE_UINT8, data.data(), data.size(), 1));
 }
 
 void RunFile::write_strings(const std::string& name, const std::vector<std::string>& data) {
@@ -212,6 +256,13 @@ void RunFile::write_strings(const std::string& name, const std::vector<std::stri
 }
 
 void RunFile::create_group(const std::string& path) { H5Gclose(ensure_group(path)); }
+
+void RunFile::link(const std::string& existing, const std::string& name) {
+  H5Gclose(ensure_group(name.substr(0, name.rfind('/'))));
+  errno = 0;
+  check(H5Lcreate_hard(file_, existing.c_str(), file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        ("link " + name + " to " + existing).c_str());
+}
 
 void RunFile::set_text_attribute(const std::string& object, const std::string& name, const std::string& value) {
   errno = 0;

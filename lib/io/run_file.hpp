@@ -43,9 +43,12 @@ class RunFile {
   void write_doubles(const std::string& name, const std::vector<double>& data, std::size_t cols = 1,
                      const std::string& unit = "");
   void write_ints(const std::string& name, const std::vector<std::int64_t>& data, std::size_t cols = 1);
+  void write_ints(const std::string& name, const std::vector<std::uint8_t>& data);  // small codes, one byte each
   void write_strings(const std::string& name, const std::vector<std::string>& data);
   // Makes sure a group exists (for attributes of a group that holds no dataset).
   void create_group(const std::string& path);
+  // A second name for an existing dataset (an HDF5 hard link): one copy in the file, two paths.
+  void link(const std::string& existing, const std::string& name);
   void set_text_attribute(const std::string& object, const std::string& name, const std::string& value);
   void set_number_attribute(const std::string& object, const std::string& name, double value);
   void close();
@@ -54,7 +57,8 @@ class RunFile {
  private:
   hid_t ensure_group(const std::string& path);
   void create_file(const std::string& path);
-  hid_t write_array(const std::string& name, hid_t type, const void* data, std::size_t count, std::size_t cols);
+  hid_t write_array(const std::string& name, hid_t file_type, hid_t memory_type, const void* data, std::size_t count,
+                    std::size_t cols);
   int descriptor() const;
   [[noreturn]] void fail(const std::string& what) const;
   void check(herr_t status, const char* what) const;

@@ -11,6 +11,8 @@ add_library(kolsky_run
   run_output.cpp
   run_summary.cpp
   mesostructure_command.cpp
+  specimen_export.cpp
+  specimen_command.cpp
 )
 target_include_directories(kolsky_run PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/..)  # the generated run/version.hpp
 target_link_libraries(kolsky_run PUBLIC kolsky_specimen kolsky_engine kolsky_io)

@@ -118,6 +118,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
     file.reserve(rec.run_file_reserve_bytes);
     write_specimen(file, sim);
     write_snapshot(file, "initial", initial);
+    initial = Snapshot{};  // written: a large specimen's copy need not stay for the whole run
     file.start_series();
     rec.open(&file, csv);
   } catch (const OutputError& e) {
@@ -164,9 +165,8 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   attempt([&] {
     if (finite) {
       write_final_state(file, sim);
-      Snapshot end = take_snapshot(sim);
-      if (loading) end.attributes = loading->end_attributes();
-      write_snapshot(file, "end", end);
+      link_final_state_snapshot(file, "end", sim.time_s, sim.step,
+                                loading ? loading->end_attributes() : std::vector<std::pair<std::string, double>>{});
       if (loading)
         for (const auto& [name, snap] : loading->snapshots()) write_snapshot(file, name, *snap);
     } else {
@@ -192,6 +192,9 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   if (resumed) out << " (" << part_steps << " of them in " << part_seconds << " s after resuming at step " << first_step << ")";
   out << " (" << (part_seconds > 0 ? part_steps * static_cast<double>(sim.particles.size()) / part_seconds / 1e6 : 0.0)
       << " M particle-steps/s, " << res.threads << "), simulated time " << sim.time_s << " s\n";
+  const double engine_bytes = static_cast<double>(sim.memory_bytes());
+  out << "  engine memory " << engine_bytes / 1e6 << " MB ("
+      << (sim.particles.size() ? engine_bytes / static_cast<double>(sim.particles.size()) : 0.0) << " bytes per sphere)\n";
   for (const auto& l : lines) out << l << "\n";
   out << broken_fractions_line(sim) << "\n";
   std::int64_t nb = 0;

@@ -1,5 +1,6 @@
 #include "run_output.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <sstream>
 
@@ -74,28 +75,31 @@ void write_final_state(RunFile& f, const Simulation<D>& sim) {
   const auto& P = sim.particles;
   const std::size_t n = P.size();
   const auto slot = slots_by_id(P);
-  std::vector<double> pos(3 * n, 0.0), vel(3 * n, 0.0), ang(3 * n, 0.0);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto s = slot[k];
-    for (int c = 0; c < D; ++c) {
-      pos[3 * k + c] = P.position[s][c];
-      vel[3 * k + c] = P.velocity[s][c];
-    }
-    if constexpr (D == 2) ang[3 * k + 2] = P.angular_velocity[s];
+  // One array at a time through one buffer: a specimen of millions of spheres holds one copy of a
+  // vector field beside the engine, not three.
+  std::vector<double> field(3 * n, 0.0);
+  auto write_field = [&](const char* name, const char* unit, auto&& value_of) {
+    std::fill(field.begin(), field.end(), 0.0);
+    for (std::size_t k = 0; k < n; ++k) value_of(slot[k], &field[3 * k]);
+    f.write_doubles(name, field, 3, unit);
+  };
+  write_field("/particles/position", "m", [&](std::size_t s, double* out) {
+    for (int c = 0; c < D; ++c) out[c] = P.position[s][c];
+  });
+  write_field("/particles/velocity", "m/s", [&](std::size_t s, double* out) {
+    for (int c = 0; c < D; ++c) out[c] = P.velocity[s][c];
+  });
+  write_field("/particles/angular_velocity", "rad/s", [&](std::size_t s, double* out) {
+    if constexpr (D == 2) out[2] = P.angular_velocity[s];
     else
-      for (int c = 0; c < 3; ++c) ang[3 * k + c] = P.angular_velocity[s][c];
-  }
-  f.write_doubles("/particles/position", pos, 3, "m");
-  f.write_doubles("/particles/velocity", vel, 3, "m/s");
-  f.write_doubles("/particles/angular_velocity", ang, 3, "rad/s");
+      for (int c = 0; c < 3; ++c) out[c] = P.angular_velocity[s][c];
+  });
+  field = {};
   f.set_number_attribute("/meta", "rigid_clumps", static_cast<double>(sim.clumps.size()));
   const auto& B = sim.bonds;
-  std::vector<std::int64_t> step(B.size()), mode(B.size());
-  for (std::size_t b = 0; b < B.size(); ++b) {
-    step[b] = B.step_broken[b];
-    mode[b] = static_cast<std::int64_t>(B.failure[b]);
-  }
-  f.write_ints("/bonds/step_broken", step);
+  f.write_ints("/bonds/step_broken", B.step_broken);
+  std::vector<std::uint8_t> mode(B.size());
+  for (std::size_t b = 0; b < B.size(); ++b) mode[b] = static_cast<std::uint8_t>(B.failure[b]);
   f.write_ints("/bonds/failure_mode", mode);
   // A yielding bond's U_0 is now /bonds/initial_overlap less this.
   if (!B.plastic_stretch_m.empty()) f.write_doubles("/bonds/plastic_stretch", B.plastic_stretch_m, 1, "m");

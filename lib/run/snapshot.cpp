@@ -23,7 +23,7 @@ Snapshot take_snapshot(const Simulation<D>& sim) {
       for (int c = 0; c < 3; ++c) s.angular_velocity_rad_s[3 * k + c] = P.angular_velocity[slot][c];
   }
   s.bond_failure.resize(sim.bonds.size());
-  for (std::size_t b = 0; b < sim.bonds.size(); ++b) s.bond_failure[b] = static_cast<std::int64_t>(sim.bonds.failure[b]);
+  for (std::size_t b = 0; b < sim.bonds.size(); ++b) s.bond_failure[b] = static_cast<std::uint8_t>(sim.bonds.failure[b]);
   return s;
 }
 
@@ -36,6 +36,18 @@ void write_snapshot(RunFile& f, const std::string& name, const Snapshot& s) {
   f.set_number_attribute(g, "time", s.time_s);
   f.set_number_attribute(g, "step", static_cast<double>(s.step));
   for (const auto& [k, v] : s.attributes) f.set_number_attribute(g, k, v);
+}
+
+void link_final_state_snapshot(RunFile& f, const std::string& name, double time_s, std::int64_t step,
+                               const std::vector<std::pair<std::string, double>>& attributes) {
+  const std::string g = "/snapshots/" + name;
+  f.link("/particles/position", g + "/position");
+  f.link("/particles/velocity", g + "/velocity");
+  f.link("/particles/angular_velocity", g + "/angular_velocity");
+  f.link("/bonds/failure_mode", g + "/bond_failure");
+  f.set_number_attribute(g, "time", time_s);
+  f.set_number_attribute(g, "step", static_cast<double>(step));
+  for (const auto& [k, v] : attributes) f.set_number_attribute(g, k, v);
 }
 
 template Snapshot take_snapshot<2>(const Simulation<2>&);

@@ -19,7 +19,7 @@ struct Snapshot {
   std::int64_t step = 0;
   std::vector<std::pair<std::string, double>> attributes;  // e.g. strain and stress of a platen test
   std::vector<double> position_m, velocity_m_s, angular_velocity_rad_s;  // 3 per particle (z = 0 in 2D)
-  std::vector<std::int64_t> bond_failure;                                // FailureMode per bond
+  std::vector<std::uint8_t> bond_failure;  // FailureMode per bond (one byte: a large specimen has millions)
 };
 
 template <int D>
@@ -28,6 +28,13 @@ Snapshot take_snapshot(const Simulation<D>& sim);
 // Writes /snapshots/<name>/{position, velocity, angular_velocity, bond_failure} with time and step
 // (and the snapshot's attributes) as attributes of the group.
 void write_snapshot(RunFile& file, const std::string& name, const Snapshot& s);
+
+// The state at the end as a snapshot: /snapshots/<name> gets second names (hard links) for the final
+// state write_final_state() wrote (/particles position, velocity, angular_velocity, /bonds/failure_mode
+// as bond_failure), with time, step and `attributes`: the same arrays as a written snapshot's, stored
+// once and never copied in memory.
+void link_final_state_snapshot(RunFile& file, const std::string& name, double time_s, std::int64_t step,
+                               const std::vector<std::pair<std::string, double>>& attributes);
 
 // A snapshot a loading holds (its peak) in a checkpoint, under `key`; Archive is StateWriter or
 // StateReader (state_archive.hpp).

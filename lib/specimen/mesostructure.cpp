@@ -6,6 +6,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "engine/cell_list.hpp"
+
 
 namespace kolsky {
 
@@ -202,24 +204,26 @@ Mesostructure<D> place_mesostructure(const MesostructureSpec& spec, const TakenR
 
 template <int D>
 PhaseAssignment assign_mesostructure(const Mesostructure<D>& meso, std::uint8_t aggregate_phase, ParticleStore<D>& p) {
+  using Vec = typename Dim<D>::Vec;
   const std::size_t n = p.size();
   PhaseAssignment rep;
   rep.spheres_per_aggregate.assign(meso.aggregates.size(), 0);
   if (n == 0) return rep;
   std::vector<std::uint8_t> in_pore(n, 0);
-  // Candidates from an index sorted by x: only the spheres of the inclusion's slab are tested.
-  std::vector<std::int32_t> by_x(n);
-  for (std::size_t i = 0; i < n; ++i) by_x[i] = static_cast<std::int32_t>(i);
-  std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return p.position[a][0] < p.position[b][0]; });
+  // Candidates from a cell grid: only the spheres of the cells overlapping an inclusion's bounding
+  // cube are tested, so the cost follows the inclusions' volume, not their count times the specimen's.
+  double r_max = 0.0;
+  for (const double r : p.radius) r_max = std::max(r_max, r);
+  CellList<D> cells;
+  cells.build(p.position, 2.0 * r_max);
   auto for_candidates = [&](const Inclusion<D>& inc, auto&& f) {
-    const double lo = inc.centre[0] - inc.bounding_radius_m, hi = inc.centre[0] + inc.bounding_radius_m;
-    auto it = std::lower_bound(by_x.begin(), by_x.end(), lo, [&](int a, double v) { return p.position[a][0] < v; });
-    for (; it != by_x.end() && p.position[*it][0] <= hi; ++it) {
-      const auto i = static_cast<std::size_t>(*it);
+    const Vec reach = Vec::Constant(inc.bounding_radius_m);
+    cells.for_each_in_box(Vec(inc.centre - reach), Vec(inc.centre + reach), [&](std::int32_t j) {
+      const auto i = static_cast<std::size_t>(j);
       if ((p.position[i] - inc.centre).squaredNorm() <= inc.bounding_radius_m * inc.bounding_radius_m &&
           inc.contains(p.position[i]))
         f(i);
-    }
+    });
   };
   for (std::size_t k = 0; k < meso.aggregates.size(); ++k)
     for_candidates(meso.aggregates[k], [&](std::size_t i) {

@@ -52,16 +52,15 @@ PackingReport pack(const std::vector<PackingSpec>& specs, const Regions& regions
     rep.per_population.push_back(radius.size() - before);
   }
   const std::size_t n = radius.size();
-  out.resize(n);
+  // The drops, relaxed in place; the particle store is made only at the end, so that its fields
+  // (velocities, forces, ...) do not sit beside the relaxation's arrays.
+  std::vector<Vec> dropped(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto q = population[i];
-    out.radius[i] = radius[i];
     const Vec lo = regions.lo(q), hi = regions.hi_of(q);
     do {
-      for (int k = 0; k < D; ++k) out.position[i][k] = lo[k] + uni(rng) * (hi[k] - lo[k]);
-    } while (!regions.contains(q, out.position[i]));
-    out.phase[i] = specs[q].phase;
-    out.id[i] = static_cast<std::int32_t>(i);
+      for (int k = 0; k < D; ++k) dropped[i][k] = lo[k] + uni(rng) * (hi[k] - lo[k]);
+    } while (!regions.contains(q, dropped[i]));
   }
   double r_max = 0.0, r_min = INFINITY;
   for (const auto& ps : specs) {
@@ -69,100 +68,145 @@ PackingReport pack(const std::vector<PackingSpec>& specs, const Regions& regions
     r_min = std::min(r_min, ps.r_min_m);
   }
 
-  // Growth from a loose state (half the target fraction) to full size.
-  const double lambda0 = std::pow(0.5, 1.0 / D);
-  const int stages = 40;
-  const double skin = 0.6 * r_min;
-  CellList<D> cells;
-  std::vector<Vec> shift(n), at_build(n), momentum(n, Vec::Zero());
-  // Heavy-ball momentum on the Jacobi sweeps: 3-5x fewer sweeps than plain over-relaxation for the
-  // same residual overlap, with the same coordination at a given bond range (measured, 2D and 3D).
-  const double beta = 0.8;
-  std::vector<double> weight(n);
-  for (std::size_t i = 0; i < n; ++i) weight[i] = std::pow(radius[i], D);
-  // Candidate pairs within full radii + skin; rebuilt when a sphere moved more than skin / 2.
-  std::vector<std::int32_t> start(n + 1), nbr;
-  int builds = 0;
-  auto build = [&]() {
-    // Two passes (count, then fill) straight into the compressed rows: no allocation per row.
-    cells.build(out.position, 2.0 * r_max + skin);
-    auto near = [&](std::size_t i, auto&& emit) {
-      cells.for_each_near(i, [&](std::int32_t j) {
-        if (static_cast<std::size_t>(j) == i) return;
-        const double reach = radius[i] + radius[j] + skin;
-        if ((out.position[i] - out.position[j]).squaredNorm() < reach * reach) emit(j);
-      });
-    };
-    start[0] = 0;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      std::int32_t c = 0;
-      near(i, [&](std::int32_t) { ++c; });
-      start[i + 1] = c;
-    }
-    for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-    nbr.resize(start[n]);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      std::int32_t at = start[i];
-      near(i, [&](std::int32_t j) { nbr[at++] = j; });
-    }
-    at_build = out.position;
-    ++builds;
-  };
-  build();
-  int sweeps = 0;
-  ThreadGovernor governor(omp_get_max_threads());  // a busy core: one thread, if that is faster
-  auto sweep = [&](double lambda) {
-    double worst = 0.0, moved = 0.0;
-#pragma omp parallel for reduction(max : worst) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec s = Vec::Zero();
-      const Vec xi = out.position[i];
-      for (auto k = start[i]; k < start[i + 1]; ++k) {
-        const auto j = nbr[k];
-        const Vec d = xi - out.position[j];
-        const double rs = lambda * (radius[i] + radius[j]);
-        const double d2 = d.squaredNorm();
-        if (d2 >= rs * rs) continue;
-        const double dist = std::sqrt(d2);
-        const double overlap = rs - dist;
-        worst = std::max(worst, overlap / (lambda * std::min(radius[i], radius[j])));
-        // Larger spheres move less: share by the other sphere's volume.
-        const Vec dir = dist > 0.0 ? Vec(d / dist) : Vec::Unit(0);
-        s += (overlap * weight[j] / (weight[i] + weight[j])) * dir;
-      }
-      shift[i] = s;
-    }
-#pragma omp parallel for reduction(max : moved) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double ri = lambda * radius[i];
-      // Over-relaxed step plus momentum; the momentum keeps only the move actually made, so a
-      // sphere held by a box face does not keep pushing into it.
-      const Vec x = regions.confine(population[i], Vec(out.position[i] + beta * momentum[i] + 1.2 * shift[i]), ri);
-      momentum[i] = x - out.position[i];
-      out.position[i] = x;
-      moved = std::max(moved, (x - at_build[i]).squaredNorm());
-    }
-    if (4.0 * moved > skin * skin) build();
-    ++sweeps;
-    governor.after_step();
-    return worst;
-  };
-  for (int s = 1; s <= stages; ++s) {
-    const double lambda = lambda0 + (1.0 - lambda0) * s / stages;
-    for (int it = 0; it < 10; ++it)
-      if (sweep(lambda) < 0.05) break;
-  }
+  int sweeps = 0, builds = 0;
   double worst = 1.0;
-  while (sweeps < spec.max_sweeps && worst > spec.overlap_tolerance) worst = sweep(1.0);
-  governor.finish();
+  {  // the relaxation: its arrays go when it ends
+    // Growth from a loose state (half the target fraction) to full size.
+    const double lambda0 = std::pow(0.5, 1.0 / D);
+    const int stages = 40;
+    const double skin = 0.6 * r_min;
+    // The relaxation works on its own layout: the spheres cell after cell, re-sorted at every
+    // neighbour build, so that a sweep reads its neighbours from nearby memory (the drops are random;
+    // in drop order every neighbour is a cache miss once the packing outgrows the cache). orig[k] is
+    // the drop of slot k. Every sum runs over the neighbours in the order the drop order gives them
+    // (cells in a fixed order, a cell's spheres by drop), so the packing does not depend on the layout.
+    std::vector<Vec> x = std::move(dropped);
+    std::vector<double> rad = radius;
+    std::vector<std::uint8_t> pop = population;
+    std::vector<std::int32_t> orig(n), slot_of(n);
+    std::iota(orig.begin(), orig.end(), 0);
+    std::iota(slot_of.begin(), slot_of.end(), 0);
+    CellList<D> cells;
+    std::vector<Vec> shift(n), at_build(n), momentum(n, Vec::Zero());
+    // Heavy-ball momentum on the Jacobi sweeps: 3-5x fewer sweeps than plain over-relaxation for the
+    // same residual overlap, with the same coordination at a given bond range (measured, 2D and 3D).
+    const double beta = 0.8;
+    std::vector<double> weight(n);
+    for (std::size_t i = 0; i < n; ++i) weight[i] = std::pow(rad[i], D);
+    auto relayout = [&](const std::vector<std::int32_t>& order) {
+      auto gather = [&](auto& v) {
+        auto was = v;
+        for (std::size_t k = 0; k < n; ++k) v[k] = was[static_cast<std::size_t>(order[k])];
+      };
+      gather(x);
+      gather(rad);
+      gather(pop);
+      gather(weight);
+      gather(momentum);
+      gather(orig);
+      for (std::size_t k = 0; k < n; ++k) slot_of[static_cast<std::size_t>(orig[k])] = static_cast<std::int32_t>(k);
+    };
+    // Candidate pairs within full radii + skin; rebuilt when a sphere moved more than skin / 2.
+    std::vector<std::vector<std::int32_t>> block_rows;  // a thread's rows, its spheres one after another
+    std::vector<std::uint32_t> row_begin(n), row_end(n);  // sphere i's row in its block
+    std::vector<std::uint16_t> row_block(n);
+    auto build = [&]() {
+      const double cell = 2.0 * r_max + skin;
+      cells.build(x, cell, slot_of);
+      const std::vector<std::int32_t> order = cells.in_cell_order();
+      relayout(order);
+      cells.build(x, cell, slot_of);
+      // One pass: each thread fills the rows of its own block of spheres into its own buffer, kept
+      // from build to build (grown by a quarter when short), and the sweep reads each row where it
+      // lies: no second copy of the rows. A candidate is written before it is tested and kept by
+      // advancing past it: most are refused, at random, and a branch on the test would mispredict.
+#pragma omp parallel
+      {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num()), threads = static_cast<std::size_t>(omp_get_num_threads());
+#pragma omp single
+        block_rows.resize(std::max(block_rows.size(), threads));
+        auto& rows = block_rows[t];
+        std::uint32_t used = 0;
+        const std::size_t first = n * t / threads, last = n * (t + 1) / threads;
+        for (std::size_t i = first; i < last; ++i) {
+          row_begin[i] = used;
+          const Vec xi = x[i];
+          const double ri = rad[i] + skin;
+          cells.for_each_near(i, [&](std::int32_t j) {
+            if (used == rows.size()) rows.resize(rows.size() + rows.size() / 4 + 256);
+            const double reach = ri + rad[j];
+            rows[used] = j;
+            used += static_cast<std::uint32_t>((xi - x[j]).squaredNorm() < reach * reach) &
+                    static_cast<std::uint32_t>(j != static_cast<std::int32_t>(i));
+          });
+          row_end[i] = used;
+        }
+        for (std::size_t i = first; i < last; ++i) row_block[i] = static_cast<std::uint16_t>(t);
+      }
+      at_build = x;
+      ++builds;
+    };
+    build();
+    ThreadGovernor governor(omp_get_max_threads());  // a busy core: one thread, if that is faster
+    auto sweep = [&](double lambda) {
+      double worst = 0.0, moved = 0.0;
+#pragma omp parallel for reduction(max : worst) schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        Vec s = Vec::Zero();
+        const Vec xi = x[i];
+        const std::int32_t* row = block_rows[row_block[i]].data();
+        for (auto k = row_begin[i]; k < row_end[i]; ++k) {
+          const auto j = row[k];
+          const Vec d = xi - x[j];
+          const double rs = lambda * (rad[i] + rad[j]);
+          const double d2 = d.squaredNorm();
+          if (d2 >= rs * rs) continue;
+          const double dist = std::sqrt(d2);
+          const double overlap = rs - dist;
+          worst = std::max(worst, overlap / (lambda * std::min(rad[i], rad[j])));
+          // Larger spheres move less: share by the other sphere's volume.
+          const Vec dir = dist > 0.0 ? Vec(d / dist) : Vec::Unit(0);
+          s += (overlap * weight[j] / (weight[i] + weight[j])) * dir;
+        }
+        shift[i] = s;
+      }
+#pragma omp parallel for reduction(max : moved) schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        const double ri = lambda * rad[i];
+        // Over-relaxed step plus momentum; the momentum keeps only the move actually made, so a
+        // sphere held by a box face does not keep pushing into it.
+        const Vec xn = regions.confine(pop[i], Vec(x[i] + beta * momentum[i] + 1.2 * shift[i]), ri);
+        momentum[i] = xn - x[i];
+        x[i] = xn;
+        moved = std::max(moved, (xn - at_build[i]).squaredNorm());
+      }
+      if (4.0 * moved > skin * skin) build();
+      ++sweeps;
+      governor.after_step();
+      return worst;
+    };
+    for (int s = 1; s <= stages; ++s) {
+      const double lambda = lambda0 + (1.0 - lambda0) * s / stages;
+      for (int it = 0; it < 10; ++it)
+        if (sweep(lambda) < 0.05) break;
+    }
+    while (sweeps < spec.max_sweeps && worst > spec.overlap_tolerance) worst = sweep(1.0);
+    governor.finish();
+    dropped.resize(n);
+    for (std::size_t k = 0; k < n; ++k) dropped[static_cast<std::size_t>(orig[k])] = x[k];
+  }
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.position[i] = dropped[i];
+    out.radius[i] = radius[i];
+    out.phase[i] = specs[population[i]].phase;
+    out.id[i] = static_cast<std::int32_t>(i);
+  }
   rep.max_overlap_ratio = worst;
   rep.sweeps = sweeps;
   rep.neighbour_builds = builds;
   rep.particles = n;
   rep.solid_fraction = solid / box_measure;
-  for (std::size_t i = 0; i < n; ++i) out.radius[i] = radius[i];
   return rep;
 }
 

@@ -1,0 +1,106 @@
+#include "specimen_export.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "engine/contact_formulas.hpp"
+#include "io/output_error.hpp"
+
+namespace kolsky {
+
+namespace {
+
+// One output file, written through stdio (a million lines with %.17g: a stream's formatting costs
+// several times more); every failure names the file.
+class TextFile {
+ public:
+  explicit TextFile(std::string path) : path_(std::move(path)), f_(std::fopen(path_.c_str(), "w"), &std::fclose) {
+    if (!f_) throw OutputError(output_failure(path_, "creating the file", errno));
+  }
+  template <class... A>
+  void line(const char* format, A... a) {
+    if (std::fprintf(f_.get(), format, a...) < 0) throw OutputError(output_failure(path_, "writing", errno));
+  }
+  void close() {
+    std::FILE* f = f_.release();
+    if (std::fflush(f) != 0 || std::ferror(f)) {
+      const int e = errno;
+      std::fclose(f);
+      throw OutputError(output_failure(path_, "writing", e));
+    }
+    if (std::fclose(f) != 0) throw OutputError(output_failure(path_, "closing", errno));
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f_;
+};
+
+}  // namespace
+
+template <int D>
+SpecimenFiles write_specimen_csv(const Simulation<D>& sim, const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) throw OutputError(dir + ": cannot create the directory (" + ec.message() + ")");
+  const auto& P = sim.particles;
+  const auto& table = sim.interfaces;
+  const std::size_t n = P.size();
+  std::vector<std::size_t> slot(n);
+  for (std::size_t s = 0; s < n; ++s) slot[static_cast<std::size_t>(P.id[s])] = s;
+  SpecimenFiles out{dir + "/spheres.csv", dir + "/bonds.csv", dir + "/phases.csv"};
+
+  TextFile spheres(out.spheres);
+  spheres.line("# %zu spheres in specimen order (row k = particle id k), SI units; kolsky's sphere list\n", n);
+  spheres.line("x,y,z,r,phase,clump\n");
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto s = slot[k];
+    const auto& x = P.position[s];
+    spheres.line("%.17g,%.17g,%.17g,%.17g,%s,%d\n", x[0], x[1], D == 3 ? x[D - 1] : 0.0, P.radius[s],
+                 table.phases()[P.phase[s]].name.c_str(), static_cast<int>(P.clump[s]));
+  }
+  spheres.close();
+
+  const auto& B = sim.bonds;
+  TextFile bonds(out.bonds);
+  bonds.line("# %zu bonds; i, j: rows of spheres.csv; U_0 the overlap the bond is stress-free at (as made); the law's values per bond\n",
+             B.size());
+  bonds.line("i,j,interface,U_0_m,k_n_N_per_m,k_s_N_per_m,tensile_strength_N,cohesion_N,tan_friction\n");
+  for (std::size_t b = 0; b < B.size(); ++b) {
+    const auto i = static_cast<std::size_t>(B.i[b]), j = static_cast<std::size_t>(B.j[b]);
+    const auto& ip = table[B.interface_type[b]];
+    const double ra = P.radius[i], rb = P.radius[j], r_min = std::min(ra, rb);
+    const double k_n = contact::normal_stiffness(ip.E_c_Pa, ra, rb, ra + rb);
+    const double u0 = B.as_built_overlap_m.empty() ? B.initial_overlap_m[b] : B.as_built_overlap_m[b];
+    bonds.line("%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", static_cast<int>(P.id[i]), static_cast<int>(P.id[j]),
+               ip.name.c_str(), u0, k_n, contact::shear_stiffness(ip.nu_c, k_n),
+               contact::tensile_strength(ip.T_Pa, r_min), ip.C_Pa * r_min * r_min, ip.tan_mu);
+  }
+  bonds.close();
+
+  TextFile phases(out.phases);
+  phases.line("# each phase's density and the contact values of its own interface (two spheres of the phase, no clump)\n");
+  phases.line("phase,density_kg_m3,interface,E_c_Pa,nu_c,tan_friction,C_Pa,T_Pa\n");
+  for (std::size_t p = 0; p < table.phases().size(); ++p) {
+    const auto ph = static_cast<std::uint8_t>(p);
+    const auto k = table.resolve(ph, ph, -1, -1);
+    if (k == InterfaceTable::kNone) {
+      phases.line("%s,%.17g,,,,,,\n", table.phases()[p].name.c_str(), table.phases()[p].density_kg_m3);
+      continue;
+    }
+    const auto& ip = table[k];
+    phases.line("%s,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g\n", table.phases()[p].name.c_str(), table.phases()[p].density_kg_m3,
+                ip.name.c_str(), ip.E_c_Pa, ip.nu_c, ip.tan_mu, ip.C_Pa, ip.T_Pa);
+  }
+  phases.close();
+  return out;
+}
+
+template SpecimenFiles write_specimen_csv<2>(const Simulation<2>&, const std::string&);
+template SpecimenFiles write_specimen_csv<3>(const Simulation<3>&, const std::string&);
+
+}  // namespace kolsky
