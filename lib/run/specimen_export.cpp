@@ -33,7 +33,6 @@ class TextFile {
     }
     if (std::fclose(f) != 0) throw OutputError(output_failure(path_, "closing", errno));
   }
-  const std::string& path() const { return path_; }
 
  private:
   std::string path_;
@@ -78,7 +77,8 @@ SpecimenFiles write_specimen_csv(const Simulation<D>& sim, const std::string& di
     const double u0 = B.as_built_overlap_m.empty() ? B.initial_overlap_m[b] : B.as_built_overlap_m[b];
     bonds.line("%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", static_cast<int>(P.id[i]), static_cast<int>(P.id[j]),
                ip.name.c_str(), u0, k_n, contact::shear_stiffness(ip.nu_c, k_n),
-               contact::tensile_strength(ip.T_Pa, r_min), ip.C_Pa * r_min * r_min, ip.tan_mu);
+               contact::tensile_strength(ip.T_Pa, r_min),
+               contact::bond_shear_strength(ip.C_Pa, r_min, 0.0, ip.tan_mu) /* its cohesion: at F_n = 0 */, ip.tan_mu);
   }
   bonds.close();
 
