@@ -2,13 +2,16 @@
 // Simulation::update_neighbours: rebuild once a sphere may have moved half the skin, or a sphere and
 // a wall together a whole skin): checked by brute force over every pair and every wall while a
 // specimen fragments under a fast platen, and while a cloud of spheres drifts into a wall; and the
-// order of a row that the 3D force stage relies on for speed (intact bonds first).
+// order of a row that the 3D force stage relies on for speed (intact bonds first); and the in-place
+// rewrite of a field into the new rows.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <memory>
+#include <random>
 #include <vector>
 #include <sstream>
 
+#include "engine/pair_remap.hpp"
 #include "run/scene_run.hpp"
 #include "support.hpp"
 
@@ -181,4 +184,47 @@ TEMPLATE_TEST_CASE_SIG("spheres that drift into a wall find it among their candi
   INFO("rebuilds " << sim.rebuilds - start << " over a travel of " << sim.time_s * speed / sim.skin_m << " skins");
   CHECK(wall_contacts >= static_cast<std::size_t>(D == 2 ? side : side * side));  // the whole bottom row
   CHECK(sim.rebuilds - start >= 10);  // at least one per skin of travel
+}
+
+TEST_CASE("a field rewritten into new rows in place equals the copy through the origins", "[neighbours]") {
+  // Random rows that lose pairs, gain fresh ones and reorder what stays within a row (a 3D row's
+  // bonds that broke move behind its intact ones), split into 1 to 5 segments whose rows grow or
+  // shrink: the in-place rewrite must give exactly what a second list filled from the origins gives.
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t n = 1 + rng() % 60;
+    const int segment_count = 1 + static_cast<int>(rng() % 5);
+    const int growth = static_cast<int>(rng() % 3);  // fresh pairs per row: fewer, about as many, more
+    std::vector<std::int32_t> old_start(n + 1, 0), new_start(n + 1, 0), source;
+    std::vector<double> field;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int old_len = static_cast<int>(rng() % 7);
+      old_start[i + 1] = old_start[i] + old_len;
+      for (int q = 0; q < old_len; ++q) field.push_back(1000.0 * i + q);
+      std::vector<std::int32_t> row;
+      for (int q = 0; q < old_len; ++q)
+        if (rng() % 3) row.push_back(old_start[i] + q);  // stays
+      const int fresh = static_cast<int>(rng() % (2 * growth + 1));
+      for (int q = 0; q < fresh; ++q) row.push_back(-1);
+      std::shuffle(row.begin(), row.end(), rng);
+      source.insert(source.end(), row.begin(), row.end());
+      new_start[i + 1] = new_start[i] + static_cast<std::int32_t>(row.size());
+    }
+    auto fresh_value = [](std::size_t i, std::size_t p) { return -1.0 * i - 1e-3 * p; };
+    std::vector<double> expected(new_start[n]);
+    for (std::size_t i = 0; i < n; ++i)
+      for (auto p = new_start[i]; p < new_start[i + 1]; ++p)
+        expected[p] = source[p] >= 0 ? field[source[p]] : fresh_value(i, p);
+    std::vector<RowSegment> segments(segment_count);
+    for (int s = 0; s < segment_count; ++s) {
+      segments[s].row_begin = n * s / segment_count;
+      segments[s].row_end = n * (s + 1) / segment_count;
+      segments[s].source = source.data() + new_start[segments[s].row_begin];
+    }
+    remap_rows_in_place(field, std::span<const std::int32_t>(old_start), std::span<const std::int32_t>(new_start),
+                        std::span<const RowSegment>(segments), fresh_value);
+    INFO("trial " << trial << ": " << n << " rows, " << segment_count << " segments, " << old_start[n] << " -> "
+                  << new_start[n] << " pairs");
+    REQUIRE(field == expected);
+  }
 }

@@ -1,6 +1,7 @@
 // Neighbours: the pair list seeded with the bonds, rebuilt from the cell list when a particle moved
 // half the skin (keeping the state of pairs that stay), the force blocks and the walls' candidates.
 #include "simulation.hpp"
+#include "pair_remap.hpp"
 #include "wall_shape.hpp"
 
 #include <omp.h>
@@ -86,11 +87,13 @@ void Simulation<D>::rebuild_pairs() {
   const double r_max = n ? *std::max_element(r.begin(), r.end()) : 0.0;
   cells_.build(x, 2.0 * r_max + skin_m);
 
-  PairList<D> old;
-  std::swap(old, pairs);
+  // Pass 1 reads the old rows; the fields are then rewritten into the new rows in place
+  // (pair_remap.hpp), so a rebuild holds one pair list and, per new pair, its j and origin.
+  PairList<D>& old = pairs;
   const int nt = omp_get_max_threads();
   if (static_cast<int>(row_buffers_.size()) < nt) row_buffers_.resize(nt);
-  pairs.row_start.assign(n + 1, 0);
+  std::vector<std::int32_t> new_start(n + 1, 0);
+  int threads_used = 1;
 #pragma omp parallel num_threads(nt) if (n > kParallelMin)
   {
     const int t = omp_get_thread_num();
@@ -101,7 +104,7 @@ void Simulation<D>::rebuild_pairs() {
     B.j.clear();
     B.source.clear();
     auto& cand = B.candidates;
-    // Pass 1: the new rows of this thread's particles, as (j, old pair or -1).
+    // The new rows of this thread's particles, as (j, old pair or -1).
     for (std::size_t i = b; i < e; ++i) {
       cand.clear();
       cells_.for_each_near(i, [&](std::int32_t j) {
@@ -145,39 +148,41 @@ void Simulation<D>::rebuild_pairs() {
       }
       B.j.insert(B.j.end(), B.tail_j.begin(), B.tail_j.end());
       B.source.insert(B.source.end(), B.tail_source.begin(), B.tail_source.end());
-      pairs.row_start[i + 1] = static_cast<std::int32_t>(B.j.size() - before);
+      new_start[i + 1] = static_cast<std::int32_t>(B.j.size() - before);
     }
-#pragma omp barrier
-#pragma omp single
-    {
-      for (std::size_t i = 0; i < n; ++i) pairs.row_start[i + 1] += pairs.row_start[i];
-      pairs.resize_pairs(pairs.row_start[n]);
-    }
-    // Pass 2: write the rows in place, with the old state where the pair existed.
-    std::size_t at = b < n ? pairs.row_start[b] : 0;
-    for (std::size_t k = 0; k < B.j.size(); ++k, ++at) {
-      const auto o = B.source[k];
-      pairs.j[at] = B.j[k];
-      if (o >= 0) {
-        pairs.bond[at] = old.bond[o];
-        pairs.interface_type[at] = old.interface_type[o];
-        pairs.shear_force_N[at] = old.shear_force_N[o];
-      } else {
-        pairs.bond[at] = PairList<D>::kNoBond;
-        pairs.shear_force_N[at] = Dim<D>::zero_shear();
-      }
-    }
-    // Interfaces of new pairs need the row owner: resolve them per row.
-    for (std::size_t i = b; i < e; ++i)
-      for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p)
-        if (B.source[p - pairs.row_start[b]] < 0)
-          pairs.interface_type[p] = interfaces.resolve(particles.phase[i], particles.phase[pairs.j[p]],
-                                                       particles.clump[i], particles.clump[pairs.j[p]]);
-    // These two hold a whole pair list's j and origin (8 bytes a pair, 32 per sphere in 3D): given
-    // back, so that between rebuilds the engine holds one pair list.
-    std::vector<std::int32_t>().swap(B.j);
-    std::vector<std::int32_t>().swap(B.source);
+    if (t == 0) threads_used = threads;
   }
+  for (std::size_t i = 0; i < n; ++i) new_start[i + 1] += new_start[i];
+  std::vector<RowSegment> segments(threads_used);
+  for (int t = 0; t < threads_used; ++t) {
+    thread_range(n, t, threads_used, segments[t].row_begin, segments[t].row_end);
+    segments[t].source = row_buffers_[t].source.data();
+  }
+  // j: the old values were read by the merge only.
+  const std::size_t total = new_start[n];
+  if (total > pairs.j.capacity()) {
+    std::vector<std::int32_t>().swap(pairs.j);
+    pairs.j.reserve(total + static_cast<std::size_t>(kPairListGrowthRoom * total));
+  }
+  pairs.j.resize(total);
+#pragma omp parallel for num_threads(threads_used) schedule(static, 1) if (threads_used > 1)
+  for (int t = 0; t < threads_used; ++t) {
+    auto& Bj = row_buffers_[t].j;
+    std::copy(Bj.begin(), Bj.end(), pairs.j.begin() + new_start[segments[t].row_begin]);
+    std::vector<std::int32_t>().swap(Bj);
+  }
+  const std::span<const std::int32_t> from(pairs.row_start), to(new_start);
+  remap_rows_in_place(pairs.bond, from, to, segments, [](std::size_t, std::size_t) { return PairList<D>::kNoBond; });
+  remap_rows_in_place(pairs.interface_type, from, to, segments, [&](std::size_t i, std::size_t p) {
+    const auto j = pairs.j[p];
+    return interfaces.resolve(particles.phase[i], particles.phase[j], particles.clump[i], particles.clump[j]);
+  });
+  remap_rows_in_place(pairs.shear_force_N, from, to, segments,
+                      [](std::size_t, std::size_t) { return Dim<D>::zero_shear(); });
+  pairs.row_start.swap(new_start);
+  // The origins are as large as the pair list (4 bytes a pair): given back, so that between
+  // rebuilds the engine holds one pair list.
+  for (int t = 0; t < threads_used; ++t) std::vector<std::int32_t>().swap(row_buffers_[t].source);
   build_force_blocks();
 
   for (auto& w : walls) {
