@@ -1,8 +1,11 @@
 // The energy ledger of docs/model.md section 7 on bonded specimens under platen compression: with bonds
 // that cannot break the system is linear elastic up to geometry changes and contacts forming, so
-// the work of the platens must reappear as kinetic + elastic (+ damping) energy.
+// the work of the platens must reappear as kinetic + elastic (+ damping) energy. The force stage's
+// sums of what the pairs store agree with the sample's own pass.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "run/scene_run.hpp"
 #include "support.hpp"
@@ -83,4 +86,41 @@ TEMPLATE_TEST_CASE_SIG("a damped sphere falling freely: every sample books the d
   // After the last step (299) the books hold all 300 steps, booked once each.
   CHECK(sim.ledger.damping_J == Approx(alpha * (1.0 - alpha) * m * g * g * dt * dt * 300.0 * 300.0 / 2.0).epsilon(1e-12));
   CHECK(sim.particles.velocity[0][1] == Approx(-300.0 * dt * g * (1.0 - alpha)).epsilon(1e-12));
+}
+
+TEMPLATE_TEST_CASE_SIG("the force stage sums what the pairs store as the sample's own pass does", "[energy]", ((int D), D), 2,
+                       3) {
+  // The seed's strengths at 1000 1/s: bonds break, contacts form and slide, so every kind of pair
+  // (intact bond, broken bond's contact, plain contact, pair out of reach; in 3D the lanes and the
+  // scalar law) is in the sums. With the ledger sampling every step, a stage after it recomputes the
+  // sums by a pass over the list at the same state. They differ only in the order of the additions:
+  // a sum of N positive terms moves by at most N eps relative (N about 10^4 pairs here: 2e-12).
+  const auto path = test::write_scene(test::platen_scene(D, D == 2 ? 6.0 : 2.6, "", 24, 48, 1000.0, 0.01), "stored");
+  auto run = std::make_unique<SceneRun<D>>(parse_scene(path));
+  auto& sim = run->sim;
+  sim.pipeline.find("energy_ledger")->every = 1;
+  std::int64_t compared = 0;
+  double worst = 0.0;
+  sim.pipeline.add({"compare", "test", Hook::sample, [&](std::int64_t step) {
+                      if (!sim.pipeline.runs_at("energy_ledger", step)) return;
+                      const PairEnergySum* summed = sim.pair_energy_summed(step);
+                      REQUIRE(summed);
+                      const PairEnergySum pass = sim.pair_energy_by_pass();
+                      worst = std::max({worst, std::abs(summed->normal_J - pass.normal_J) / pass.normal_J,
+                                        std::abs(summed->shear_J - pass.shear_J) / std::max(pass.shear_J, 1e-300),
+                                        std::abs(summed->max_overlap - pass.max_overlap) / pass.max_overlap});
+                      ++compared;
+                    }});
+  std::int64_t broken = 0;
+  for (int k = 0; k < 3000; ++k) sim.advance();
+  for (auto b : sim.broken) broken += b;
+  INFO("steps compared " << compared << ", bonds broken " << broken << ", worst relative difference " << worst);
+  CHECK(compared == 3000);
+  CHECK(broken > 10);
+  CHECK(worst < 2e-12);
+  // Off the sampled steps the force stage sums nothing: the sample falls back on the pass.
+  sim.pipeline.find("energy_ledger")->every = 7;
+  REQUIRE(sim.step % 7 != 0);
+  sim.advance();
+  CHECK(sim.pair_energy_summed(sim.step - 1) == nullptr);
 }

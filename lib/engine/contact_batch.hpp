@@ -10,12 +10,14 @@
 // law's, operation for operation, so a lane agrees with it to round-off (fused multiply-adds may be
 // placed differently); the order of the force sums is fixed by the pair list, so results stay
 // bit-identical for any thread count.
+#include <algorithm>
 #include <cstdint>
 #include <Eigen/Core>
 #include <experimental/simd>
 
 #include "contact_formulas.hpp"
 #include "interface_table.hpp"
+#include "pair_energy.hpp"
 
 namespace kolsky {
 
@@ -50,14 +52,14 @@ class TouchingPairQueue {
 
   // Runs the law on every queued pair. v, w: velocities and angular velocities (3 doubles per
   // particle); shear: the pairs' springs (3 doubles per pair), read only: the caller writes the
-  // new springs of the pairs that did not break.
-  template <bool Bonds>
+  // new springs of the pairs that did not break. Energy: also what each pair stores (pair_energy.hpp).
+  template <bool Bonds, bool Energy = false>
   void compute(const double* __restrict v, const double* __restrict w, const double* __restrict shear,
                const InterfaceParams* __restrict ifaces, double dt) {
     // Pad the last group with copies of the last pair: valid memory, results never read.
     const int padded = (count_ + kLanes - 1) / kLanes * kLanes;
     for (int k = count_; k < padded; ++k) copy_entry(k, count_ - 1);
-    for (int k = 0; k < padded; k += kLanes) lanes<Bonds>(k, v, w, shear, ifaces, dt);
+    for (int k = 0; k < padded; k += kLanes) lanes<Bonds, Energy>(k, v, w, shear, ifaces, dt);
   }
 
   // Results of queued pair k.
@@ -72,6 +74,12 @@ class TouchingPairQueue {
   Eigen::Vector3d torque_j(int k) const { return -arm_j_[k] * column(n_cross_spring_, k); }
   Eigen::Vector3d shear_spring(int k) const { return column(spring_, k); }  // the pair's new spring
   double friction_J(int k) const { return friction_[k]; }
+  // What pair k stores, as add_pair_energy counts it (computed with Energy).
+  void add_stored_energy(int k, PairEnergySum& acc) const {
+    acc.normal_J += normal_J_[k];
+    acc.shear_J += shear_J_[k];
+    acc.max_overlap = std::max(acc.max_overlap, overlap_ratio_[k]);
+  }
 
  private:
   using M = V::mask_type;
@@ -115,7 +123,7 @@ class TouchingPairQueue {
     a.z.copy_to(&to[2][k], aligned);
   }
 
-  template <bool Bonds>
+  template <bool Bonds, bool Energy>
   [[gnu::always_inline]] void lanes(int k, const double* __restrict v, const double* __restrict w, const double* __restrict shear,
              const InterfaceParams* __restrict ifaces, double dt) {
     const std::uint8_t* it = &iface_[k];
@@ -198,6 +206,20 @@ class TouchingPairQueue {
     V flag = 0.0;
     stdx::where(breaks, flag) = 1.0;
     flag.copy_to(&breaks_[k], aligned);
+    if constexpr (Energy) {
+      // add_pair_energy's terms: u beyond the reference, nothing for a contact that does not touch.
+      const V u = overlap - reference;
+      V normal = contact::spring_energy(kn, u), shear_J = contact::spring_energy_from_force(dot(spring, spring), ks);
+      V ratio = u / r_min;
+      stdx::where(!(nu > 0.0), shear_J) = 0.0;
+      const M stores = is_bond || u > 0.0;
+      stdx::where(!stores, normal) = 0.0;
+      stdx::where(!stores, shear_J) = 0.0;
+      stdx::where(!stores, ratio) = 0.0;
+      normal.copy_to(&normal_J_[k], aligned);
+      shear_J.copy_to(&shear_J_[k], aligned);
+      ratio.copy_to(&overlap_ratio_[k], aligned);
+    }
   }
 
   int count_ = 0;
@@ -207,6 +229,7 @@ class TouchingPairQueue {
   alignas(64) double bonded_[kCapacity], reference_[kCapacity];
   alignas(64) double force_[3][kCapacity], n_cross_spring_[3][kCapacity], arm_i_[kCapacity], arm_j_[kCapacity];
   alignas(64) double spring_[3][kCapacity], friction_[kCapacity], breaks_[kCapacity];
+  alignas(64) double normal_J_[kCapacity], shear_J_[kCapacity], overlap_ratio_[kCapacity];
 };
 
 }  // namespace kolsky

@@ -19,19 +19,31 @@ void Simulation<D>::contact_forces() {
   contact_block_sums_.assign(force_blocks_.count(), ContactBlock{});
   // Each pair adds to both particles, onto forces and torques that start from zero (the store starts
   // so, and integrate() leaves them so after using them); blocks in two colours keep the order of the
-  // sums fixed (force_blocks.hpp).
-  if constexpr (D == 3 && Shear) {
-    force_blocks_.for_each_in_two_colours([&](std::size_t b) { batched_force_block<Bonds>(b); });
-  } else if (Bonds && !bonds.plastic_stretch_m.empty()) {
-    force_blocks_.for_each_in_two_colours([&](std::size_t b) { scalar_force_block<Bonds, Shear, true>(b); });
-  } else {
-    force_blocks_.for_each_in_two_colours([&](std::size_t b) { scalar_force_block<Bonds, Shear, false>(b); });
-  }
+  // sums fixed (force_blocks.hpp). On a step the ledger samples, the blocks also add up what the
+  // pairs store (pair_energy.hpp), instead of the sample reading the whole list again.
+  auto run = [&]<bool Energy>() {
+    if constexpr (D == 3 && Shear) {
+      force_blocks_.for_each_in_two_colours([&](std::size_t b) { batched_force_block<Bonds, Energy>(b); });
+    } else if (Bonds && !bonds.plastic_stretch_m.empty()) {
+      force_blocks_.for_each_in_two_colours([&](std::size_t b) { scalar_force_block<Bonds, Shear, true, Energy>(b); });
+    } else {
+      force_blocks_.for_each_in_two_colours([&](std::size_t b) { scalar_force_block<Bonds, Shear, false, Energy>(b); });
+    }
+  };
+  const bool energy = pipeline.runs_at("energy_ledger", step);
+  if (energy) run.template operator()<true>();
+  else run.template operator()<false>();
+  PairEnergySum stored;
   for (const auto& acc : contact_block_sums_) {  // in block order: the same sum for any thread count
     ledger.friction_J += acc.friction_J;
     ledger.bond_release_J += acc.bond_release_J;
     ledger.plastic_J += acc.plastic_J;
     for (int k = 0; k < InterfaceTable::kMaxInterfaces * 2; ++k) broken[k] += acc.broken[k];
+    stored.add(acc.stored);
+  }
+  if (energy) {
+    pair_energy_ = stored;
+    pair_energy_step_ = step;
   }
 }
 
@@ -47,7 +59,7 @@ void Simulation<D>::record_break(std::int32_t pair, std::int32_t bond, FailureMo
 // Plastic, the bonds of yielding interfaces get their state's slots (a run without them carries none
 // of that bookkeeping per pair).
 template <int D>
-template <bool Bonds, bool Shear, bool Plastic>
+template <bool Bonds, bool Shear, bool Plastic, bool Energy>
 void Simulation<D>::scalar_force_block(std::size_t blk) {
   const auto& P = particles;
   const double dt = dt_s;
@@ -69,6 +81,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
   const InterfaceParams* __restrict ifaces = interfaces.interfaces().data();
   // Sums in locals: through the block's accumulator every store to a double array could alias them.
   double friction_J = 0.0, release_J = 0.0, plastic_J = 0.0;
+  PairEnergySum stored;
   ContactBlock& acc = contact_block_sums_[blk];
   for (std::size_t i = force_blocks_.begin(blk), e = force_blocks_.end(blk); i < e; ++i) {
     Vec f_i = Vec::Zero();
@@ -102,6 +115,9 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
           record_break(p, b.index, ev.broke, acc);
         }
       }
+      if constexpr (Energy)
+        add_pair_energy<D, Shear>((x[j] - xi).norm(), ri, r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s,
+                                  ifaces[piface[p]], shear[p], stored);
     }
     F[i] += f_i;
     T[i] += t_i;
@@ -109,6 +125,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
   acc.friction_J = friction_J;
   acc.bond_release_J = release_J;
   acc.plastic_J = plastic_J;
+  acc.stored = stored;
 }
 
 // 3D with shear springs: the touching pairs of one block's rows go through the law a SIMD register at a time
@@ -117,7 +134,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
 // spring of a contact that just separated needs the scalar law, and so does a pair whose bond
 // breaks or yields this step.
 template <int D>
-template <bool Bonds>
+template <bool Bonds, bool Energy>
 void Simulation<D>::batched_force_block(std::size_t blk) {
   static_assert(D == 3, "the lanes hold 3-vectors");
   const auto& P = particles;
@@ -143,6 +160,7 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
   constexpr std::int32_t kPrefetchPairs = 16;
   const std::int32_t last_pair = static_cast<std::int32_t>(pairs.size()) - 1;
   double friction_J = 0.0, release_J = 0.0, plastic_J = 0.0;
+  PairEnergySum stored;
   ContactBlock& acc = contact_block_sums_[blk];
   TouchingPairQueue queue;
 
@@ -166,10 +184,13 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
       release_J += ev.bond_release_J;
       record_break(p, b.index, ev.broke, acc);
     }
+    if constexpr (Energy)
+      add_pair_energy<D, true>((x[j] - x[i]).norm(), r[i], r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s,
+                               ifaces[piface[p]], shear[p], stored);
   };
   auto flush = [&] {
     if (queue.size() == 0) return;
-    queue.compute<Bonds>(v->data(), w->data(), shear->data(), ifaces, dt);
+    queue.compute<Bonds, Energy>(v->data(), w->data(), shear->data(), ifaces, dt);
     // The i side of consecutive pairs of one row is summed in registers, as in the scalar loop.
     std::int32_t row_i = queue.i(0);
     Vec f_i = Vec::Zero(), t_i = Vec::Zero();
@@ -193,6 +214,7 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
       t_i += queue.torque_i(k);
       shear[p] = queue.shear_spring(k);
       friction_J += queue.friction_J(k);
+      if constexpr (Energy) queue.add_stored_energy(k, stored);
     }
     F[row_i] += f_i;
     T[row_i] += t_i;
@@ -250,6 +272,7 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
   acc.friction_J = friction_J;
   acc.bond_release_J = release_J;
   acc.plastic_J = plastic_J;
+  acc.stored = stored;
 }
 
 template void Simulation<2>::record_break(std::int32_t, std::int32_t, FailureMode, ContactBlock&);

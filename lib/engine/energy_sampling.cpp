@@ -66,38 +66,9 @@ void Simulation<D>::sample_energy() {
     damping_booked_step_ = step;
   }
   if (has_rigid_clumps()) ledger.kinetic_J += clumps.kinetic_energy(dt);
-  struct Acc {
-    double normal = 0.0, shear = 0.0, max_overlap = 0.0;
-  };
-  const bool shear = needs_shear_;
-  Acc a = block_reduce<Acc>(
-      n,
-      [&](std::size_t b, std::size_t e, Acc& acc) {
-        for (std::size_t i = b; i < e; ++i)
-          for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
-            const std::size_t j = pairs.j[p];
-            const double rs = P.radius[i] + P.radius[j];
-            const double overlap = rs - (P.position[j] - P.position[i]).norm();
-            const auto code = pairs.bond[p];
-            double u = overlap;  // overlap beyond the pair's stress-free reference
-            if (code >= 0) u = overlap - bonds.initial_overlap_m[code];
-            else if (code != PairList<D>::kNoBond)
-              u = overlap - std::max(0.0, bonds.initial_overlap_m[PairList<D>::broken_index(code)]);
-            if (code < 0 && u <= 0.0) continue;
-            const auto& ip = interfaces[pairs.interface_type[p]];
-            const double kn = contact::normal_stiffness(ip.E_c_Pa, P.radius[i], P.radius[j], rs);
-            acc.normal += contact::spring_energy(kn, u);
-            if (shear && ip.nu_c > 0.0)
-              acc.shear += contact::spring_energy_from_force(Dim<D>::norm2(pairs.shear_force_N[p]),
-                                                             contact::shear_stiffness(ip.nu_c, kn));
-            acc.max_overlap = std::max(acc.max_overlap, u / std::min(P.radius[i], P.radius[j]));
-          }
-      },
-      [](Acc& t, const Acc& p) {
-        t.normal += p.normal;
-        t.shear += p.shear;
-        t.max_overlap = std::max(t.max_overlap, p.max_overlap);
-      });
+  // What the pairs store: summed by the force stage if it ran on this step (it does on the steps the
+  // ledger samples), otherwise by a pass over the list here; one definition, pair_energy.hpp.
+  PairEnergySum a = pair_energy_step_ == step ? pair_energy_ : pair_energy_by_pass();
   for (const auto& w : walls) {
     with_wall_shape(w, [&]<class Surface>() {
       Vec normal;
@@ -106,25 +77,47 @@ void Simulation<D>::sample_energy() {
         const double overlap = r + w.bedding(static_cast<std::size_t>(i)) - Surface::distance(w, P.position[i], normal);
         if (overlap <= 0.0 && !w.is_glued(static_cast<std::size_t>(i))) continue;
         const double kn = Surface::normal_stiffness(w, r);
-        a.normal += contact::spring_energy(kn, overlap);
+        a.normal_J += contact::spring_energy(kn, overlap);
         if (w.frictional())
-          a.shear += contact::spring_energy_from_force(Dim<D>::norm2(w.shear_force_N[i]), contact::shear_stiffness(w.nu_c, kn));
+          a.shear_J += contact::spring_energy_from_force(Dim<D>::norm2(w.shear_force_N[i]), contact::shear_stiffness(w.nu_c, kn));
         a.max_overlap = std::max(a.max_overlap, overlap / r);
       }
     });
   }
-  ledger.elastic_normal_J = a.normal;
-  ledger.elastic_shear_J = a.shear;
+  ledger.elastic_normal_J = a.normal_J;
+  ledger.elastic_shear_J = a.shear_J;
   max_overlap_ratio = a.max_overlap;
   if (!ledger.has_initial) {
-    ledger.initial_J = ledger.kinetic_J + a.normal + a.shear;
+    ledger.initial_J = ledger.kinetic_J + a.normal_J + a.shear_J;
     ledger.has_initial = true;
   }
   ledger.sampled_error = ledger.relative_error();
   ledger.sampled_step = step;
 }
 
+template <int D>
+PairEnergySum Simulation<D>::pair_energy_by_pass() const {
+  const auto& P = particles;
+  auto pass = [&]<bool Shear>() {
+    return block_reduce<PairEnergySum>(
+        P.size(),
+        [&](std::size_t b, std::size_t e, PairEnergySum& acc) {
+          for (std::size_t i = b; i < e; ++i)
+            for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+              const std::size_t j = pairs.j[p];
+              add_pair_energy<D, Shear>((P.position[j] - P.position[i]).norm(), P.radius[i], P.radius[j], pairs.bond[p],
+                                        bonds.initial_overlap_m.data(), interfaces[pairs.interface_type[p]],
+                                        pairs.shear_force_N[p], acc);
+            }
+        },
+        [](PairEnergySum& t, const PairEnergySum& part) { t.add(part); });
+  };
+  return needs_shear_ ? pass.template operator()<true>() : pass.template operator()<false>();
+}
+
 template void Simulation<2>::sample_energy();
 template void Simulation<3>::sample_energy();
+template PairEnergySum Simulation<2>::pair_energy_by_pass() const;
+template PairEnergySum Simulation<3>::pair_energy_by_pass() const;
 
 }  // namespace kolsky

@@ -172,6 +172,7 @@ void Simulation<D>::rebuild_pairs() {
     std::vector<std::int32_t>().swap(Bj);
   }
   const std::span<const std::int32_t> from(pairs.row_start), to(new_start);
+  pairs_touched_ = std::max({pairs_touched_, total, from.empty() ? std::size_t{0} : static_cast<std::size_t>(from.back())});
   remap_rows_in_place(pairs.bond, from, to, segments, [](std::size_t, std::size_t) { return PairList<D>::kNoBond; });
   remap_rows_in_place(pairs.interface_type, from, to, segments, [&](std::size_t i, std::size_t p) {
     const auto j = pairs.j[p];

@@ -67,6 +67,28 @@ struct ParticleStore {
     return q;
   }
 
+  // Keeps the given slots, in the given order (a permutation, or a subset): as select(), in place,
+  // one array at a time, so that a store of millions of spheres is never held twice.
+  void take(const std::vector<std::int32_t>& slots) {
+    auto take_one = [&](auto& v) {
+      std::remove_reference_t<decltype(v)> kept(slots.size());
+      for (std::size_t s = 0; s < slots.size(); ++s) kept[s] = v[static_cast<std::size_t>(slots[s])];
+      v.swap(kept);
+    };
+    take_one(position);
+    take_one(velocity);
+    take_one(angular_velocity);
+    take_one(force);
+    take_one(torque);
+    take_one(radius);
+    take_one(mass);
+    take_one(inv_mass);
+    take_one(inv_inertia);
+    take_one(phase);
+    take_one(clump);
+    take_one(id);
+  }
+
   // docs/model.md section 1: m = rho 4/3 pi R^3 and I = 2/5 m R^2, in 2D too.
   void set_sphere_mass(std::size_t i, double density_kg_m3) {
     const double r = radius[i];

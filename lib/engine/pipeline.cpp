@@ -15,7 +15,7 @@ void Pipeline::add(Stage s) {
 
 void Pipeline::run_step(std::int64_t step) {
   for (auto& s : stages_) {
-    if (s.every > 1 && step % s.every != 0) continue;
+    if (!s.runs_at(step)) continue;
     const auto t0 = std::chrono::steady_clock::now();
     s.run(step);
     s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -25,6 +25,10 @@ void Pipeline::run_step(std::int64_t step) {
 
 bool Pipeline::has(const std::string& name) const {
   return std::any_of(stages_.begin(), stages_.end(), [&](const Stage& s) { return s.name == name; });
+}
+
+bool Pipeline::runs_at(const std::string& name, std::int64_t step) const {
+  return std::any_of(stages_.begin(), stages_.end(), [&](const Stage& s) { return s.name == name && s.runs_at(step); });
 }
 
 Stage* Pipeline::find(const std::string& name) {

@@ -22,6 +22,7 @@ struct Stage {
   Hook hook = Hook::forces;
   StageRun run;
   std::int64_t every = 1;  // runs on steps that are multiples of this
+  bool runs_at(std::int64_t step) const { return every <= 1 || step % every == 0; }
   double seconds = 0.0;
   std::int64_t calls = 0;
 };
@@ -34,6 +35,8 @@ class Pipeline {
   void run_step(std::int64_t step);
   const std::vector<Stage>& stages() const { return stages_; }
   bool has(const std::string& name) const;
+  // Whether the stage of that name runs at `step` (false if there is none).
+  bool runs_at(const std::string& name, std::int64_t step) const;
   Stage* find(const std::string& name);
   std::string explain() const;
   std::string timing_table(double wall_seconds) const;

@@ -148,6 +148,11 @@ template <class V>
 std::size_t capacity_bytes(const V& v) {
   return v.capacity() * sizeof(typename V::value_type);
 }
+// A vector whose first `touched` elements were ever written: the pages of the rest are not resident.
+template <class V>
+std::size_t touched_bytes(const V& v, std::size_t touched) {
+  return std::min(v.capacity(), touched) * sizeof(typename V::value_type);
+}
 }  // namespace
 
 template <int D>
@@ -157,8 +162,9 @@ std::size_t Simulation<D>::memory_bytes() const {
                   capacity_bytes(P.force) + capacity_bytes(P.torque) + capacity_bytes(P.radius) +
                   capacity_bytes(P.mass) + capacity_bytes(P.inv_mass) + capacity_bytes(P.inv_inertia) +
                   capacity_bytes(P.phase) + capacity_bytes(P.clump) + capacity_bytes(P.id);
-  b += capacity_bytes(pairs.row_start) + capacity_bytes(pairs.j) + capacity_bytes(pairs.bond) +
-       capacity_bytes(pairs.interface_type) + capacity_bytes(pairs.shear_force_N);
+  const std::size_t pair_slots = std::max(pairs_touched_, pairs.size());
+  b += capacity_bytes(pairs.row_start) + touched_bytes(pairs.j, pair_slots) + touched_bytes(pairs.bond, pair_slots) +
+       touched_bytes(pairs.interface_type, pair_slots) + touched_bytes(pairs.shear_force_N, pair_slots);
   b += capacity_bytes(bonds.i) + capacity_bytes(bonds.j) + capacity_bytes(bonds.interface_type) +
        capacity_bytes(bonds.initial_overlap_m) + capacity_bytes(bonds.step_broken) + capacity_bytes(bonds.failure);
   for (const auto& w : walls) b += capacity_bytes(w.candidates) + capacity_bytes(w.shear_force_N);

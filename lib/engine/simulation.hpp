@@ -13,6 +13,7 @@
 #include "cell_list.hpp"
 #include "dimension.hpp"
 #include "energy_ledger.hpp"
+#include "pair_energy.hpp"
 #include "force_blocks.hpp"
 #include "interface_table.hpp"
 #include "pair_list.hpp"
@@ -90,6 +91,12 @@ class Simulation {
   std::size_t memory_bytes() const;
   // Kinetic and elastic energy now, into the ledger (called by the sample stage).
   void sample_energy();
+  // What the pairs store now (pair_energy.hpp), by a pass over the list; and the force stage's sum of
+  // the same at `at_step`, or null if it did not sum them at that step.
+  PairEnergySum pair_energy_by_pass() const;
+  const PairEnergySum* pair_energy_summed(std::int64_t at_step) const {
+    return pair_energy_step_ == at_step ? &pair_energy_ : nullptr;
+  }
   std::string describe_instability(const std::string& what) const;
   // The state a step reads that earlier steps wrote, for checkpoints (simulation_state.cpp); restore
   // into a run built from the same scene, after initialise().
@@ -107,10 +114,12 @@ class Simulation {
     double bond_release_J = 0.0;
     double plastic_J = 0.0;
     std::int32_t broken[InterfaceTable::kMaxInterfaces * 2] = {};
+    PairEnergySum stored;  // on the steps the ledger samples
   };
-  template <bool Bonds, bool Shear, bool Plastic>
+  // Energy: the step is one the ledger samples, and the blocks add up what the pairs store.
+  template <bool Bonds, bool Shear, bool Plastic, bool Energy>
   void scalar_force_block(std::size_t block);
-  template <bool Bonds>
+  template <bool Bonds, bool Energy>
   void batched_force_block(std::size_t block);  // 3D with shear springs
   void record_break(std::int32_t pair, std::int32_t bond, FailureMode mode, ContactBlock& acc);
   template <bool Friction>
@@ -136,6 +145,9 @@ class Simulation {
     std::vector<std::int32_t> old_row, tail_j, tail_source;  // one row's scratch (3D rows' layout)
   };
   std::vector<RowBuffer> row_buffers_;
+  // The most pairs the list's fields have held: their capacity beyond it was never touched and is not
+  // resident (pair_remap.hpp keeps room to grow), so memory_bytes() counts this many.
+  std::size_t pairs_touched_ = 0;
   ForceBlocks force_blocks_;
   std::vector<ContactBlock> contact_block_sums_;
   CellList<D> cells_;
@@ -146,6 +158,8 @@ class Simulation {
   bool needs_rotation_ = false;
   bool damping_in_integrate_ = false;  // Cundall damping runs inside integrate() (no rigid clumps)
   std::int64_t damping_booked_step_ = -1;  // the step whose damping the ledger sample booked
+  PairEnergySum pair_energy_;              // what the pairs store, summed by the force stage
+  std::int64_t pair_energy_step_ = -1;     // at this step
 };
 
 extern template class Simulation<2>;

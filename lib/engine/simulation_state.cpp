@@ -78,6 +78,7 @@ template <int D>
 void Simulation<D>::restore_state(StateReader& in) {
   transfer_state(in);
   build_force_blocks();  // they follow from the pair list alone (force_blocks.hpp)
+  pair_energy_step_ = -1;  // the force stage's sums were of the state before
 }
 
 template void Simulation<2>::save_state(StateWriter&) const;

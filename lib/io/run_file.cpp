@@ -183,11 +183,12 @@ constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
 
 // The narrowest little-endian signed type holding every value: phases, failure modes and interface
 // numbers take one byte in the file; readers get them in whatever integer type they ask for.
-hid_t narrowest_integer_type(const std::vector<std::int64_t>& data) {
+template <class Int>
+hid_t narrowest_integer_type(const std::vector<Int>& data) {
   std::int64_t lo = 0, hi = 0;
   for (const auto v : data) {
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
+    lo = std::min<std::int64_t>(lo, v);
+    hi = std::max<std::int64_t>(hi, v);
   }
   if (lo >= INT8_MIN && hi <= INT8_MAX) return H5T_STD_I8LE;
   if (lo >= INT16_MIN && hi <= INT16_MAX) return H5T_STD_I16LE;
@@ -231,6 +232,10 @@ void RunFile::write_doubles(const std::string& name, const std::vector<double>& 
 
 void RunFile::write_ints(const std::string& name, const std::vector<std::int64_t>& data, std::size_t cols) {
   H5Dclose(write_array(name, narrowest_integer_type(data), H5T_NATIVE_INT64, data.data(), data.size(), cols));
+}
+
+void RunFile::write_ints(const std::string& name, const std::vector<std::int32_t>& data, std::size_t cols) {
+  H5Dclose(write_array(name, narrowest_integer_type(data), H5T_NATIVE_INT32, data.data(), data.size(), cols));
 }
 
 void RunFile::write_ints(const std::string& name, const std::vector<std::uint8_t>& data) {

@@ -43,6 +43,7 @@ class RunFile {
   void write_doubles(const std::string& name, const std::vector<double>& data, std::size_t cols = 1,
                      const std::string& unit = "");
   void write_ints(const std::string& name, const std::vector<std::int64_t>& data, std::size_t cols = 1);
+  void write_ints(const std::string& name, const std::vector<std::int32_t>& data, std::size_t cols = 1);
   void write_ints(const std::string& name, const std::vector<std::uint8_t>& data);  // small codes, one byte each
   void write_strings(const std::string& name, const std::vector<std::string>& data);
   // Makes sure a group exists (for attributes of a group that holds no dataset).

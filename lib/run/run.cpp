@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "checkpoint.hpp"
@@ -68,9 +69,11 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   const std::string h5 = (dir / "run.h5").string(), csv = (dir / "series.csv").string();
 
   // A resumed run is rebuilt from the scene, then given the checkpoint's state; the initial state,
-  // written like any run's, is the rebuilt one.
+  // written like any run's, is the rebuilt one (taken before the checkpoint's state replaces it; a
+  // run from the start takes it when it writes it, not beside the specimen's arrays).
   const CheckpointIdentity identity = checkpoint_identity(parsed, request.overrides);
-  Snapshot initial = take_snapshot(sim);
+  std::optional<Snapshot> initial;
+  if (request.resume) initial = take_snapshot(sim);
   std::optional<CheckpointProgress> resumed;
   if (request.resume) {
     resumed = resume_from_checkpoint(dir, run, identity, notes);
@@ -117,8 +120,9 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   try {
     file.reserve(rec.run_file_reserve_bytes);
     write_specimen(file, sim);
-    write_snapshot(file, "initial", initial);
-    initial = Snapshot{};  // written: a large specimen's copy need not stay for the whole run
+    if (!initial) initial = take_snapshot(sim);
+    write_snapshot(file, "initial", *initial);
+    initial.reset();  // written: a large specimen's copy need not stay for the whole run
     file.start_series();
     rec.open(&file, csv);
   } catch (const OutputError& e) {

@@ -38,28 +38,35 @@ void write_specimen(RunFile& f, const Simulation<D>& sim) {
   const auto& P = sim.particles;
   const std::size_t n = P.size();
   const auto slot = slots_by_id(P);
-  std::vector<double> rad(n), mass(n);
-  std::vector<std::int64_t> phase(n), clump(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto s = slot[k];
-    rad[k] = P.radius[s];
-    mass[k] = P.mass[s] / sim.mass_scale;  // unscaled: the specimen's real mass
-    phase[k] = P.phase[s];
-    clump[k] = P.clump[s];
+  // One array at a time, each in its own type: a specimen of millions of spheres and bonds holds
+  // one array's copy beside the engine.
+  {
+    std::vector<double> values(n);
+    for (std::size_t k = 0; k < n; ++k) values[k] = P.radius[slot[k]];
+    f.write_doubles("/particles/radius", values, 1, "m");
+    for (std::size_t k = 0; k < n; ++k) values[k] = P.mass[slot[k]] / sim.mass_scale;  // unscaled: the real mass
+    f.write_doubles("/particles/mass", values, 1, "kg");  // the sphere's own (a rigid clump's member too), unscaled
   }
-  f.write_doubles("/particles/radius", rad, 1, "m");
-  f.write_doubles("/particles/mass", mass, 1, "kg");  // the sphere's own (a rigid clump's member too), unscaled
-  f.write_ints("/particles/phase", phase);
-  f.write_ints("/particles/clump", clump);
+  {
+    std::vector<std::uint8_t> phase(n);
+    for (std::size_t k = 0; k < n; ++k) phase[k] = P.phase[slot[k]];
+    f.write_ints("/particles/phase", phase);
+  }
+  {
+    std::vector<std::int32_t> clump(n);
+    for (std::size_t k = 0; k < n; ++k) clump[k] = P.clump[slot[k]];
+    f.write_ints("/particles/clump", clump);
+  }
   const auto& B = sim.bonds;
-  std::vector<std::int64_t> ij(2 * B.size()), iface(B.size());
-  for (std::size_t b = 0; b < B.size(); ++b) {
-    ij[2 * b] = P.id[B.i[b]];
-    ij[2 * b + 1] = P.id[B.j[b]];
-    iface[b] = B.interface_type[b];
+  {
+    std::vector<std::int32_t> ij(2 * B.size());
+    for (std::size_t b = 0; b < B.size(); ++b) {
+      ij[2 * b] = P.id[B.i[b]];
+      ij[2 * b + 1] = P.id[B.j[b]];
+    }
+    f.write_ints("/bonds/particles", ij, 2);
   }
-  f.write_ints("/bonds/particles", ij, 2);
-  f.write_ints("/bonds/interface", iface);
+  f.write_ints("/bonds/interface", B.interface_type);
   // As the bonds were made (a yielding bond's U_0 moves later: /bonds/plastic_stretch).
   f.write_doubles("/bonds/initial_overlap", B.as_built_overlap_m.empty() ? B.initial_overlap_m : B.as_built_overlap_m, 1,
                   "m");

@@ -57,7 +57,7 @@ ImageAssignment assign_from_image(const ImageMesostructureSpec& spec, std::uint8
     kept.push_back(static_cast<std::int32_t>(i));
   }
   rep.removed_in_pores = p.size() - kept.size();
-  p = p.select(kept);
+  p.take(kept);
   std::iota(p.id.begin(), p.id.end(), 0);
   return rep;
 }

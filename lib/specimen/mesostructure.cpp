@@ -239,7 +239,7 @@ PhaseAssignment assign_mesostructure(const Mesostructure<D>& meso, std::uint8_t 
   for (std::size_t i = 0; i < n; ++i)
     if (!in_pore[i]) kept.push_back(static_cast<std::int32_t>(i));
   rep.removed_in_pores = n - kept.size();
-  p = p.select(kept);
+  p.take(kept);
   std::iota(p.id.begin(), p.id.end(), 0);
   return rep;
 }

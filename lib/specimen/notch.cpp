@@ -47,7 +47,7 @@ NotchGeometry cut_notch_slot(const NotchSpec& spec, ParticleStore<D>& P) {
       if (dx * dx + dh * dh >= P.radius[i] * P.radius[i]) kept.push_back(static_cast<std::int32_t>(i));
     }
     g.spheres_removed = P.size() - kept.size();
-    P = P.select(kept);
+    P.take(kept);
   }
   return g;
 }

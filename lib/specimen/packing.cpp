@@ -278,7 +278,7 @@ std::vector<std::int32_t> sort_spatially(ParticleStore<D>& p) {
   std::vector<std::int64_t> key(n);
   for (std::size_t i = 0; i < n; ++i) key[i] = cells.cell_index(p.position[i]);
   std::stable_sort(perm.begin(), perm.end(), [&](int a, int b) { return key[a] < key[b]; });
-  p = p.select(perm);
+  p.take(perm);
   return perm;
 }
 

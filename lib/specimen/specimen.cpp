@@ -283,7 +283,7 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
       }
       std::vector<std::int32_t> matrix(g.per_population[0]);
       std::iota(matrix.begin(), matrix.end(), 0);
-      P = P.select(matrix);
+      P.take(matrix);
     }
     rep.generator_max_overlap = g.max_overlap_ratio;
     rep.generator_sweeps = g.sweeps;
@@ -295,7 +295,7 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
       for (std::size_t i = 0; i < P.size(); ++i)
         if (src.shape.contains(P.position[i], P.radius[i])) kept.push_back(static_cast<std::int32_t>(i));
       rep.carved = P.size() - kept.size();
-      P = P.select(kept);
+      P.take(kept);
       std::iota(P.id.begin(), P.id.end(), 0);
       rep.shape = src.shape.name();
       if (src.shape.kind == SpecimenShape::Kind::dog_bone) {

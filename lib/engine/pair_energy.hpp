@@ -1,0 +1,46 @@
+#pragma once
+// What a pair of the list stores for the energy ledger's sample (docs/model.md section 7): the
+// normal spring's K_n u^2 / 2 with u the overlap beyond the pair's stress-free reference (U_0 for an
+// intact bond, max(U_0, 0) for the contact a broken bond leaves, 0 for a plain contact), the shear
+// spring's |F_s|^2 / (2 K_s), and u over the smaller radius (the largest is the watchdog's overlap).
+// One definition for the force stage, which adds it up while it has the pair in hand on the steps
+// the ledger samples, and for the sample's own pass over the list on any other step.
+#include <algorithm>
+#include <cstdint>
+
+#include "contact_formulas.hpp"
+#include "dimension.hpp"
+#include "interface_table.hpp"
+#include "pair_list.hpp"
+
+namespace kolsky {
+
+struct PairEnergySum {
+  double normal_J = 0.0, shear_J = 0.0, max_overlap = 0.0;
+  void add(const PairEnergySum& o) {
+    normal_J += o.normal_J;
+    shear_J += o.shear_J;
+    max_overlap = std::max(max_overlap, o.max_overlap);
+  }
+};
+
+// The pair at centre distance `distance_m` with bond code `code` (pair_list.hpp) as the step's law
+// left it; `Shear`: whether the run has shear springs.
+template <int D, bool Shear>
+[[gnu::always_inline]] inline void add_pair_energy(double distance_m, double r_a, double r_b, std::int32_t code,
+                                                   const double* u0_m, const InterfaceParams& ip,
+                                                   const typename Dim<D>::Shear& spring, PairEnergySum& acc) {
+  const double rs = r_a + r_b;
+  const double overlap = rs - distance_m;
+  double u = overlap;
+  if (code >= 0) u = overlap - u0_m[code];
+  else if (code != PairList<D>::kNoBond) u = overlap - std::max(0.0, u0_m[PairList<D>::broken_index(code)]);
+  if (code < 0 && u <= 0.0) return;  // a contact that does not touch stores nothing
+  const double kn = contact::normal_stiffness(ip.E_c_Pa, r_a, r_b, rs);
+  acc.normal_J += contact::spring_energy(kn, u);
+  if (Shear && ip.nu_c > 0.0)
+    acc.shear_J += contact::spring_energy_from_force(Dim<D>::norm2(spring), contact::shear_stiffness(ip.nu_c, kn));
+  acc.max_overlap = std::max(acc.max_overlap, u / std::min(r_a, r_b));
+}
+
+}  // namespace kolsky
