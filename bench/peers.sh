@@ -37,8 +37,12 @@ PY
     for t in 1 2; do
       log="$out/$name-kolsky-$t-$round.log"
       # The YADE side runs a warm-up of STEPS / 20 steps before the timed ones: Kolsky runs them too
-      # (and times them), so that both forces are read at the same step.
-      "$kolsky" run "$scene" -q -o "$out/$name-run" --threads "$t" --fixed-threads --set stop.steps="$((steps + (steps / 20 > 10 ? steps / 20 : 10)))" > "$log"
+      # (and times them), so that both forces are read at the same step. YADE records nothing;
+      # Kolsky samples its ledger and series at the first and the last step only (a run's default of
+      # 2,000 rows would sample every step of so short a run; a run of 10^5 steps and more samples
+      # every 50th or less).
+      total=$((steps + (steps / 20 > 10 ? steps / 20 : 10)))
+      "$kolsky" run "$scene" -q -o "$out/$name-run" --threads "$t" --fixed-threads --set stop.steps="$total" --set output.sample_every="$((total - 1))" > "$log"
       rate_k=$(sed -n 's/^  [0-9]* steps in [0-9.e+-]* s (\([0-9.e+-]*\) M particle-steps\/s.*/\1/p' "$log")
       force_k=$(/usr/bin/python3 - "$out/$name-run/series.csv" "$dim" <<'PY'
 import csv, sys

@@ -85,7 +85,9 @@ void Simulation<D>::rebuild_pairs() {
   const auto& clump = particles.clump;
   const bool rigid = has_rigid_clumps();
   const double r_max = n ? *std::max_element(r.begin(), r.end()) : 0.0;
-  cells_.build(x, 2.0 * r_max + skin_m);
+  // Needed only here: built for each rebuild and given back after it, like the rows' scratch.
+  CellList<D> cells;
+  cells.build(x, 2.0 * r_max + skin_m);
 
   // Pass 1 reads the old rows; the fields are then rewritten into the new rows in place
   // (pair_remap.hpp), so a rebuild holds one pair list and, per new pair, its j and origin.
@@ -107,7 +109,7 @@ void Simulation<D>::rebuild_pairs() {
     // The new rows of this thread's particles, as (j, old pair or -1).
     for (std::size_t i = b; i < e; ++i) {
       cand.clear();
-      cells_.for_each_near(i, [&](std::int32_t j) {
+      cells.for_each_near(i, [&](std::int32_t j) {
         if (static_cast<std::size_t>(j) <= i) return;
         if (rigid && clump[i] >= 0 && clump[i] == clump[j]) return;  // one rigid body
         const double reach = r[i] + r[j] + skin_m;

@@ -177,7 +177,7 @@ std::size_t Simulation<D>::memory_bytes() const {
        capacity_bytes(C.torque) + capacity_bytes(C.orientation) + capacity_bytes(C.angular_velocity) +
        capacity_bytes(C.angular_momentum_3d) + capacity_bytes(C.overlap_volume_m3) + capacity_bytes(C.member_start) +
        capacity_bytes(C.member_slot) + capacity_bytes(C.member_offset_body);
-  b += cells_.memory_bytes() + capacity_bytes(reference_position_) + capacity_bytes(contact_block_sums_) +
+  b += capacity_bytes(reference_position_) + capacity_bytes(contact_block_sums_) +
        capacity_bytes(broken);
   return b;
 }

@@ -86,8 +86,9 @@ class Simulation {
   double critical_dt() const;
   // Sums of K_n and K_s over the touching or bonded pairs of each particle (walls not included).
   void pair_stiffness_sums(std::vector<double>& kn_N_per_m, std::vector<double>& ks_N_per_m) const;
-  // Bytes the engine's arrays hold between steps (capacities: particles, pairs, bonds, walls, clumps,
-  // cell list, rebuild scratch), for the memory column of the benchmark.
+  // Bytes the engine's arrays hold between steps (capacities: particles, pairs as many as the list
+  // has held, bonds, walls, clumps, the rows' scratch kept between rebuilds; the cell list and the
+  // per-pair scratch of a rebuild live only during it), for the memory column of the benchmark.
   std::size_t memory_bytes() const;
   // Kinetic and elastic energy now, into the ledger (called by the sample stage).
   void sample_energy();
@@ -150,7 +151,6 @@ class Simulation {
   std::size_t pairs_touched_ = 0;
   ForceBlocks force_blocks_;
   std::vector<ContactBlock> contact_block_sums_;
-  CellList<D> cells_;
   std::vector<Vec> reference_position_;
   double wall_travel_since_rebuild_ = 0.0;
   double max_displacement2_ = 0.0;  // largest squared displacement since the last rebuild
