@@ -116,7 +116,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
         }
       }
       if constexpr (Energy)
-        add_pair_energy<D, Shear>((x[j] - xi).norm(), ri, r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s,
+        add_pair_energy<D, Shear>((x[j] - xi).squaredNorm(), ri, r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s,
                                   ifaces[piface[p]], shear[p], stored);
     }
     F[i] += f_i;
@@ -185,7 +185,7 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
       record_break(p, b.index, ev.broke, acc);
     }
     if constexpr (Energy)
-      add_pair_energy<D, true>((x[j] - x[i]).norm(), r[i], r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s,
+      add_pair_energy<D, true>((x[j] - x[i]).squaredNorm(), r[i], r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s,
                                ifaces[piface[p]], shear[p], stored);
   };
   auto flush = [&] {

@@ -6,6 +6,7 @@
 // One definition for the force stage, which adds it up while it has the pair in hand on the steps
 // the ledger samples, and for the sample's own pass over the list on any other step.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "contact_formulas.hpp"
@@ -24,18 +25,20 @@ struct PairEnergySum {
   }
 };
 
-// The pair at centre distance `distance_m` with bond code `code` (pair_list.hpp) as the step's law
-// left it; `Shear`: whether the run has shear springs.
+// The pair at squared centre distance `d2_m2` with bond code `code` (pair_list.hpp) as the step's
+// law left it; `Shear`: whether the run has shear springs.
 template <int D, bool Shear>
-[[gnu::always_inline]] inline void add_pair_energy(double distance_m, double r_a, double r_b, std::int32_t code,
+[[gnu::always_inline]] inline void add_pair_energy(double d2_m2, double r_a, double r_b, std::int32_t code,
                                                    const double* u0_m, const InterfaceParams& ip,
                                                    const typename Dim<D>::Shear& spring, PairEnergySum& acc) {
   const double rs = r_a + r_b;
-  const double overlap = rs - distance_m;
-  double u = overlap;
-  if (code >= 0) u = overlap - u0_m[code];
-  else if (code != PairList<D>::kNoBond) u = overlap - std::max(0.0, u0_m[PairList<D>::broken_index(code)]);
-  if (code < 0 && u <= 0.0) return;  // a contact that does not touch stores nothing
+  double reference = 0.0;
+  if (code >= 0) reference = u0_m[code];
+  else if (code != PairList<D>::kNoBond) reference = std::max(0.0, u0_m[PairList<D>::broken_index(code)]);
+  // A contact that does not touch stores nothing: the law's own test, before the square root (most
+  // pairs of the list are such neighbours).
+  if (code < 0 && d2_m2 >= (rs - reference) * (rs - reference)) return;
+  const double u = rs - std::sqrt(d2_m2) - reference;
   const double kn = contact::normal_stiffness(ip.E_c_Pa, r_a, r_b, rs);
   acc.normal_J += contact::spring_energy(kn, u);
   if (Shear && ip.nu_c > 0.0)
