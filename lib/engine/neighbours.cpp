@@ -89,7 +89,7 @@ void Simulation<D>::rebuild_pairs() {
   CellList<D> cells;
   cells.build(x, 2.0 * r_max + skin_m);
 
-  // Pass 1 reads the old rows; the fields are then rewritten into the new rows in place
+  // The merge reads the old rows; the fields are then rewritten into the new rows in place
   // (pair_remap.hpp), so a rebuild holds one pair list and, per new pair, its j and origin.
   PairList<D>& old = pairs;
   const int nt = omp_get_max_threads();
