@@ -162,10 +162,8 @@ void Simulation<D>::rebuild_pairs() {
   }
   // j: the old values were read by the merge only.
   const std::size_t total = new_start[n];
-  if (total > pairs.j.capacity()) {
-    std::vector<std::int32_t>().swap(pairs.j);
-    pairs.j.reserve(total + static_cast<std::size_t>(kPairListGrowthRoom * total));
-  }
+  if (total > pairs.j.capacity()) std::vector<std::int32_t>().swap(pairs.j);  // not copied when it grows
+  reserve_with_growth_room(pairs.j, total);
   pairs.j.resize(total);
 #pragma omp parallel for num_threads(threads_used) schedule(static, 1) if (threads_used > 1)
   for (int t = 0; t < threads_used; ++t) {

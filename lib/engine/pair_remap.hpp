@@ -28,6 +28,12 @@ struct RowSegment {
 // pair list that grows by up to this share after a rebuild grows in place.
 inline constexpr double kPairListGrowthRoom = 0.25;
 
+// Makes room for n elements; a vector that must grow gets the growth room beside them.
+template <class T>
+void reserve_with_growth_room(std::vector<T>& v, std::size_t n) {
+  if (n > v.capacity()) v.reserve(n + static_cast<std::size_t>(kPairListGrowthRoom * n));
+}
+
 // `fresh(i, p)` is the value of a new pair p of row i. `old_start` and `new_start` are the row starts
 // (n + 1 each). On return `field` has new_start.back() elements.
 template <class T, class Fresh>
@@ -37,7 +43,7 @@ void remap_rows_in_place(std::vector<T>& field, std::span<const std::int32_t> ol
   const std::size_t old_total = old_start.empty() ? 0 : old_start.back();
   const std::size_t new_total = new_start.back();
   const std::size_t room = std::max(old_total, new_total);
-  if (room > field.capacity()) field.reserve(room + static_cast<std::size_t>(kPairListGrowthRoom * room));
+  reserve_with_growth_room(field, room);
   field.resize(room);
   const auto old_begin = [&](std::size_t i) -> std::size_t { return old_start.empty() ? 0 : old_start[i]; };
   const int ns = static_cast<int>(segments.size());
