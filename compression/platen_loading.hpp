@@ -70,6 +70,8 @@ class PlatenLoading : public Loading<D> {
     return {{"strain", test_.strain()}, {"stress_Pa", test_.stress_Pa()}};
   }
 
+  bool reads_spheres_at_samples() const override { return false; }  // the platens' forces and travel
+
   std::vector<std::pair<std::string, const Snapshot*>> snapshots() const override {
     std::vector<std::pair<std::string, const Snapshot*>> s;
     if (test_.peak_snapshot()) s.emplace_back("peak", &*test_.peak_snapshot());
@@ -236,6 +238,8 @@ template <int D>
 class BrazilianLoading final : public PlatenLoading<D> {
  public:
   using PlatenLoading<D>::PlatenLoading;
+
+  bool reads_spheres_at_samples() const override { return this->test_.disc().has_value(); }  // the centre gauge
 
   void attach(Simulation<D>& sim, SeriesRecorder& recorder, std::vector<StopCondition>& stops) override {
     PlatenLoading<D>::attach(sim, recorder, stops);

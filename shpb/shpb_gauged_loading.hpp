@@ -18,6 +18,7 @@ namespace kolsky {
 template <int D>
 class ShpbGaugedLoading : public ShpbLoading<D> {
  public:
+  bool reads_spheres_at_samples() const override { return true; }  // the specimen's own gauges
   std::vector<std::pair<std::string, const Snapshot*>> snapshots() const override {
     if (!peak_snapshot_) return {};
     return {{"peak", &*peak_snapshot_}};

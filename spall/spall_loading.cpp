@@ -68,6 +68,7 @@ void SpallLoading<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::vecto
                       sim_->walls[face_].velocity_m_s = (travel / sim_->dt_s) * Dim<D>::Vec::Unit(spec_.axis);
                       time_.push_back(sim_->time_s);
                       face_force_.push_back(F);
+                      sim_->share_spheres(free_end_gauge_.slots);  // split over ranks: from their owners
                       free_end_.push_back(free_end_velocity_m_s());
                     }});
   rec.add({"spall_face_force", "N", "the bar face's force on the specimen, compression positive"}, [this] { return face_force_N(); });

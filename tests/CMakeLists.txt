@@ -51,6 +51,7 @@ add_executable(kolsky_tests
   test_yielding_bond.cpp
   test_loading_registry.cpp
   test_bad_input.cpp
+  test_split_run.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(kolsky_tests PRIVATE kolsky_loadings kolsky_studies Catch2::Catch2 PNG::PNG)

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <map>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 #include "io/csv_field.hpp"
@@ -51,6 +52,15 @@ pid_t spawn_case(const std::string& self, const SweepCase& c, const std::string&
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // A case is a run of its own, not a part of this rank's MPI launch: without the launcher's
+  // variables it does not take itself for one rank of a run split over the sweep's ranks.
+  std::vector<char*> envp;
+  for (char** v = environ; *v; ++v) {
+    const std::string_view name(*v);
+    if (name.starts_with("OMPI_") || name.starts_with("PMIX_") || name.starts_with("PMI_")) continue;
+    envp.push_back(*v);
+  }
+  envp.push_back(nullptr);
   const std::string log = dir + "/log.txt";
   const pid_t parent = getpid();
   const pid_t pid = fork();
@@ -60,7 +70,7 @@ pid_t spawn_case(const std::string& self, const SweepCase& c, const std::string&
     if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(127);  // the parent is gone already
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || dup2(fd, STDERR_FILENO) < 0) _exit(127);
-    execv(self.c_str(), argv.data());
+    execve(self.c_str(), argv.data(), envp.data());
     _exit(127);
   }
   return pid;

@@ -26,6 +26,7 @@
 #include "run/scene_run.hpp"
 #include "sweep_plan.hpp"
 #include "io/figure_python.hpp"
+#include "parallel/mpi_ranks.hpp"
 
 namespace kolsky {
 
@@ -42,8 +43,7 @@ struct Ranks {
 Ranks start_ranks() {
   Ranks r;
 #ifdef KOLSKY_WITH_MPI
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
-    if (std::getenv(v)) r.mpi = true;
+  r.mpi = started_by_mpi_launcher();
   if (r.mpi) {
     MPI_Init(nullptr, nullptr);
     MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);

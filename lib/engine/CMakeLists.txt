@@ -11,6 +11,7 @@ add_library(kolsky_engine
   wall_contacts.cpp
   integration.cpp
   energy_sampling.cpp
+  rank_halo.cpp
 )
 target_include_directories(kolsky_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(kolsky_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -20,19 +20,25 @@ void Simulation<D>::contact_forces() {
   // Each pair adds to both particles, onto forces and torques that start from zero (the store starts
   // so, and integrate() leaves them so after using them); blocks in two colours keep the order of the
   // sums fixed (force_blocks.hpp). On a step the ledger samples, the blocks also add up what the
-  // pairs store (pair_energy.hpp), instead of the sample reading the whole list again.
+  // pairs store (pair_energy.hpp), instead of the sample reading the whole list again. A rank runs
+  // its own blocks and, between the colours, passes up what its last block put on the next rank's.
+  const auto [first, last] = rank_blocks_;
+  const auto between = [this] { pass_ghost_forces(); };
   auto run = [&]<bool Energy>() {
     if constexpr (D == 3 && Shear) {
-      force_blocks_.for_each_in_two_colours([&](std::size_t b) { batched_force_block<Bonds, Energy>(b); });
+      force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { batched_force_block<Bonds, Energy>(b); }, between);
     } else if (Bonds && !bonds.plastic_stretch_m.empty()) {
-      force_blocks_.for_each_in_two_colours([&](std::size_t b) { scalar_force_block<Bonds, Shear, true, Energy>(b); });
+      force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { scalar_force_block<Bonds, Shear, true, Energy>(b); },
+                                            between);
     } else {
-      force_blocks_.for_each_in_two_colours([&](std::size_t b) { scalar_force_block<Bonds, Shear, false, Energy>(b); });
+      force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { scalar_force_block<Bonds, Shear, false, Energy>(b); },
+                                            between);
     }
   };
   const bool energy = pipeline.runs_at("energy_ledger", step);
   if (energy) run.template operator()<true>();
   else run.template operator()<false>();
+  share_block_sums(contact_block_sums_);
   PairEnergySum stored;
   for (const auto& acc : contact_block_sums_) {  // in block order: the same sum for any thread count
     ledger.friction_J += acc.friction_J;

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "block_reduce.hpp"
 #include "contact_formulas.hpp"
 #include "damped_leapfrog.hpp"
+#include "sums_in_blocks.hpp"
 #include "wall_shape.hpp"
 
 namespace kolsky {
@@ -16,7 +16,6 @@ namespace kolsky {
 
 template <int D>
 void Simulation<D>::sample_energy() {
-  const std::size_t n = particles.size();
   const auto& P = particles;
   const double dt = dt_s;
   const bool rot = needs_rotation_;
@@ -25,12 +24,11 @@ void Simulation<D>::sample_energy() {
   // Kinetic: 1/2 m v(n-1/2).v(n+1/2) with v(n+1/2) as the integrator will compute it. When damping
   // runs inside integrate(), this step's forces are damped here on a copy as integrate() will damp
   // them, and what that dissipates is booked now (integrate() then books nothing this step), so the
-  // sample sees the ledger of the whole step. Both sums keep the blocks of block_sum.
+  // sample sees the ledger of the whole step. Both sums keep the blocks of sum_in_blocks.
   struct KineticAcc {
     double kinetic = 0.0, damping = 0.0;
   };
-  const KineticAcc k_acc = block_reduce<KineticAcc>(
-      n,
+  const KineticAcc k_acc = sum_in_blocks<KineticAcc>(
       [&](std::size_t b, std::size_t e, KineticAcc& out) {
         double s = 0.0, damping = 0.0;
         for (std::size_t i = b; i < e; ++i) {
@@ -70,19 +68,26 @@ void Simulation<D>::sample_energy() {
   // ledger samples), otherwise by a pass over the list here; one definition, pair_energy.hpp.
   PairEnergySum a = pair_energy_step_ == step ? pair_energy_ : pair_energy_by_pass();
   for (const auto& w : walls) {
-    with_wall_shape(w, [&]<class Surface>() {
-      Vec normal;
-      for (int i : w.candidates) {
-        const double r = P.radius[i];
-        const double overlap = r + w.bedding(static_cast<std::size_t>(i)) - Surface::distance(w, P.position[i], normal);
-        if (overlap <= 0.0 && !w.is_glued(static_cast<std::size_t>(i))) continue;
-        const double kn = Surface::normal_stiffness(w, r);
-        a.normal_J += contact::spring_energy(kn, overlap);
-        if (w.frictional())
-          a.shear_J += contact::spring_energy_from_force(Dim<D>::norm2(w.shear_force_N[i]), contact::shear_stiffness(w.nu_c, kn));
-        a.max_overlap = std::max(a.max_overlap, overlap / r);
-      }
-    });
+    // The wall's candidates are in index order: a block's are a contiguous run of them.
+    const auto& cand = w.candidates;
+    a.add(with_wall_shape(w, [&]<class Surface>() {
+      return sum_in_blocks<PairEnergySum>(
+          [&](std::size_t b, std::size_t e, PairEnergySum& acc) {
+            Vec normal;
+            for (auto c = std::lower_bound(cand.begin(), cand.end(), static_cast<int>(b)); c != cand.end() && *c < static_cast<int>(e); ++c) {
+              const int i = *c;
+              const double r = P.radius[i];
+              const double overlap = r + w.bedding(static_cast<std::size_t>(i)) - Surface::distance(w, P.position[i], normal);
+              if (overlap <= 0.0 && !w.is_glued(static_cast<std::size_t>(i))) continue;
+              const double kn = Surface::normal_stiffness(w, r);
+              acc.normal_J += contact::spring_energy(kn, overlap);
+              if (w.frictional())
+                acc.shear_J += contact::spring_energy_from_force(Dim<D>::norm2(w.shear_force_N[i]), contact::shear_stiffness(w.nu_c, kn));
+              acc.max_overlap = std::max(acc.max_overlap, overlap / r);
+            }
+          },
+          [](PairEnergySum& t, const PairEnergySum& part) { t.add(part); });
+    }));
   }
   ledger.elastic_normal_J = a.normal_J;
   ledger.elastic_shear_J = a.shear_J;
@@ -99,8 +104,7 @@ template <int D>
 PairEnergySum Simulation<D>::pair_energy_by_pass() const {
   const auto& P = particles;
   auto pass = [&]<bool Shear>() {
-    return block_reduce<PairEnergySum>(
-        P.size(),
+    return sum_in_blocks<PairEnergySum>(
         [&](std::size_t b, std::size_t e, PairEnergySum& acc) {
           for (std::size_t i = b; i < e; ++i)
             for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {

@@ -32,16 +32,21 @@ class ForceBlocks {
   std::size_t begin(std::size_t b) const { return b * size_; }
   std::size_t end(std::size_t b) const { return std::min(particles_, (b + 1) * size_); }
 
-  // f(block) for every block, even blocks first, then odd; blocks of one colour run in parallel.
-  template <class F>
-  void for_each_in_two_colours(F&& f) const {
-    const long nb = static_cast<long>(count_);
-    const bool parallel = particles_ > kParallelMin && nb > 2;
+  // f(block) for the blocks [first, last), even blocks first, then odd; blocks of one colour run in
+  // parallel, and `between()` runs once, on one thread, when the even ones are done.
+  template <class F, class Between>
+  void for_each_in_two_colours(std::size_t first, std::size_t last, F&& f, Between&& between) const {
+    const long b0 = static_cast<long>(first), b1 = static_cast<long>(last);
+    const bool parallel = particles_ > kParallelMin && b1 - b0 > 2;
 #pragma omp parallel if (parallel)
     for (long colour = 0; colour < 2; ++colour) {
 #pragma omp for schedule(static)
-      for (long b = colour; b < nb; b += 2) f(static_cast<std::size_t>(b));
+      for (long b = b0 + ((b0 + colour) & 1); b < b1; b += 2) f(static_cast<std::size_t>(b));
       // implicit barrier: the odd blocks start only when every even block is done
+      if (colour == 0) {
+#pragma omp single
+        between();
+      }
     }
   }
 

@@ -4,23 +4,22 @@
 #include <algorithm>
 #include <cmath>
 
-#include "block_reduce.hpp"
 #include "damped_leapfrog.hpp"
+#include "sums_in_blocks.hpp"
 
 namespace kolsky {
 
 template <int D>
 void Simulation<D>::gravity_force() {
-  const std::size_t n = particles.size();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) particles.force[i] += particles.mass[i] * gravity_m_s2;
+  const std::size_t b = rank_first_particle(), e = rank_end_particle();
+#pragma omp parallel for schedule(static) if (e - b > kParallelMin)
+  for (std::size_t i = b; i < e; ++i) particles.force[i] += particles.mass[i] * gravity_m_s2;
 }
 
 template <int D>
 void Simulation<D>::damp_free_spheres() {
   // The damping pass of a specimen with rigid clumps: their members are damped with their body
   // (rigid_clump_forces), which needs the damped forces of the free spheres before integration.
-  const std::size_t n = particles.size();
   auto& P = particles;
   const double a = damping_alpha, dt = dt_s;
   double* __restrict F = P.force.data()->data();  // D doubles per particle
@@ -28,8 +27,7 @@ void Simulation<D>::damp_free_spheres() {
   const double* __restrict im = P.inv_mass.data();
   const double* __restrict iI = P.inv_inertia.data();
   const bool rot = needs_rotation_;
-  ledger.damping_J += block_sum(n, [&](std::size_t b, std::size_t e) {
-    double sum = 0.0;
+  ledger.damping_J += sum_in_blocks<double>([&](std::size_t b, std::size_t e, double& sum) {
     for (std::size_t i = b; i < e; ++i) {
       if (im[i] == 0.0) continue;  // damped with its rigid body
       const double h = 0.5 * dt * im[i];
@@ -42,8 +40,7 @@ void Simulation<D>::damp_free_spheres() {
       }
       sum += particle;
     }
-    return sum;
-  });
+  }, [](double& total, double part) { total += part; });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -53,7 +50,7 @@ template <int D>
 template <bool Damped, bool Rotation>
 void Simulation<D>::integrate() {
   // Leapfrog update, after Cundall damping of the same particle when Damped (the damping sum is
-  // kept in the blocks of block_sum, so it is the same for any thread count). It also measures the
+  // kept in the blocks of sum_in_blocks, so it is the same for any thread count). It also measures the
   // largest displacement since the last pair-list rebuild, so the neighbours stage does not read
   // every position again, and it leaves the forces and torques it has used at zero, where the next
   // force stage starts its sums (no pass of its own for that). Lanes: damped_leapfrog.hpp.
@@ -68,8 +65,7 @@ void Simulation<D>::integrate() {
                               P.inv_inertia.data(),
                               reference_position_.data()->data()};
   const double dt = dt_s, alpha = damping_alpha;
-  const LeapfrogSums sums = block_reduce<LeapfrogSums>(
-      P.size(),
+  const LeapfrogSums sums = sum_in_blocks<LeapfrogSums>(
       [&](std::size_t b, std::size_t e, LeapfrogSums& out) {
         out = damped_leapfrog<D, Dim<D>::rot_dofs, Damped, Rotation>(b, e, arrays, dt, alpha);
       },
@@ -80,6 +76,7 @@ void Simulation<D>::integrate() {
   if constexpr (Damped)
     if (damping_booked_step_ != step) ledger.damping_J += sums.damping_J;  // else booked by the sample
   max_displacement2_ = sums.max_d2;
+  pass_halo_spheres();
 }
 
 template <int D>
@@ -95,14 +92,13 @@ void Simulation<D>::rigid_clump_integrate() {
 
 template <int D>
 void Simulation<D>::gravity_work() {
-  const std::size_t n = particles.size();
   const auto& P = particles;
   const double dt = dt_s;
-  ledger.work_body_J += block_sum(n, [&](std::size_t b, std::size_t e) {
-    double s = 0.0;
-    for (std::size_t i = b; i < e; ++i) s += P.mass[i] * gravity_m_s2.dot(P.velocity[i]) * dt;
-    return s;
-  });
+  ledger.work_body_J += sum_in_blocks<double>(
+      [&](std::size_t b, std::size_t e, double& s) {
+        for (std::size_t i = b; i < e; ++i) s += P.mass[i] * gravity_m_s2.dot(P.velocity[i]) * dt;
+      },
+      [](double& total, double part) { total += part; });
 }
 
 template <int D>

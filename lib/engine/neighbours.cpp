@@ -60,6 +60,7 @@ template <int D>
 void Simulation<D>::update_neighbours() {
   const double max_d = std::sqrt(max_displacement2_);  // measured by the integrator
   if (2.0 * max_d > skin_m || max_d + wall_travel_since_rebuild_ > skin_m) {
+    share_state();  // split over ranks: each rebuilds the whole list from the whole state
     rebuild_pairs();
     const double limit = critical_dt();
     if (dt_s > limit) {
@@ -211,6 +212,25 @@ void Simulation<D>::build_force_blocks() {
     for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p)  // 3D rows are two sorted runs
       gap = std::max(gap, static_cast<std::size_t>(pairs.j[p]) - i);
   force_blocks_.build(particles.size(), gap);
+  const std::size_t count = force_blocks_.count();
+  if (!exchange) {
+    rank_cut_ = {0, count};
+    rank_blocks_ = {0, count};
+    return;
+  }
+  std::vector<double> work(count);
+  for (std::size_t b = 0; b < count; ++b) {
+    const std::size_t p0 = force_blocks_.begin(b), p1 = force_blocks_.end(b);
+    work[b] = static_cast<double>(pairs.row_start[p1] - pairs.row_start[p0]) + static_cast<double>(p1 - p0);
+  }
+  try {
+    rank_cut_ = split_blocks(work, exchange->size());
+  } catch (const std::invalid_argument& e) {
+    if (rebuilds == 0) throw;  // the scene's specimen as built: an input error
+    throw SimulationAborted(std::string(e.what()) + " (the pairs reach further than at the start: at step " +
+                            std::to_string(step) + ")");
+  }
+  rank_blocks_ = {rank_cut_[exchange->rank()], rank_cut_[exchange->rank() + 1]};
 }
 
 template void Simulation<2>::seed_pairs_from_bonds();

@@ -44,6 +44,9 @@ void Simulation<D>::initialise() {
         throw std::invalid_argument("bond " + std::to_string(b) + " joins two spheres of rigid clump " +
                                     std::to_string(particles.clump[bonds.i[b]]) +
                                     "; a rigid clump has no bonds inside it");
+    if (exchange && clumps.size() > 0)
+      throw std::invalid_argument("rigid clumps are not split over ranks: run a scene with rigid aggregates on one rank "
+                                  "(several threads), or with breakable aggregates over ranks");
   }
 
   // Shear springs exist if any interface (or wall) has K_s > 0 and either bonds (which carry shear
@@ -73,6 +76,9 @@ void Simulation<D>::initialise() {
                     (needs_shear_ ? "frictional contacts with shear springs" : "normal-only contacts (no shear stiffness)");
   if (D == 3 && needs_shear_)
     law += "; touching pairs " + std::to_string(TouchingPairQueue::kLanes) + " at a time on SIMD lanes";
+  if (exchange)
+    law += "; split over " + std::to_string(exchange->size()) + " ranks, " + std::to_string(rank_blocks_.last - rank_blocks_.first) +
+           " of the " + std::to_string(force_blocks_.count()) + " force blocks here (the rank below passes up its forces on the first)";
   pipeline.add({"contact_forces", law, Hook::forces, with_flags([this]<bool Bonds, bool Shear>() -> StageRun {
                   return [this](std::int64_t) { contact_forces<Bonds, Shear>(); };
                 }, b, needs_shear_)});

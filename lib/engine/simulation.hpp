@@ -2,6 +2,7 @@
 // The state of one DEM run and its step pipeline. Stages are assembled in `initialise()` from what
 // the scene contains (bonds, shear stiffness, friction, walls, damping, gravity), and the 2D/3D
 // choice is the template parameter, so no stage branches on model type per contact.
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -19,6 +20,8 @@
 #include "pair_list.hpp"
 #include "particles.hpp"
 #include "pipeline.hpp"
+#include "rank_exchange.hpp"
+#include "rank_layout.hpp"
 #include "rigid_clumps.hpp"
 #include "wall.hpp"
 
@@ -58,6 +61,9 @@ class Simulation {
   // Mass scaling for quasi-static runs: every mass and moment of inertia times this factor, so the
   // stable step grows by its square root (the platen checks the inertial number it implies).
   double mass_scale = 1.0;
+  // The ranks this run is split over (rank_layout.hpp); null: one rank. Every rank builds the same
+  // scene and steps it; each computes the pairs and spheres of its own blocks.
+  RankExchange* exchange = nullptr;
 
   // --- state ---
   PairList<D> pairs;
@@ -99,6 +105,24 @@ class Simulation {
     return pair_energy_step_ == at_step ? &pair_energy_ : nullptr;
   }
   std::string describe_instability(const std::string& what) const;
+  // A run split over ranks: every rank's spheres, pair states, bond states and wall springs to every
+  // rank, so that each holds the whole state (before a rebuild, and before anything reads the state:
+  // a snapshot, a checkpoint, the final output). Every rank must call it; nothing on one rank. Const:
+  // the run's state is what it was, only the copies of other ranks' parts are brought up to date.
+  void share_state() const;
+  // The same for a few spheres only (a gauge a loading reads every step): their positions, velocities
+  // and spins from the ranks that own them. Every rank must call it with the same slots.
+  void share_spheres(const std::vector<std::int32_t>& slots) const;
+  // The force blocks, and so the spheres, this rank computes (all of them on one rank).
+  BlockRange rank_blocks() const { return rank_blocks_; }
+  std::size_t rank_first_particle() const { return block_first_particle(rank_blocks_.first); }
+  std::size_t rank_end_particle() const { return block_first_particle(rank_blocks_.last); }
+  // What this rank's exchanges took, waiting for the others included: the halo (forces passed up,
+  // spheres passed down), the block sums, the whole state shared.
+  struct ExchangeSeconds {
+    double halo = 0.0, block_sums = 0.0, shared_state = 0.0;
+  };
+  const ExchangeSeconds& exchange_seconds() const { return exchange_seconds_; }
   // The state a step reads that earlier steps wrote, for checkpoints (simulation_state.cpp); restore
   // into a run built from the same scene, after initialise().
   void save_state(StateWriter& out) const;
@@ -109,6 +133,26 @@ class Simulation {
   void transfer_state(Archive& a);  // both directions of save_state / restore_state
   template <bool Bonds, bool Shear>
   void contact_forces();
+  // A sum over the spheres in force blocks (sums_in_blocks.hpp): f(begin, end, Acc&) per block of
+  // this rank, then every block's sum merged in block order.
+  template <class Acc, class BlockFn, class MergeFn>
+  Acc sum_in_blocks(BlockFn&& f, MergeFn&& merge) const;
+  // Each rank's block sums to every rank (nothing on one rank).
+  template <class Acc>
+  void share_block_sums(std::vector<Acc>& per_block) const {
+    if (!exchange) return;
+    const ScopedSeconds timed(exchange_seconds_.block_sums);
+    std::vector<std::size_t> offset(rank_cut_.size());
+    for (std::size_t r = 0; r < offset.size(); ++r) offset[r] = rank_cut_[r] * sizeof(Acc);
+    exchange->share_ranges(per_block.data(), offset);
+  }
+  std::size_t block_first_particle(std::size_t b) const { return std::min(particles.size(), force_blocks_.begin(b)); }
+  std::size_t rank_particles() const { return rank_end_particle() - rank_first_particle(); }
+  // Between the two colours of the force stage: the forces this rank's last block put on the next
+  // rank's first block go up to it (rank_layout.hpp).
+  void pass_ghost_forces();
+  // After the leapfrog: this rank's first block moved, and the rank below reads it.
+  void pass_halo_spheres();
   // What one force block adds to the ledger and the broken-bond counts; summed in block order.
   struct ContactBlock {
     double friction_J = 0.0;
@@ -150,6 +194,9 @@ class Simulation {
   // resident (pair_remap.hpp keeps room to grow), so memory_bytes() counts this many.
   std::size_t pairs_touched_ = 0;
   ForceBlocks force_blocks_;
+  BlockRange rank_blocks_;               // this rank's blocks
+  std::vector<std::size_t> rank_cut_;    // each rank's first block, and the block count
+  mutable ExchangeSeconds exchange_seconds_;
   std::vector<ContactBlock> contact_block_sums_;
   std::vector<Vec> reference_position_;
   double wall_travel_since_rebuild_ = 0.0;

@@ -5,10 +5,11 @@
 // Coulomb cone).
 #include "simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
-#include "block_reduce.hpp"
 #include "contact_law.hpp"
+#include "sums_in_blocks.hpp"
 #include "wall_shape.hpp"
 
 namespace kolsky {
@@ -29,11 +30,11 @@ void Simulation<D>::wall_forces() {
     [[maybe_unused]] const bool along_axis_only = w.grips_along_axis_only && w.shape == WallShape::roller;
     // Friction per wall: a scene may mix frictional walls (a pinned support) with frictionless ones.
     const auto forces = [&]<class Surface, bool Frictional>() {
-      return block_reduce<Acc>(
-        cand.size(),
+      // The candidates are in index order: a block's are a contiguous run of them.
+      return sum_in_blocks<Acc>(
         [&](std::size_t b, std::size_t e, Acc& a) {
-          for (std::size_t c = b; c < e; ++c) {
-            const int i = cand[c];
+          for (auto c = std::lower_bound(cand.begin(), cand.end(), static_cast<int>(b)); c != cand.end() && *c < static_cast<int>(e); ++c) {
+            const int i = *c;
             const double r = P.radius[i], bed = w.bedding(static_cast<std::size_t>(i));
             Vec normal;
             double overlap, kn;

@@ -15,4 +15,4 @@ add_library(kolsky_run
   specimen_command.cpp
 )
 target_include_directories(kolsky_run PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/..)  # the generated run/version.hpp
-target_link_libraries(kolsky_run PUBLIC kolsky_specimen kolsky_engine kolsky_io)
+target_link_libraries(kolsky_run PUBLIC kolsky_specimen kolsky_engine kolsky_parallel kolsky_io)

@@ -71,6 +71,10 @@ class Loading {
   // Attributes of the end snapshot (e.g. strain and stress), and snapshots of its own (peak, ...).
   virtual std::vector<std::pair<std::string, double>> end_attributes() const { return {}; }
   virtual std::vector<std::pair<std::string, const Snapshot*>> snapshots() const { return {}; }
+  // Whether its stages or columns read spheres at the samples (gauges, crack lengths, momentum). A
+  // run split over ranks then shares the whole state before each sample; one that reads only its
+  // walls and bars says false and is spared that.
+  virtual bool reads_spheres_at_samples() const { return true; }
   // Everything it accumulated since attach() that later steps or finish() read (peaks, curves,
   // snapshots, bars' waves): written into a checkpoint, and read back into a loading built and
   // attached from the same scene, so that the resumed run goes on bit for bit (checkpoint.hpp).

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "interrupt.hpp"
 #include "io/run_file_reader.hpp"
 #include "output_lock.hpp"
+#include "parallel/mpi_ranks.hpp"
 #include "io/csv_field.hpp"  // join_overrides: a run names the variant it was
 #include "io/output_error.hpp"
 #include "io/run_file.hpp"
@@ -35,15 +37,20 @@ std::optional<std::int64_t> completed_run_step(const std::string& path) {
   }
 }
 
+// A run split over ranks (engine/rank_layout.hpp) runs this on every rank: each builds the scene and
+// steps it, the collective steps (sharing the state for a snapshot, a checkpoint, the end) are taken
+// by all, and rank 0 alone writes the output directory and speaks.
 template <int D>
-int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ostream& out, std::ostream& err) {
+int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExchange* ranks, std::ostream& out,
+                  std::ostream& err) {
+  const bool writer = !ranks || ranks->rank() == 0;
   const EngineScene& scene = parsed.engine;
   // A large specimen takes a while to generate: say so before it starts.
   if (!request.quiet && scene.particles.kind == "generate" && scene.particles.estimated_spheres > 2e5)
     err << "generating about " << std::lround(scene.particles.estimated_spheres) << " spheres (about "
         << std::lround(scene.particles.estimated_spheres * bytes_per_sphere(D) / 1e6) << " MB)...\n"
         << std::flush;
-  SceneRun<D> run(parsed);
+  SceneRun<D> run(parsed, ranks);
   auto& sim = run.sim;
   auto& rec = run.recorder;
   const auto& rep = run.specimen;
@@ -59,13 +66,21 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   if (dir.empty()) dir = scene.output_directory;
   if (dir.empty()) dir = std::filesystem::path("out") / std::filesystem::path(scene.path).stem();
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
+  if (writer) std::filesystem::create_directories(dir, ec);
+  if (ec || (writer && !std::filesystem::is_directory(dir)))
     throw InputError("output directory " + dir.string() + ": cannot be created (" + ec.message() + ")");
   // One writer per directory, from before anything is read or written there until the end.
-  const OutputLock lock(dir);
+  std::optional<OutputLock> lock;
+  if (writer) lock.emplace(dir);
   std::vector<std::string> notes;
-  if (!lock.takeover().empty()) notes.push_back("took over " + dir.string() + " from a writer that ended without releasing it (" + lock.takeover() + ")");
+  if (lock && !lock->takeover().empty())
+    notes.push_back("took over " + dir.string() + " from a writer that ended without releasing it (" + lock->takeover() + ")");
+  if (ranks) {  // rank 0 holds the directory: the others may read it from here on
+    ranks->max(0.0);
+    if (!std::filesystem::is_directory(dir))
+      throw InputError("output directory " + dir.string() + ": not seen from rank " + std::to_string(ranks->rank()) +
+                       " (a split run's ranks read checkpoints there: it must be on a file system they share)");
+  }
   const std::string h5 = (dir / "run.h5").string(), csv = (dir / "series.csv").string();
 
   // A resumed run is rebuilt from the scene, then given the checkpoint's state; the initial state,
@@ -84,7 +99,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
       }
       notes.push_back("no checkpoint in " + dir.string() + ": starting from step 0");
     }
-  } else {
+  } else if (writer) {
     remove_checkpoints(dir);  // of an earlier run there: they are not of this one
   }
   const std::int64_t first_step = sim.step;
@@ -98,6 +113,8 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
                 : std::string())
         << "\n";
 
+  if (!initial) initial = take_snapshot(sim);  // on every rank: a collective step on a split run
+  if (!writer) initial.reset();
   RunFile file;
   std::vector<std::pair<std::string, double>> numbers = {
       {"seed", static_cast<double>(scene.seed)}, {"threads", static_cast<double>(omp_get_max_threads())},
@@ -107,7 +124,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   if (resumed) numbers.push_back({"resumed_from_step", static_cast<double>(resumed->step)});
   if (loading)
     for (const auto& a : loading->start_attributes()) numbers.push_back(a);
-  file.create(h5,
+  if (writer) file.create(h5,
               {{"version", kVersion}, {"git_revision", kGitRevision}, {"instruction_set", kInstructionSet},
                {"scene_path", scene.path}, {"dimension", std::to_string(D)}, {"loading", parsed.loading_name},
                {"overrides", join_overrides(request.overrides)}},
@@ -118,13 +135,16 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   rec.run_file_reserve_bytes = final_output_bytes(sim);
   if (run.reinforcement) rec.run_file_reserve_bytes += run.reinforcement->expected_bytes(2 * scene.samples);
   try {
-    file.reserve(rec.run_file_reserve_bytes);
-    write_specimen(file, sim);
-    if (!initial) initial = take_snapshot(sim);
-    write_snapshot(file, "initial", *initial);
+    if (writer) {
+      file.reserve(rec.run_file_reserve_bytes);
+      write_specimen(file, sim);
+      write_snapshot(file, "initial", *initial);
+    }
     initial.reset();  // written: a large specimen's copy need not stay for the whole run
-    file.start_series();
-    rec.open(&file, csv);
+    if (writer) {
+      file.start_series();
+      rec.open(&file, csv);
+    }
   } catch (const OutputError& e) {
     try {
       file.close();
@@ -138,9 +158,15 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   const auto& cp = scene.checkpoint;
   run.runner.checkpoints = {cp.every_steps, cp.interval_wall_s, cp.on_signal,
                             [&, path = checkpoint_path(dir)](double wall_s) {
-                              write_checkpoint(path, run, identity, wall_before + wall_s);
+                              sim.share_state();
+                              if (writer) write_checkpoint(path, run, identity, wall_before + wall_s);
                             }};
-  if (!request.quiet) err << run.header() << std::flush;
+  if (!request.quiet) {
+    err << run.header();
+    if (ranks) err << "split over " << ranks->size() << " ranks: " << sim.rank_blocks().last - sim.rank_blocks().first
+                   << " of the force blocks on rank 0 (engine/rank_layout.hpp)\n";
+    err << std::flush;
+  }
 
   RunResult res = run.runner.run();
   const double part_seconds = res.wall_seconds;
@@ -148,7 +174,24 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   // An interrupted run keeps its checkpoints to resume from, and so does one whose output failed
   // (free the space, then resume); a finished one, or one the watchdog stopped, needs none.
   const bool resumable = res.status.rfind("aborted: interrupted", 0) == 0 || !res.output_error.empty();
-  if (!resumable) remove_checkpoints(dir);
+  if (!resumable && writer) remove_checkpoints(dir);
+  // Split over ranks, the output failed on rank 0 while the others stepped on: rank 0 keeps what it
+  // wrote (the series so far, as any run whose output failed) and ends them all.
+  if (ranks && !res.output_error.empty()) {
+    if (writer) {
+      try {
+        rec.close(res.status);
+        file.close_series();
+        file.set_text_attribute("/meta", "status", res.status);
+        file.close();
+      } catch (const OutputError&) {
+      }
+      err << "kolsky: " << res.output_error << " (the run stopped at step " << sim.step << "; what was written before is kept)\n"
+          << std::flush;
+    }
+    ranks->abort(1);
+  }
+  sim.share_state();  // every rank's part of the final state, for rank 0 to write
   // From here every write is attempted even when one fails (a full disk: what was reserved must
   // do); the first failure is the run's output error.
   std::string output_error = res.output_error;
@@ -159,6 +202,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
       if (output_error.empty()) output_error = e.what();
     }
   };
+  if (!writer) return res.aborted() ? 3 : 0;
   attempt([&] { rec.close(res.status); });
   attempt([&] { file.close_series(); });
   attempt([&] { file.reserve(rec.run_file_reserve_bytes); });
@@ -199,6 +243,12 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
   const double engine_bytes = static_cast<double>(sim.memory_bytes());
   out << "  engine memory " << engine_bytes / 1e6 << " MB ("
       << (sim.particles.size() ? engine_bytes / static_cast<double>(sim.particles.size()) : 0.0) << " bytes per sphere)\n";
+  if (ranks && part_steps > 0) {
+    const auto& x = sim.exchange_seconds();
+    out << "  split over " << ranks->size() << " ranks; rank 0's exchanges per step: halo " << 1e3 * x.halo / part_steps
+        << " ms, block sums " << 1e3 * x.block_sums / part_steps << " ms, shared state " << 1e3 * x.shared_state / part_steps
+        << " ms (" << 100.0 * (x.halo + x.block_sums + x.shared_state) / std::max(part_seconds, 1e-9) << " % of the run)\n";
+  }
   for (const auto& l : lines) out << l << "\n";
   out << broken_fractions_line(sim) << "\n";
   std::int64_t nb = 0;
@@ -220,24 +270,46 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, std::ost
 }  // namespace
 
 int run_scene(const RunRequest& request, std::ostream& out, std::ostream& err) {
+  // Launched on several MPI ranks, the run is split over them: rank 0 writes and speaks, and a rank
+  // that cannot go on ends them all (the others would wait for it) with its exit status.
+  std::unique_ptr<RankExchange> ranks;
+  std::ostream silent(nullptr);
+  const auto speaking = [&](std::ostream& s) -> std::ostream& { return !ranks || ranks->rank() == 0 ? s : silent; };
+  const auto end = [&](int status) {
+    if (ranks && status != 0) {
+      out << std::flush;
+      err << std::flush;
+      ranks->abort(status);
+    }
+    return status;
+  };
   try {
     if (request.threads > 0) omp_set_num_threads(request.threads);
     install_interrupt_handlers();  // Ctrl-C or a batch system's SIGTERM ends the run with its output kept
+    try {
+      ranks = start_launched_ranks();
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());
+    }
     const ParsedScene parsed = parse_scene(request.scene_path, request.overrides);
-    return parsed.engine.dimension == 2 ? run_dimension<2>(parsed, request, out, err)
-                                        : run_dimension<3>(parsed, request, out, err);
+    const int status = parsed.engine.dimension == 2
+                           ? run_dimension<2>(parsed, request, ranks.get(), speaking(out), speaking(err))
+                           : run_dimension<3>(parsed, request, ranks.get(), speaking(out), speaking(err));
+    // A run the watchdog or a signal stopped stopped on every rank at the same step: no abort.
+    return status == 3 ? status : end(status);
   } catch (const InputError& e) {
-    err << "kolsky: " << e.what() << "\n";
-    return 2;
+    speaking(err) << "kolsky: " << e.what() << "\n";
+    return end(2);
   } catch (const SimulationAborted& e) {
     // Stopped while setting up (e.g. the SHPB bars' run before the pulse reaches the specimen):
     // nothing was recorded yet, so nothing is written.
-    out << "run STOPPED before the specimen was loaded: " << e.what() << "\n";
-    return 3;
+    speaking(out) << "run STOPPED before the specimen was loaded: " << e.what() << "\n";
+    return end(3);
   } catch (const std::exception& e) {
     // Output failures (disk full, file removed): what was flushed stays readable.
-    err << "kolsky: run failed: " << e.what() << "\n";
-    return 1;
+    err << "kolsky: run failed" << (ranks ? " on rank " + std::to_string(ranks->rank()) : std::string()) << ": " << e.what()
+        << "\n";
+    return end(1);
   }
 }
 

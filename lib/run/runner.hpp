@@ -74,6 +74,11 @@ class Runner {
     const int most_threads = omp_get_max_threads();
     ThreadGovernor governor(adapt_threads ? most_threads : 1);
     const auto since = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+    // Split over ranks, every rank must stop, and write a checkpoint, at the same step: what one rank
+    // saw (a signal, its clock) is agreed on every 256 steps (RankExchange::max).
+    RankExchange* const ranks = sim_.exchange;
+    const auto agreed = [ranks](double mine) { return ranks ? ranks->max(mine) : mine; };
+    const bool show = progress && (!ranks || ranks->rank() == 0);
     auto checkpoint = [&](std::chrono::steady_clock::time_point now) {
       checkpoints.write(since(t0, now));
       last_checkpoint = now;
@@ -87,7 +92,9 @@ class Runner {
           res.stop_reason = *why;
           break;
         }
-        if (const int sig = interrupt_signal().load(std::memory_order_relaxed)) [[unlikely]] {
+        int sig = interrupt_signal().load(std::memory_order_relaxed);
+        if (ranks) sig = (sim_.step & 255) == 0 ? static_cast<int>(agreed(sig)) : 0;
+        if (sig) [[unlikely]] {
           res.status = std::string("aborted: interrupted by ") + signal_name(sig) + " at step " + std::to_string(sim_.step);
           if (checkpoints.write && checkpoints.on_signal) {
             checkpoint(std::chrono::steady_clock::now());
@@ -102,10 +109,10 @@ class Runner {
             checkpoint(std::chrono::steady_clock::now());
           } else if (checkpoints.interval_wall_s > 0.0 && (sim_.step & 255) == 0) {
             const auto now = std::chrono::steady_clock::now();
-            if (since(last_checkpoint, now) >= checkpoints.interval_wall_s) checkpoint(now);
+            if (agreed(since(last_checkpoint, now) >= checkpoints.interval_wall_s ? 1.0 : 0.0) > 0.0) checkpoint(now);
           }
         }
-        if (progress && (sim_.step & 255) == 0) {
+        if (show && (sim_.step & 255) == 0) {
           const auto now = std::chrono::steady_clock::now();
           const double interval = since(last, now);
           if (interval >= (tty ? 0.5 : progress_interval_s)) {
@@ -127,7 +134,7 @@ class Runner {
       res.status = std::string("aborted: output failed: ") + e.what();
       res.output_error = e.what();
     }
-    if (progress && tty) std::fprintf(stderr, "\n");
+    if (show && tty) std::fprintf(stderr, "\n");
     governor.finish();
     res.threads = adapt_threads ? governor.account() : std::to_string(most_threads) + (most_threads > 1 ? " threads" : " thread");
     res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -57,7 +57,7 @@ ParsedScene parse_scene(const std::string& path, const std::vector<std::string>&
 }
 
 template <int D>
-SceneRun<D>::SceneRun(const ParsedScene& scene) {
+SceneRun<D>::SceneRun(const ParsedScene& scene, RankExchange* ranks) {
   const auto& e = scene.engine;
   time_step_rule_ = e.time_step_rule;
   specimen = build_specimen<D>(e, sim);
@@ -68,6 +68,7 @@ SceneRun<D>::SceneRun(const ParsedScene& scene) {
     else loading = scene.loading->build_3d(context);
     loading->add_to(sim);
   }
+  sim.exchange = ranks;
   try {
     sim.initialise();
   } catch (const std::invalid_argument& err) {
@@ -89,6 +90,12 @@ SceneRun<D>::SceneRun(const ParsedScene& scene) {
   sim.sample_every = e.sample_every ? *e.sample_every
                                     : std::max<std::int64_t>(1, static_cast<std::int64_t>((expected ? *expected : 2e5) / e.samples));
   sim.pipeline.find("energy_ledger")->every = sim.sample_every;
+  // Split over ranks, a sample that reads spheres (a loading's gauges, the bars' record) reads the
+  // whole state: shared first, before the stages of the sample that read it.
+  if (ranks && ((loading && loading->reads_spheres_at_samples()) || !specimen.bars.empty()))
+    sim.pipeline.add({"share_state", "the run is split over " + std::to_string(ranks->size()) +
+                                         " ranks and the samples read spheres: every rank's state to every rank",
+                      Hook::sample, [this](std::int64_t) { sim.share_state(); }, sim.sample_every});
 
   install_watchdog(sim);
   add_engine_columns(sim, recorder);

@@ -32,7 +32,8 @@ ParsedScene parse_scene(const std::string& path, const std::vector<std::string>&
 template <int D>
 class SceneRun {
  public:
-  explicit SceneRun(const ParsedScene& scene);
+  // `ranks`: the ranks the run is split over (engine/rank_layout.hpp), or null for one.
+  explicit SceneRun(const ParsedScene& scene, RankExchange* ranks = nullptr);
   Simulation<D> sim;
   SpecimenReport specimen;
   std::unique_ptr<Loading<D>> loading;  // null without a loading section

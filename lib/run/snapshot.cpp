@@ -4,6 +4,7 @@ namespace kolsky {
 
 template <int D>
 Snapshot take_snapshot(const Simulation<D>& sim) {
+  sim.share_state();  // a run split over ranks: every rank's spheres and bonds (a collective step)
   const auto& P = sim.particles;
   const std::size_t n = P.size();
   Snapshot s;

@@ -1,0 +1,154 @@
+// The engine's side of a run split over ranks (rank_layout.hpp): the forces passed up between the
+// colours, the spheres passed down after the leapfrog, and the whole state shared when it is read.
+#include <cstring>
+
+#include "simulation.hpp"
+
+namespace kolsky {
+
+namespace {
+
+// Each rank's [begin, end) of `v` (offsets in elements) to every rank.
+template <class T>
+void share_by_range(RankExchange& ex, std::vector<T>& v, const std::vector<std::size_t>& element_offset) {
+  std::vector<std::size_t> bytes(element_offset.size());
+  for (std::size_t r = 0; r < bytes.size(); ++r) bytes[r] = element_offset[r] * sizeof(T);
+  ex.share_ranges(v.data(), bytes);
+}
+
+template <class T>
+void append(std::vector<char>& out, const T& value) {
+  const auto at = out.size();
+  out.resize(at + sizeof(T));
+  std::memcpy(out.data() + at, &value, sizeof(T));
+}
+
+template <class T>
+T take(const char*& in) {
+  T value;
+  std::memcpy(&value, in, sizeof(T));
+  in += sizeof(T);
+  return value;
+}
+
+}  // namespace
+
+template <int D>
+void Simulation<D>::pass_ghost_forces() {
+  if (!exchange) return;
+  const ScopedSeconds timed(exchange_seconds_.halo);
+  const auto [first, last] = rank_blocks_;
+  const std::size_t up0 = block_first_particle(last), up1 = last < force_blocks_.count() ? force_blocks_.end(last) : up0;
+  const std::size_t own0 = block_first_particle(first), own1 = first > 0 ? force_blocks_.end(first) : own0;
+  auto& F = particles.force;
+  auto& T = particles.torque;
+  exchange->pass_up(F.data() + up0, (up1 - up0) * sizeof(Vec), F.data() + own0, (own1 - own0) * sizeof(Vec));
+  if (needs_rotation_)
+    exchange->pass_up(T.data() + up0, (up1 - up0) * sizeof(Ang), T.data() + own0, (own1 - own0) * sizeof(Ang));
+  // Those spheres are the next rank's: their forces start from zero there, and here at the next step.
+  for (std::size_t i = up0; i < up1; ++i) {
+    F[i] = Vec::Zero();
+    T[i] = Dim<D>::zero_ang();
+  }
+}
+
+template <int D>
+void Simulation<D>::pass_halo_spheres() {
+  if (!exchange) return;
+  const ScopedSeconds timed(exchange_seconds_.halo);
+  const auto [first, last] = rank_blocks_;
+  const std::size_t own0 = block_first_particle(first), own1 = first > 0 ? force_blocks_.end(first) : own0;
+  const std::size_t up0 = block_first_particle(last), up1 = last < force_blocks_.count() ? force_blocks_.end(last) : up0;
+  auto pass = [&](auto& field) {
+    using T = typename std::remove_reference_t<decltype(field)>::value_type;
+    exchange->pass_down(field.data() + own0, (own1 - own0) * sizeof(T), field.data() + up0, (up1 - up0) * sizeof(T));
+  };
+  pass(particles.position);
+  pass(particles.velocity);
+  if (needs_rotation_) pass(particles.angular_velocity);
+}
+
+template <int D>
+void Simulation<D>::share_state() const {
+  if (!exchange) return;
+  const ScopedSeconds timed(exchange_seconds_.shared_state);
+  auto& self = const_cast<Simulation&>(*this);  // other ranks' parts only (see the declaration)
+  auto& particles = self.particles;
+  auto& pairs = self.pairs;
+  auto& bonds = self.bonds;
+  auto& walls = self.walls;
+  const std::size_t R = rank_cut_.size() - 1;
+  std::vector<std::size_t> sphere(R + 1), pair(R + 1);
+  for (std::size_t r = 0; r <= R; ++r) {
+    sphere[r] = block_first_particle(rank_cut_[r]);
+    pair[r] = static_cast<std::size_t>(pairs.row_start[sphere[r]]);
+  }
+  share_by_range(*exchange, particles.position, sphere);
+  share_by_range(*exchange, particles.velocity, sphere);
+  if (needs_rotation_) share_by_range(*exchange, particles.angular_velocity, sphere);
+  share_by_range(*exchange, pairs.bond, pair);
+  if (needs_shear_) share_by_range(*exchange, pairs.shear_force_N, pair);
+  for (auto& w : walls) {
+    if (!w.shear_force_N.empty()) share_by_range(*exchange, w.shear_force_N, sphere);
+    if (!w.glued.empty()) share_by_range(*exchange, w.glued, sphere);
+  }
+  // The bonds of this rank's rows: what their law changed (breaks; U_0 and stretch when they yield).
+  const bool plastic = !bonds.plastic_stretch_m.empty();
+  std::vector<char> mine;
+  for (std::size_t p = pair[exchange->rank()]; p < pair[exchange->rank() + 1]; ++p) {
+    const auto code = pairs.bond[p];
+    if (code == PairList<D>::kNoBond) continue;
+    const std::int32_t b = code >= 0 ? code : PairList<D>::broken_index(code);
+    append(mine, b);
+    append(mine, bonds.step_broken[b]);
+    append(mine, bonds.failure[b]);
+    if (plastic) {
+      append(mine, bonds.initial_overlap_m[b]);
+      append(mine, bonds.plastic_stretch_m[b]);
+    }
+  }
+  const std::vector<char> all = exchange->gather_all(mine);
+  for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
+    const auto b = take<std::int32_t>(in);
+    bonds.step_broken[b] = take<std::int64_t>(in);
+    bonds.failure[b] = take<FailureMode>(in);
+    if (plastic) {
+      bonds.initial_overlap_m[b] = take<double>(in);
+      bonds.plastic_stretch_m[b] = take<double>(in);
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::share_spheres(const std::vector<std::int32_t>& slots) const {
+  if (!exchange) return;
+  const ScopedSeconds timed(exchange_seconds_.shared_state);
+  auto& P = const_cast<Simulation&>(*this).particles;  // other ranks' spheres only (as share_state)
+  const auto own0 = static_cast<std::int32_t>(rank_first_particle()), own1 = static_cast<std::int32_t>(rank_end_particle());
+  std::vector<char> mine;
+  for (const auto i : slots)
+    if (i >= own0 && i < own1) {
+      append(mine, i);
+      append(mine, P.position[i]);
+      append(mine, P.velocity[i]);
+      append(mine, P.angular_velocity[i]);
+    }
+  const std::vector<char> all = exchange->gather_all(mine);
+  for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
+    const auto i = take<std::int32_t>(in);
+    P.position[i] = take<Vec>(in);
+    P.velocity[i] = take<Vec>(in);
+    P.angular_velocity[i] = take<Ang>(in);
+  }
+}
+
+template void Simulation<2>::pass_ghost_forces();
+template void Simulation<3>::pass_ghost_forces();
+template void Simulation<2>::pass_halo_spheres();
+template void Simulation<3>::pass_halo_spheres();
+template void Simulation<2>::share_spheres(const std::vector<std::int32_t>&) const;
+template void Simulation<3>::share_spheres(const std::vector<std::int32_t>&) const;
+template void Simulation<2>::share_state() const;
+template void Simulation<3>::share_state() const;
+
+}  // namespace kolsky

@@ -1,0 +1,26 @@
+#pragma once
+// The sums of a step over particles (kinetic energy, damping work, wall forces, ...), in the force
+// blocks of force_blocks.hpp: each block summed serially, the block sums added in block order. The
+// result depends on the cut only, so it is the same for any thread count; and a run split over
+// ranks by whole blocks (rank_layout.hpp) adds the same block sums in the same order.
+#include <vector>
+
+#include "simulation.hpp"
+
+namespace kolsky {
+
+template <int D>
+template <class Acc, class BlockFn, class MergeFn>
+Acc Simulation<D>::sum_in_blocks(BlockFn&& f, MergeFn&& merge) const {
+  const long first = static_cast<long>(rank_blocks_.first), last = static_cast<long>(rank_blocks_.last);
+  std::vector<Acc> partial(force_blocks_.count());
+#pragma omp parallel for schedule(static) if (rank_particles() > kParallelMin && last - first > 1)
+  for (long b = first; b < last; ++b)
+    f(force_blocks_.begin(static_cast<std::size_t>(b)), force_blocks_.end(static_cast<std::size_t>(b)), partial[b]);
+  share_block_sums(partial);
+  Acc total{};
+  for (const auto& p : partial) merge(total, p);
+  return total;
+}
+
+}  // namespace kolsky

@@ -1,0 +1,145 @@
+#include "mpi_ranks.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#ifdef KOLSKY_WITH_MPI
+#define OMPI_SKIP_MPICXX 1  // the C interface only: no C++ bindings to link
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+#endif
+
+namespace kolsky {
+
+namespace {
+
+// What OpenMPI's mpirun, MPICH/Hydra and Slurm's srun set in each rank's environment.
+constexpr const char* kLauncherVariables[] = {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"};
+
+#ifdef KOLSKY_WITH_MPI
+
+int checked_count(std::size_t bytes, const char* what) {
+  if (bytes > static_cast<std::size_t>(INT_MAX))
+    throw std::runtime_error(std::string(what) + ": " + std::to_string(bytes) + " bytes in one message, above MPI's int count");
+  return static_cast<int>(bytes);
+}
+
+class MpiExchange final : public RankExchange {
+ public:
+  MpiExchange() {
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised) {
+      MPI_Init(nullptr, nullptr);
+      owns_mpi_ = true;
+    }
+    MPI_Comm_dup(MPI_COMM_WORLD, &comm_);  // the run's own messages, apart from anyone else's
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+  }
+  ~MpiExchange() override {
+    MPI_Comm_free(&comm_);
+    if (owns_mpi_) MPI_Finalize();
+  }
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+
+  void share_ranges(void* data, const std::vector<std::size_t>& byte_offset) override {
+    char* base = static_cast<char*>(data);
+    if (byte_offset.back() <= static_cast<std::size_t>(INT_MAX)) {
+      std::vector<int> count(size_), displ(size_);
+      for (int r = 0; r < size_; ++r) {
+        count[r] = static_cast<int>(byte_offset[r + 1] - byte_offset[r]);
+        displ[r] = static_cast<int>(byte_offset[r]);
+      }
+      MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, base, count.data(), displ.data(), MPI_BYTE, comm_);
+      return;
+    }
+    // Beyond int offsets: each rank's range from it, in pieces MPI's counts can hold.
+    constexpr std::size_t piece = std::size_t{1} << 30;
+    for (int r = 0; r < size_; ++r)
+      for (std::size_t at = byte_offset[r]; at < byte_offset[r + 1]; at += piece) {
+        const std::size_t n = std::min(piece, byte_offset[r + 1] - at);
+        MPI_Bcast(base + at, static_cast<int>(n), MPI_BYTE, r, comm_);
+      }
+  }
+
+  void pass_up(const void* send, std::size_t send_bytes, void* receive, std::size_t receive_bytes) override {
+    pass(send, send_bytes, rank_ + 1, receive, receive_bytes, rank_ - 1);
+  }
+  void pass_down(const void* send, std::size_t send_bytes, void* receive, std::size_t receive_bytes) override {
+    pass(send, send_bytes, rank_ - 1, receive, receive_bytes, rank_ + 1);
+  }
+
+  std::vector<char> gather_all(const std::vector<char>& mine) override {
+    int n = checked_count(mine.size(), "gather_all");
+    std::vector<int> count(size_), displ(size_);
+    MPI_Allgather(&n, 1, MPI_INT, count.data(), 1, MPI_INT, comm_);
+    std::size_t total = 0;
+    for (int r = 0; r < size_; ++r) {
+      displ[r] = checked_count(total, "gather_all");
+      total += static_cast<std::size_t>(count[r]);
+    }
+    std::vector<char> all(total);
+    MPI_Allgatherv(mine.data(), n, MPI_BYTE, all.data(), count.data(), displ.data(), MPI_BYTE, comm_);
+    return all;
+  }
+
+  [[noreturn]] void abort(int status) override {
+    MPI_Abort(comm_, status);
+    std::_Exit(status);  // MPI_Abort does not return; the compiler cannot know
+  }
+
+  double max(double value) override {
+    double result = value;
+    MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    return result;
+  }
+
+ private:
+  void pass(const void* send, std::size_t send_bytes, int to, void* receive, std::size_t receive_bytes, int from) {
+    const int dest = to >= 0 && to < size_ ? to : MPI_PROC_NULL;
+    const int source = from >= 0 && from < size_ ? from : MPI_PROC_NULL;
+    MPI_Sendrecv(send, dest == MPI_PROC_NULL ? 0 : checked_count(send_bytes, "halo"), MPI_BYTE, dest, 0, receive,
+                 source == MPI_PROC_NULL ? 0 : checked_count(receive_bytes, "halo"), MPI_BYTE, source, 0, comm_,
+                 MPI_STATUS_IGNORE);
+  }
+
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  int rank_ = 0, size_ = 1;
+  bool owns_mpi_ = false;
+};
+
+#endif
+
+int launcher_world_size() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_NTASKS"})
+    if (const char* s = std::getenv(v)) return std::atoi(s);
+  return 0;  // not said before MPI starts
+}
+
+}  // namespace
+
+bool started_by_mpi_launcher() {
+  for (const char* v : kLauncherVariables)
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+std::unique_ptr<RankExchange> start_launched_ranks() {
+  if (!started_by_mpi_launcher() || launcher_world_size() == 1) return nullptr;
+#ifdef KOLSKY_WITH_MPI
+  auto ex = std::make_unique<MpiExchange>();
+  if (ex->size() == 1) return nullptr;
+  return ex;
+#else
+  throw std::runtime_error("launched on " + std::to_string(launcher_world_size()) +
+                           " MPI ranks, but this kolsky was built without MPI (install libopenmpi-dev and rebuild), "
+                           "so it cannot split a run over them");
+#endif
+}
+
+}  // namespace kolsky

@@ -1,0 +1,194 @@
+// A run split over MPI ranks (engine/rank_layout.hpp): the cut of the force blocks, and runs of each
+// loading on 2 and 4 ranks (mpirun, oversubscribed on this machine) that end bit-identical to the
+// same run on one rank: series, final state and snapshots, byte for byte. A split run stopped by a
+// signal resumes from its checkpoint on another rank count, bit-identical too.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <numeric>
+#include <random>
+#include <thread>
+
+#include "engine/rank_layout.hpp"
+#include "run/checkpoint.hpp"
+#include "run_files.hpp"
+#include "support.hpp"
+
+using namespace kolsky;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool have_mpirun() { return std::system("command -v mpirun > /dev/null 2>&1") == 0; }
+
+// `kolsky run SCENE -o DIR -q --threads 1 ARGS...` on `ranks` ranks (mpirun for more than one),
+// its output into DIR.log; returns the child's pid.
+pid_t spawn_on_ranks(int ranks, const std::string& scene, const std::string& dir, const std::vector<std::string>& args) {
+  fs::create_directories(fs::path(dir).parent_path());
+  const std::string log = dir + ".log";
+  std::vector<std::string> all;
+  if (ranks > 1) all = {"mpirun", "-np", std::to_string(ranks), "--oversubscribe"};
+  for (const std::string& a : {std::string(KOLSKY_BINARY), std::string("run"), scene, std::string("-o"), dir, std::string("-q"),
+                               std::string("--threads"), std::string("1")})
+    all.push_back(a);
+  all.insert(all.end(), args.begin(), args.end());
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI runs as root
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    std::_Exit(127);
+  }
+  return child;
+}
+
+int wait_status(pid_t child) {
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// SCENE on one rank, then on 2 and 4: every run file equal to the first.
+void check_split_runs(const std::string& scene, const std::vector<std::string>& sets) {
+  if (!have_mpirun()) {
+    WARN("mpirun not installed: runs split over ranks are not tested");
+    return;
+  }
+  const auto dir = test::temp_dir("split");
+  REQUIRE(wait_status(spawn_on_ranks(1, scene, dir + "/one", sets)) == 0);
+  for (int ranks : {2, 4}) {
+    const std::string part = dir + "/ranks-" + std::to_string(ranks);
+    const int status = wait_status(spawn_on_ranks(ranks, scene, part, sets));
+    INFO(ranks << " ranks: " << test::slurp(part + ".log"));
+    REQUIRE(status == 0);
+    CHECK(test::require_identical_runs(dir + "/one", part) > 20);
+  }
+  fs::remove_all(dir);
+}
+
+const std::string kCases = std::string(KOLSKY_SOURCE_DIR) + "/cases";
+
+}  // namespace
+
+TEST_CASE("the force blocks are cut at odd blocks, two at least on every rank but the first, near equal work", "[ranks]") {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> work(0.5, 1.5);
+  for (int ranks = 1; ranks <= 6; ++ranks)
+    for (std::size_t blocks : {std::size_t(2 * ranks - 1), std::size_t(8 * ranks), std::size_t(101)}) {
+      if (blocks < static_cast<std::size_t>(2 * ranks - 1)) continue;
+      std::vector<double> w(blocks);
+      for (auto& x : w) x = work(random);
+      const auto cut = split_blocks(w, ranks);
+      INFO(ranks << " ranks, " << blocks << " blocks");
+      REQUIRE(cut.size() == static_cast<std::size_t>(ranks) + 1);
+      CHECK(cut.front() == 0);
+      CHECK(cut.back() == blocks);
+      const double total = std::accumulate(w.begin(), w.end(), 0.0);
+      for (int r = 1; r < ranks; ++r) {
+        CHECK(cut[r] % 2 == 1);                             // the rank below writes this block in the first colour only
+        CHECK(cut[r] >= (r == 1 ? 1 : cut[r - 1] + 2));      // every rank has its blocks
+        CHECK(cut[r] <= blocks - 1);
+      }
+      // With room to choose (8 blocks a rank and more), each cut is within two blocks of its equal
+      // share (one for the parity, one for the block the share falls in): work within 4 x 1.5.
+      if (blocks >= std::size_t(8 * ranks))
+        for (int r = 0; r < ranks; ++r) {
+          const double mine = std::accumulate(w.begin() + cut[r], w.begin() + cut[r + 1], 0.0);
+          CHECK(std::abs(mine - total / ranks) <= 4 * 1.5);
+        }
+    }
+  CHECK_THROWS_WITH(split_blocks(std::vector<double>(6, 1.0), 4), Catch::Contains("too few for 4 ranks") && Catch::Contains("at most 3 ranks"));
+  CHECK(split_blocks(std::vector<double>(1, 1.0), 1) == std::vector<std::size_t>{0, 1});
+}
+
+TEST_CASE("a 2D platen run split over 2 and 4 ranks ends bit-identical to one rank", "[ranks]") {
+  check_split_runs(kCases + "/compression/small-2d.toml", {});
+}
+
+TEST_CASE("a 3D platen run (touching pairs on SIMD lanes) split over 2 and 4 ranks ends bit-identical", "[ranks]") {
+  check_split_runs(kCases + "/compression/cube-3d.toml", {});
+}
+
+TEST_CASE("an SHPB run with its bars split over 2 and 4 ranks ends bit-identical", "[ranks]") {
+  check_split_runs(kCases + "/shpb/small-2d.toml", {});
+}
+
+TEST_CASE("a Brazilian disc whose centre gauge reads spheres at every sample, split over ranks, ends bit-identical", "[ranks]") {
+  check_split_runs(kCases + "/tension/brazilian-2d.toml", {});
+}
+
+TEST_CASE("a beam in a Hopkinson bend rig (crack and momentum from the spheres) split over ranks ends bit-identical", "[ranks]") {
+  check_split_runs(kCases + "/bending/hopkinson-bend-2d.toml", {});
+}
+
+TEST_CASE("a spalling bar (free-end gauge from the spheres, three phases) split over ranks ends bit-identical", "[ranks]") {
+  check_split_runs(kCases + "/tension/spall-2d.toml", {});
+}
+
+TEST_CASE("a split run that cannot be split is refused with exit status 2 and the reason, writing nothing", "[ranks]") {
+  if (!have_mpirun()) {
+    WARN("mpirun not installed: runs split over ranks are not tested");
+    return;
+  }
+  const auto dir = test::temp_dir("split-refused");
+  const std::string scene = kCases + "/compression/small-2d.toml";
+  struct Refusal {
+    int ranks;
+    std::vector<std::string> sets;
+    std::string reason;
+  };
+  // The small plate has 8 force blocks: 4 ranks at most (every rank but the first needs two).
+  for (const auto& [ranks, sets, reason] :
+       {Refusal{5, {}, "8 force blocks, too few for 5 ranks"},
+        Refusal{2, {"--set", "concrete.aggregates=rigid"}, "rigid clumps are not split over ranks"}}) {
+    const std::string out = dir + "/ranks-" + std::to_string(ranks);
+    const int status = wait_status(spawn_on_ranks(ranks, scene, out, sets));
+    const std::string log = test::slurp(out + ".log");
+    INFO(log);
+    CHECK(status == 2);
+    CHECK_THAT(log, Catch::Contains(reason));
+    CHECK_FALSE(fs::exists(out + "/run.h5"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a split run stopped by SIGTERM resumes from its checkpoint on another rank count, bit-identical", "[ranks][checkpoint]") {
+  if (!have_mpirun()) {
+    WARN("mpirun not installed: runs split over ranks are not tested");
+    return;
+  }
+  const auto dir = test::temp_dir("split-resume");
+  const std::string scene = kCases + "/compression/small-2d.toml";
+  // At 2 1/s the run takes some 30,000 steps: the signal arrives well before its end.
+  const std::vector<std::string> sets = {"--set", "checkpoint.every_steps=100000", "--set", "platen.strain_rate=2"};
+  REQUIRE(wait_status(spawn_on_ranks(1, scene, dir + "/whole", sets)) == 0);
+  const pid_t child = spawn_on_ranks(2, scene, dir + "/parts", sets);
+  for (int k = 0; k < 6000 && !(fs::exists(dir + "/parts/series.csv") && fs::file_size(dir + "/parts/series.csv") > 20000); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(child, SIGTERM);  // mpirun passes it to both ranks; they agree on the step to stop at
+  wait_status(child);
+  INFO(test::slurp(dir + "/parts.log"));
+  const auto progress = checkpoint_progress(dir + "/parts");
+  REQUIRE(progress);
+  CHECK(progress->step > 0);
+  CHECK_THAT(test::slurp(dir + "/parts/series.csv"), Catch::Contains("# run aborted: interrupted by SIGTERM"));
+  std::vector<std::string> resume = sets;
+  resume.push_back("--resume");
+  REQUIRE(wait_status(spawn_on_ranks(4, scene, dir + "/parts", resume)) == 0);
+  CHECK_THAT(test::slurp(dir + "/parts.log"), Catch::Contains("after resuming at step " + std::to_string(progress->step)));
+  CHECK(test::require_identical_runs(dir + "/whole", dir + "/parts") > 20);
+  fs::remove_all(dir);
+}
