@@ -32,9 +32,9 @@ for round in $(seq 1 "$rounds"); do
     mps=$(sed -n 's/.*(\([0-9.e+-]*\) M particle-steps\/s.*/\1/p' <<<"$log")
     n=$(awk -v m="$mps" -v s="$steps" -v w="$wall" 'BEGIN{printf "%d", m * 1e6 * w / s + 0.5}')
     ns=$(awk -v m="$mps" 'BEGIN{printf "%.1f", 1e3 / m}')
-    halo=$(sed -n 's/.*exchanges per step: halo \([0-9.e+-]*\) ms.*/\1/p' <<<"$log")
-    sums=$(sed -n 's/.*block sums \([0-9.e+-]*\) ms.*/\1/p' <<<"$log")
-    state=$(sed -n 's/.*shared state \([0-9.e+-]*\) ms.*/\1/p' <<<"$log")
+    halo=$(sed -n 's/.*): halo \([0-9.e+-]*-[0-9.e+-]*\) ms.*/\1/p' <<<"$log")
+    sums=$(sed -n 's/.*block sums \([0-9.e+-]*-[0-9.e+-]*\) ms.*/\1/p' <<<"$log")
+    state=$(sed -n 's/.*shared state \([0-9.e+-]*-[0-9.e+-]*\) ms.*/\1/p' <<<"$log")
     printf "| %s | %s x %s | %s | %s | %s | %s | %s | %s | %s |\n" "$round" "$ranks" "$threads" "$n" "$steps" "$wall" "$ns" \
       "${halo:--}" "${sums:--}" "${state:--}"
     if [ "$config" != "1 1" ] && ! cmp -s "$work/r$round-1-1/series.csv" "$out/series.csv"; then

@@ -1,8 +1,11 @@
 #pragma once
-// Two runs' output directories compared byte for byte: every dataset of run.h5 (the wall-clock
-// timings of /pipeline aside) and series.csv. For the tests that claim bit-identical runs
-// (checkpoints, thread and rank counts).
+// Runs in child processes, and two runs' output directories compared byte for byte: every dataset
+// of run.h5 (the wall-clock timings of /pipeline aside) and series.csv. For the tests that claim
+// bit-identical runs (checkpoints, thread and rank counts).
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -14,6 +17,31 @@ namespace kolsky::test {
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// `argv` (a path, or a program on PATH) in a child process (exec: OpenMP's threads do not survive a
+// fork), its stdout and stderr appended to `log`; returns the child's pid.
+inline pid_t spawn_logged(std::vector<std::string> argv, const std::string& log) {
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    std::vector<char*> args;
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    std::_Exit(127);
+  }
+  return child;
+}
+
+// The child's exit status, or 128 + the signal that ended it.
+inline int wait_status(pid_t child) {
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 inline int visit_dataset(hid_t, const char* name, const H5O_info_t* info, void* data) {

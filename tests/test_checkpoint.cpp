@@ -27,6 +27,7 @@ using namespace kolsky;
 using test::require_identical_runs;
 using test::raw;
 using test::slurp;
+using test::wait_status;
 namespace fs = std::filesystem;
 
 namespace {
@@ -36,32 +37,12 @@ const std::string kSmallShpb = std::string(KOLSKY_SOURCE_DIR) + "/cases/shpb/sma
 const std::string kCube = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/cube-3d.toml";
 const std::string kNotchedBeam = std::string(KOLSKY_SOURCE_DIR) + "/cases/bending/notched-mortar-2d.toml";
 
-// `kolsky run SCENE -o DIR ARGS...` in a child process (exec: OpenMP's threads do not survive a
-// fork), its output into DIR.log.
+// `kolsky run SCENE -o DIR ARGS...` in a child process, its output into DIR.log.
 pid_t spawn_run(const std::string& scene, const std::string& dir, const std::vector<std::string>& args) {
   fs::create_directories(fs::path(dir).parent_path());
-  const std::string log = dir + ".log";
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    std::vector<std::string> all = {KOLSKY_BINARY, "run", scene, "-o", dir, "-q"};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(KOLSKY_BINARY, argv.data());
-    std::_Exit(127);
-  }
-  return child;
-}
-
-int wait_status(pid_t child) {
-  int status = 0;
-  waitpid(child, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  std::vector<std::string> all = {KOLSKY_BINARY, "run", scene, "-o", dir, "-q"};
+  all.insert(all.end(), args.begin(), args.end());
+  return test::spawn_logged(all, dir + ".log");
 }
 
 // The step of DIR's latest checkpoint, or -1 while there is none.

@@ -2,10 +2,7 @@
 // loading on 2 and 4 ranks (mpirun, oversubscribed on this machine) that end bit-identical to the
 // same run on one rank: series, final state and snapshots, byte for byte. A split run stopped by a
 // signal resumes from its checkpoint on another rank count, bit-identical too.
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -21,6 +18,7 @@
 #include "support.hpp"
 
 using namespace kolsky;
+using test::wait_status;
 namespace fs = std::filesystem;
 
 namespace {
@@ -31,45 +29,26 @@ bool have_mpirun() { return std::system("command -v mpirun > /dev/null 2>&1") ==
 // its output into DIR.log; returns the child's pid.
 pid_t spawn_on_ranks(int ranks, const std::string& scene, const std::string& dir, const std::vector<std::string>& args) {
   fs::create_directories(fs::path(dir).parent_path());
-  const std::string log = dir + ".log";
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI runs as root
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
   std::vector<std::string> all;
   if (ranks > 1) all = {"mpirun", "-np", std::to_string(ranks), "--oversubscribe"};
   for (const std::string& a : {std::string(KOLSKY_BINARY), std::string("run"), scene, std::string("-o"), dir, std::string("-q"),
                                std::string("--threads"), std::string("1")})
     all.push_back(a);
   all.insert(all.end(), args.begin(), args.end());
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI runs as root
-    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execvp(argv[0], argv.data());
-    std::_Exit(127);
-  }
-  return child;
+  return test::spawn_logged(all, dir + ".log");
 }
 
-int wait_status(pid_t child) {
-  int status = 0;
-  waitpid(child, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-// SCENE on one rank, then on 2 and 4: every run file equal to the first.
-void check_split_runs(const std::string& scene, const std::vector<std::string>& sets) {
+// SCENE on one rank, then on each of `rank_counts`: every run file equal to the first.
+void check_split_runs(const std::string& scene, const std::vector<std::string>& sets, const std::vector<int>& rank_counts = {2, 4}) {
   if (!have_mpirun()) {
     WARN("mpirun not installed: runs split over ranks are not tested");
     return;
   }
   const auto dir = test::temp_dir("split");
   REQUIRE(wait_status(spawn_on_ranks(1, scene, dir + "/one", sets)) == 0);
-  for (int ranks : {2, 4}) {
+  for (int ranks : rank_counts) {
     const std::string part = dir + "/ranks-" + std::to_string(ranks);
     const int status = wait_status(spawn_on_ranks(ranks, scene, part, sets));
     INFO(ranks << " ranks: " << test::slurp(part + ".log"));
@@ -83,12 +62,12 @@ const std::string kCases = std::string(KOLSKY_SOURCE_DIR) + "/cases";
 
 }  // namespace
 
-TEST_CASE("the force blocks are cut at odd blocks, two at least on every rank but the first, near equal work", "[ranks]") {
+TEST_CASE("the force blocks are cut into one range a rank, each within a block of an equal share of the work", "[ranks]") {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> work(0.5, 1.5);
   for (int ranks = 1; ranks <= 6; ++ranks)
-    for (std::size_t blocks : {std::size_t(2 * ranks - 1), std::size_t(8 * ranks), std::size_t(101)}) {
-      if (blocks < static_cast<std::size_t>(2 * ranks - 1)) continue;
+    for (std::size_t blocks : {std::size_t(ranks), std::size_t(8 * ranks), std::size_t(101)}) {
+      if (blocks < static_cast<std::size_t>(ranks)) continue;
       std::vector<double> w(blocks);
       for (auto& x : w) x = work(random);
       const auto cut = split_blocks(w, ranks);
@@ -97,29 +76,27 @@ TEST_CASE("the force blocks are cut at odd blocks, two at least on every rank bu
       CHECK(cut.front() == 0);
       CHECK(cut.back() == blocks);
       const double total = std::accumulate(w.begin(), w.end(), 0.0);
-      for (int r = 1; r < ranks; ++r) {
-        CHECK(cut[r] % 2 == 1);                             // the rank below writes this block in the first colour only
-        CHECK(cut[r] >= (r == 1 ? 1 : cut[r - 1] + 2));      // every rank has its blocks
-        CHECK(cut[r] <= blocks - 1);
-      }
-      // With room to choose (8 blocks a rank and more), each cut is within two blocks of its equal
-      // share (one for the parity, one for the block the share falls in): work within 4 x 1.5.
+      for (int r = 1; r <= ranks; ++r) CHECK(cut[r] > cut[r - 1]);  // every rank has its blocks
+      // With room to choose (8 blocks a rank and more), each cut is the boundary nearest its equal
+      // share, so it is off by at most half a block (0.75) and a rank's work by at most 2 x 0.75.
       if (blocks >= std::size_t(8 * ranks))
         for (int r = 0; r < ranks; ++r) {
           const double mine = std::accumulate(w.begin() + cut[r], w.begin() + cut[r + 1], 0.0);
-          CHECK(std::abs(mine - total / ranks) <= 4 * 1.5);
+          CHECK(std::abs(mine - total / ranks) <= 2 * 0.75);
         }
     }
-  CHECK_THROWS_WITH(split_blocks(std::vector<double>(6, 1.0), 4), Catch::Contains("too few for 4 ranks") && Catch::Contains("at most 3 ranks"));
+  CHECK_THROWS_WITH(split_blocks(std::vector<double>(3, 1.0), 4), Catch::Contains("too few for 4 ranks") && Catch::Contains("at most 3 ranks"));
   CHECK(split_blocks(std::vector<double>(1, 1.0), 1) == std::vector<std::size_t>{0, 1});
 }
 
-TEST_CASE("a 2D platen run split over 2 and 4 ranks ends bit-identical to one rank", "[ranks]") {
-  check_split_runs(kCases + "/compression/small-2d.toml", {});
+// Both have 8 force blocks: 2 and 4 ranks cut them at even blocks (4; 2, 4, 6), 3 ranks at odd ones
+// (3, 5), so both orders of rank_layout.hpp are run.
+TEST_CASE("a 2D platen run split over 2, 3 and 4 ranks ends bit-identical to one rank", "[ranks]") {
+  check_split_runs(kCases + "/compression/small-2d.toml", {}, {2, 3, 4});
 }
 
-TEST_CASE("a 3D platen run (touching pairs on SIMD lanes) split over 2 and 4 ranks ends bit-identical", "[ranks]") {
-  check_split_runs(kCases + "/compression/cube-3d.toml", {});
+TEST_CASE("a 3D platen run (touching pairs on SIMD lanes) split over 2, 3 and 4 ranks ends bit-identical", "[ranks]") {
+  check_split_runs(kCases + "/compression/cube-3d.toml", {}, {2, 3, 4});
 }
 
 TEST_CASE("an SHPB run with its bars split over 2 and 4 ranks ends bit-identical", "[ranks]") {
@@ -150,9 +127,9 @@ TEST_CASE("a split run that cannot be split is refused with exit status 2 and th
     std::vector<std::string> sets;
     std::string reason;
   };
-  // The small plate has 8 force blocks: 4 ranks at most (every rank but the first needs two).
+  // An 8 mm plate of the small case's spheres is one force block: one rank at most.
   for (const auto& [ranks, sets, reason] :
-       {Refusal{5, {}, "8 force blocks, too few for 5 ranks"},
+       {Refusal{2, {"--set", "particles.generate.size=[\"8 mm\", \"8 mm\"]"}, "1 force block, too few for 2 ranks"},
         Refusal{2, {"--set", "concrete.aggregates=rigid"}, "rigid clumps are not split over ranks"}}) {
     const std::string out = dir + "/ranks-" + std::to_string(ranks);
     const int status = wait_status(spawn_on_ranks(ranks, scene, out, sets));

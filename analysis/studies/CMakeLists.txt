@@ -6,9 +6,3 @@ target_include_directories(kolsky_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kolsky_studies PRIVATE KOLSKY_STUDY_SCRIPT="${CMAKE_SOURCE_DIR}/analysis/report/kolsky_study.py"
                                                   KOLSKY_GROUPS_SCRIPT="${CMAKE_SOURCE_DIR}/analysis/report/sweep_groups_figure.py")
 target_link_libraries(kolsky_studies PUBLIC kolsky_analysis)
-# MPI (OpenMPI from Debian) for sweeps across machines; without it `kolsky sweep` runs on one machine.
-find_package(MPI COMPONENTS C)
-if(MPI_C_FOUND)
-  target_compile_definitions(kolsky_studies PRIVATE KOLSKY_WITH_MPI)
-  target_link_libraries(kolsky_studies PRIVATE MPI::MPI_C)
-endif()

@@ -8,11 +8,6 @@
 #include <iostream>
 #include <map>
 
-#ifdef KOLSKY_WITH_MPI
-#define OMPI_SKIP_MPICXX 1  // the C interface only: no C++ bindings to link
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
-#endif
 
 #include "case_pool.hpp"
 #include "io/csv_field.hpp"
@@ -33,41 +28,6 @@ namespace kolsky {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Ranks {
-  int rank = 0, size = 1;
-  bool mpi = false;
-};
-
-// MPI only when a launcher started us (mpirun, srun): a lone `kolsky sweep` must not need one.
-Ranks start_ranks() {
-  Ranks r;
-#ifdef KOLSKY_WITH_MPI
-  r.mpi = started_by_mpi_launcher();
-  if (r.mpi) {
-    MPI_Init(nullptr, nullptr);
-    MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &r.size);
-  }
-#endif
-  return r;
-}
-
-void barrier(const Ranks& r) {
-#ifdef KOLSKY_WITH_MPI
-  if (r.mpi) MPI_Barrier(MPI_COMM_WORLD);
-#else
-  (void)r;
-#endif
-}
-
-void finish_ranks(const Ranks& r) {
-#ifdef KOLSKY_WITH_MPI
-  if (r.mpi) MPI_Finalize();
-#else
-  (void)r;
-#endif
-}
 
 // The sweep's tables: one row per case with its summary and, per group, its DIF against the group's
 // default reference (dif_table.hpp: the slowest completed run that can be quasi-static).
@@ -217,7 +177,7 @@ void draw_groups_figure(const std::string& report_dir, const std::map<std::strin
 }  // namespace
 
 int sweep_command(const SweepOptions& o) {
-  Ranks ranks;
+  LaunchedRanks ranks;
   try {
     SweepPlan plan = read_sweep_plan(o.sweep_path);
     if (o.parallel_runs > 0) plan.parallel_runs = o.parallel_runs;
@@ -232,7 +192,7 @@ int sweep_command(const SweepOptions& o) {
         throw InputError(o.sweep_path + ": case " + c.name + ": " + e.what());
       }
     }
-    ranks = start_ranks();
+    ranks = start_dealt_ranks();
     install_interrupt_handlers();
     fs::create_directories(plan.output_dir);
     std::vector<const SweepCase*> mine;
@@ -250,7 +210,7 @@ int sweep_command(const SweepOptions& o) {
     pool.program = o.program;
     pool.tag = "[rank " + std::to_string(ranks.rank) + "] ";
     run_case_pool(mine, pool);
-    barrier(ranks);
+    wait_for_all(ranks);
     int unfinished = 0;
     if (ranks.rank == 0) {
       unfinished = write_tables(plan);
@@ -273,11 +233,11 @@ int sweep_command(const SweepOptions& o) {
         if (by_group.size() > 1) draw_groups_figure(plan.output_dir + "/report", by_group);
       }
     }
-    finish_ranks(ranks);
+    finish_dealt_ranks(ranks);
     return interrupt_signal().load() || unfinished > 0 ? 3 : 0;
   } catch (const InputError& e) {
     std::cerr << "kolsky: " << e.what() << "\n";
-    finish_ranks(ranks);
+    finish_dealt_ranks(ranks);
     return 2;
   }
 }

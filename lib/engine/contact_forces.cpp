@@ -21,9 +21,10 @@ void Simulation<D>::contact_forces() {
   // so, and integrate() leaves them so after using them); blocks in two colours keep the order of the
   // sums fixed (force_blocks.hpp). On a step the ledger samples, the blocks also add up what the
   // pairs store (pair_energy.hpp), instead of the sample reading the whole list again. A rank runs
-  // its own blocks and, between the colours, passes up what its last block put on the next rank's.
+  // its own blocks and passes the forces on the blocks at its cuts between the colours and after
+  // them (rank_layout.hpp).
   const auto [first, last] = rank_blocks_;
-  const auto between = [this] { pass_ghost_forces(); };
+  const auto between = [this] { pass_cut_forces(0); };
   auto run = [&]<bool Energy>() {
     if constexpr (D == 3 && Shear) {
       force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { batched_force_block<Bonds, Energy>(b); }, between);
@@ -38,6 +39,7 @@ void Simulation<D>::contact_forces() {
   const bool energy = pipeline.runs_at("energy_ledger", step);
   if (energy) run.template operator()<true>();
   else run.template operator()<false>();
+  pass_cut_forces(1);
   share_block_sums(contact_block_sums_);
   PairEnergySum stored;
   for (const auto& acc : contact_block_sums_) {  // in block order: the same sum for any thread count

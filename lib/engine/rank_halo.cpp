@@ -34,21 +34,45 @@ T take(const char*& in) {
 }  // namespace
 
 template <int D>
-void Simulation<D>::pass_ghost_forces() {
+void Simulation<D>::pass_cut_forces(int colour) {
   if (!exchange) return;
   const ScopedSeconds timed(exchange_seconds_.halo);
   const auto [first, last] = rank_blocks_;
-  const std::size_t up0 = block_first_particle(last), up1 = last < force_blocks_.count() ? force_blocks_.end(last) : up0;
-  const std::size_t own0 = block_first_particle(first), own1 = first > 0 ? force_blocks_.end(first) : own0;
+  // The cut below this rank (at its first block) and the one above (the next rank's first block),
+  // as sphere ranges; empty where there is no rank.
+  const std::size_t below0 = block_first_particle(first), below1 = first > 0 ? force_blocks_.end(first) : below0;
+  const std::size_t above0 = block_first_particle(last), above1 = last < force_blocks_.count() ? force_blocks_.end(last) : above0;
+  const bool below_odd = first % 2 == 1, above_odd = last % 2 == 1;
   auto& F = particles.force;
   auto& T = particles.torque;
-  exchange->pass_up(F.data() + up0, (up1 - up0) * sizeof(Vec), F.data() + own0, (own1 - own0) * sizeof(Vec));
-  if (needs_rotation_)
-    exchange->pass_up(T.data() + up0, (up1 - up0) * sizeof(Ang), T.data() + own0, (own1 - own0) * sizeof(Ang));
-  // Those spheres are the next rank's: their forces start from zero there, and here at the next step.
-  for (std::size_t i = up0; i < up1; ++i) {
-    F[i] = Vec::Zero();
-    T[i] = Dim<D>::zero_ang();
+  // send / receive: whether this rank sends the block above (up) or below (down), and receives the
+  // block below (from the rank below) or above.
+  auto pass = [&](bool up, bool send, bool receive) {
+    const std::size_t s0 = up ? above0 : below0, s1 = send ? (up ? above1 : below1) : s0;
+    const std::size_t r0 = up ? below0 : above0, r1 = receive ? (up ? below1 : above1) : r0;
+    auto move = [&](auto& field) {
+      using V = typename std::remove_reference_t<decltype(field)>::value_type;
+      if (up) exchange->pass_up(field.data() + s0, (s1 - s0) * sizeof(V), field.data() + r0, (r1 - r0) * sizeof(V));
+      else exchange->pass_down(field.data() + s0, (s1 - s0) * sizeof(V), field.data() + r0, (r1 - r0) * sizeof(V));
+    };
+    move(F);
+    if (needs_rotation_) move(T);
+  };
+  // The block above, once its forces went up, is the next rank's: its forces start from zero there,
+  // and here at the next step.
+  auto clear_above = [&] {
+    for (std::size_t i = above0; i < above1; ++i) {
+      F[i] = Vec::Zero();
+      T[i] = Dim<D>::zero_ang();
+    }
+  };
+  if (colour == 0) {
+    pass(true, above_odd, below_odd);     // odd cuts: summed from zero by the rank below
+    pass(false, !below_odd, !above_odd);  // even cuts: their own rank's sums, for the rank below to add to
+    if (above_odd) clear_above();
+  } else {
+    pass(true, !above_odd, !below_odd);   // even cuts: back up with the rank below's terms added
+    if (!above_odd) clear_above();
   }
 }
 
@@ -142,8 +166,8 @@ void Simulation<D>::share_spheres(const std::vector<std::int32_t>& slots) const 
   }
 }
 
-template void Simulation<2>::pass_ghost_forces();
-template void Simulation<3>::pass_ghost_forces();
+template void Simulation<2>::pass_cut_forces(int);
+template void Simulation<3>::pass_cut_forces(int);
 template void Simulation<2>::pass_halo_spheres();
 template void Simulation<3>::pass_halo_spheres();
 template void Simulation<2>::share_spheres(const std::vector<std::int32_t>&) const;

@@ -148,9 +148,9 @@ class Simulation {
   }
   std::size_t block_first_particle(std::size_t b) const { return std::min(particles.size(), force_blocks_.begin(b)); }
   std::size_t rank_particles() const { return rank_end_particle() - rank_first_particle(); }
-  // Between the two colours of the force stage: the forces this rank's last block put on the next
-  // rank's first block go up to it (rank_layout.hpp).
-  void pass_ghost_forces();
+  // The forces on the blocks at this rank's cuts, between the two colours of the force stage
+  // (`colour` 0) and after them (1), in the order of rank_layout.hpp.
+  void pass_cut_forces(int colour);
   // After the leapfrog: this rank's first block moved, and the rank below reads it.
   void pass_halo_spheres();
   // What one force block adds to the ledger and the broken-bond counts; summed in block order.

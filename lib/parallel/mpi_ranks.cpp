@@ -123,6 +123,35 @@ int launcher_world_size() {
 
 }  // namespace
 
+LaunchedRanks start_dealt_ranks() {
+  LaunchedRanks r;
+#ifdef KOLSKY_WITH_MPI
+  r.mpi = started_by_mpi_launcher();
+  if (r.mpi) {
+    MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &r.size);
+  }
+#endif
+  return r;
+}
+
+void wait_for_all(const LaunchedRanks& r) {
+#ifdef KOLSKY_WITH_MPI
+  if (r.mpi) MPI_Barrier(MPI_COMM_WORLD);
+#else
+  (void)r;
+#endif
+}
+
+void finish_dealt_ranks(const LaunchedRanks& r) {
+#ifdef KOLSKY_WITH_MPI
+  if (r.mpi) MPI_Finalize();
+#else
+  (void)r;
+#endif
+}
+
 bool started_by_mpi_launcher() {
   for (const char* v : kLauncherVariables)
     if (std::getenv(v)) return true;

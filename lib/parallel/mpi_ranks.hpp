@@ -16,4 +16,14 @@ bool started_by_mpi_launcher();
 // several ranks of a build without MPI.
 std::unique_ptr<RankExchange> start_launched_ranks();
 
+// The ranks of a launch that deals out whole runs (a sweep's cases): MPI initialised when a
+// launcher started the process (a lone process needs none), finalised by finish_dealt_ranks().
+struct LaunchedRanks {
+  int rank = 0, size = 1;
+  bool mpi = false;
+};
+LaunchedRanks start_dealt_ranks();
+void wait_for_all(const LaunchedRanks& ranks);  // a barrier
+void finish_dealt_ranks(const LaunchedRanks& ranks);
+
 }  // namespace kolsky

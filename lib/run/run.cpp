@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -192,6 +193,17 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
     ranks->abort(1);
   }
   sim.share_state();  // every rank's part of the final state, for rank 0 to write
+  // What the exchanges took per step: on the rank that waited least (the slowest: what they cost
+  // it) and on the one that waited most (that, and the wait for the slowest).
+  struct ExchangeSpread {
+    double least = 0.0, most = 0.0;
+  };
+  std::array<ExchangeSpread, 3> spread{};
+  if (ranks) {
+    const auto& x = sim.exchange_seconds();
+    const double mine[3] = {x.halo, x.block_sums, x.shared_state};
+    for (int k = 0; k < 3; ++k) spread[k] = {-ranks->max(-mine[k]), ranks->max(mine[k])};
+  }
   // From here every write is attempted even when one fails (a full disk: what was reserved must
   // do); the first failure is the run's output error.
   std::string output_error = res.output_error;
@@ -244,10 +256,13 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
   out << "  engine memory " << engine_bytes / 1e6 << " MB ("
       << (sim.particles.size() ? engine_bytes / static_cast<double>(sim.particles.size()) : 0.0) << " bytes per sphere)\n";
   if (ranks && part_steps > 0) {
-    const auto& x = sim.exchange_seconds();
-    out << "  split over " << ranks->size() << " ranks; rank 0's exchanges per step: halo " << 1e3 * x.halo / part_steps
-        << " ms, block sums " << 1e3 * x.block_sums / part_steps << " ms, shared state " << 1e3 * x.shared_state / part_steps
-        << " ms (" << 100.0 * (x.halo + x.block_sums + x.shared_state) / std::max(part_seconds, 1e-9) << " % of the run)\n";
+    const auto ms = [&](const ExchangeSpread& s) {
+      std::ostringstream t;
+      t << 1e3 * s.least / part_steps << "-" << 1e3 * s.most / part_steps << " ms";
+      return t.str();
+    };
+    out << "  split over " << ranks->size() << " ranks; exchanges per step, least-most of any rank (the difference: waiting "
+        << "for a slower one): halo " << ms(spread[0]) << ", block sums " << ms(spread[1]) << ", shared state " << ms(spread[2]) << "\n";
   }
   for (const auto& l : lines) out << l << "\n";
   out << broken_fractions_line(sim) << "\n";
