@@ -78,7 +78,7 @@ void Simulation<D>::initialise() {
     law += "; touching pairs " + std::to_string(TouchingPairQueue::kLanes) + " at a time on SIMD lanes";
   if (exchange)
     law += "; split over " + std::to_string(exchange->size()) + " ranks, " + std::to_string(rank_blocks_.last - rank_blocks_.first) +
-           " of the " + std::to_string(force_blocks_.count()) + " force blocks here (the rank below passes up its forces on the first)";
+           " of the " + std::to_string(force_blocks_.count()) + " force blocks here (the forces on a cut's block pass between the colours)";
   pipeline.add({"contact_forces", law, Hook::forces, with_flags([this]<bool Bonds, bool Shear>() -> StageRun {
                   return [this](std::int64_t) { contact_forces<Bonds, Shear>(); };
                 }, b, needs_shear_)});
