@@ -89,7 +89,10 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
   // run from the start takes it when it writes it, not beside the specimen's arrays).
   const CheckpointIdentity identity = checkpoint_identity(parsed, request.overrides);
   std::optional<Snapshot> initial;
-  if (request.resume) initial = take_snapshot(sim);
+  if (request.resume) {
+    initial = take_snapshot(sim);
+    complete_snapshot(sim, *initial);  // on every rank: a collective step on a split run
+  }
   std::optional<CheckpointProgress> resumed;
   if (request.resume) {
     resumed = resume_from_checkpoint(dir, run, identity, notes);
@@ -114,8 +117,18 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
                 : std::string())
         << "\n";
 
-  if (!initial) initial = take_snapshot(sim);  // on every rank: a collective step on a split run
+  if (!initial) {
+    initial = take_snapshot(sim);
+    complete_snapshot(sim, *initial);  // on every rank: a collective step on a split run
+  }
   if (!writer) initial.reset();
+  // A split run's loading holds its snapshots in parts (take_snapshot): whole before they are
+  // checkpointed or written, on every rank.
+  const auto complete_loading_snapshots = [&] {
+    if (loading)
+      for (const auto& [name, snap] : loading->snapshots())  // the loading's own objects, made whole
+        complete_snapshot(sim, const_cast<Snapshot&>(*snap));
+  };
   RunFile file;
   std::vector<std::pair<std::string, double>> numbers = {
       {"seed", static_cast<double>(scene.seed)}, {"threads", static_cast<double>(omp_get_max_threads())},
@@ -160,6 +173,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
   run.runner.checkpoints = {cp.every_steps, cp.interval_wall_s, cp.on_signal,
                             [&, path = checkpoint_path(dir)](double wall_s) {
                               sim.share_state();
+                              complete_loading_snapshots();
                               if (writer) write_checkpoint(path, run, identity, wall_before + wall_s);
                             }};
   if (!request.quiet) {
@@ -193,6 +207,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
     ranks->abort(1);
   }
   sim.share_state();  // every rank's part of the final state, for rank 0 to write
+  complete_loading_snapshots();
   // What the exchanges took per step: on the rank that waited least (the slowest: what they cost
   // it) and on the one that waited most (that, and the wait for the slowest).
   struct ExchangeSpread {

@@ -20,10 +20,21 @@ struct Snapshot {
   std::vector<std::pair<std::string, double>> attributes;  // e.g. strain and stress of a platen test
   std::vector<double> position_m, velocity_m_s, angular_velocity_rad_s;  // 3 per particle (z = 0 in 2D)
   std::vector<std::uint8_t> bond_failure;  // FailureMode per bond (one byte: a large specimen has millions)
+  // On a run split over ranks, the spheres [first, end) this rank owned when it was taken, and the
+  // bonds of their rows, are its part; the rest comes in when it is completed.
+  bool partial = false;
+  std::size_t rank_first_slot = 0, rank_end_slot = 0;
 };
 
+// The run's state now. Split over ranks, this rank's part only: no exchange, so that a peak
+// snapshot, taken at every new peak, costs a copy and no more.
 template <int D>
 Snapshot take_snapshot(const Simulation<D>& sim);
+
+// Every rank's part into `s`, on every rank: a collective step, taken by all ranks before the
+// snapshot is written or checkpointed; nothing for a whole one.
+template <int D>
+void complete_snapshot(const Simulation<D>& sim, Snapshot& s);
 
 // Writes /snapshots/<name>/{position, velocity, angular_velocity, bond_failure} with time and step
 // (and the snapshot's attributes) as attributes of the group.
