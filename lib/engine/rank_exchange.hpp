@@ -4,6 +4,7 @@
 // rank has no exchange at all.
 #include <chrono>
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 namespace kolsky {
@@ -28,6 +29,22 @@ class RankExchange {
   // wait for it at the next exchange).
   [[noreturn]] virtual void abort(int status) = 0;
 };
+
+// Records for gather_all: a value's bytes appended to `out`, and read back in the same order.
+template <class T>
+void append_record(std::vector<char>& out, const T& value) {
+  const auto at = out.size();
+  out.resize(at + sizeof(T));
+  std::memcpy(out.data() + at, &value, sizeof(T));
+}
+
+template <class T>
+T take_record(const char*& in) {
+  T value;
+  std::memcpy(&value, in, sizeof(T));
+  in += sizeof(T);
+  return value;
+}
 
 // Adds the wall seconds of its scope to `total` (what a run's exchanges cost, waits included).
 class ScopedSeconds {

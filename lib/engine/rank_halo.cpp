@@ -1,6 +1,5 @@
 // The engine's side of a run split over ranks (rank_layout.hpp): the forces passed up between the
 // colours, the spheres passed down after the leapfrog, and the whole state shared when it is read.
-#include <cstring>
 
 #include "simulation.hpp"
 
@@ -16,20 +15,6 @@ void share_by_range(RankExchange& ex, std::vector<T>& v, const std::vector<std::
   ex.share_ranges(v.data(), bytes);
 }
 
-template <class T>
-void append(std::vector<char>& out, const T& value) {
-  const auto at = out.size();
-  out.resize(at + sizeof(T));
-  std::memcpy(out.data() + at, &value, sizeof(T));
-}
-
-template <class T>
-T take(const char*& in) {
-  T value;
-  std::memcpy(&value, in, sizeof(T));
-  in += sizeof(T);
-  return value;
-}
 
 }  // namespace
 
@@ -123,22 +108,22 @@ void Simulation<D>::share_state() const {
     const auto code = pairs.bond[p];
     if (code == PairList<D>::kNoBond) continue;
     const std::int32_t b = code >= 0 ? code : PairList<D>::broken_index(code);
-    append(mine, b);
-    append(mine, bonds.step_broken[b]);
-    append(mine, bonds.failure[b]);
+    append_record(mine, b);
+    append_record(mine, bonds.step_broken[b]);
+    append_record(mine, bonds.failure[b]);
     if (plastic) {
-      append(mine, bonds.initial_overlap_m[b]);
-      append(mine, bonds.plastic_stretch_m[b]);
+      append_record(mine, bonds.initial_overlap_m[b]);
+      append_record(mine, bonds.plastic_stretch_m[b]);
     }
   }
   const std::vector<char> all = exchange->gather_all(mine);
   for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
-    const auto b = take<std::int32_t>(in);
-    bonds.step_broken[b] = take<std::int64_t>(in);
-    bonds.failure[b] = take<FailureMode>(in);
+    const auto b = take_record<std::int32_t>(in);
+    bonds.step_broken[b] = take_record<std::int64_t>(in);
+    bonds.failure[b] = take_record<FailureMode>(in);
     if (plastic) {
-      bonds.initial_overlap_m[b] = take<double>(in);
-      bonds.plastic_stretch_m[b] = take<double>(in);
+      bonds.initial_overlap_m[b] = take_record<double>(in);
+      bonds.plastic_stretch_m[b] = take_record<double>(in);
     }
   }
 }
@@ -152,17 +137,17 @@ void Simulation<D>::share_spheres(const std::vector<std::int32_t>& slots) const 
   std::vector<char> mine;
   for (const auto i : slots)
     if (i >= own0 && i < own1) {
-      append(mine, i);
-      append(mine, P.position[i]);
-      append(mine, P.velocity[i]);
-      append(mine, P.angular_velocity[i]);
+      append_record(mine, i);
+      append_record(mine, P.position[i]);
+      append_record(mine, P.velocity[i]);
+      append_record(mine, P.angular_velocity[i]);
     }
   const std::vector<char> all = exchange->gather_all(mine);
   for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
-    const auto i = take<std::int32_t>(in);
-    P.position[i] = take<Vec>(in);
-    P.velocity[i] = take<Vec>(in);
-    P.angular_velocity[i] = take<Ang>(in);
+    const auto i = take_record<std::int32_t>(in);
+    P.position[i] = take_record<Vec>(in);
+    P.velocity[i] = take_record<Vec>(in);
+    P.angular_velocity[i] = take_record<Ang>(in);
   }
 }
 

@@ -1,7 +1,5 @@
 #include "snapshot.hpp"
 
-#include <cstring>
-
 namespace kolsky {
 
 namespace {
@@ -18,20 +16,6 @@ void copy_sphere(const ParticleStore<D>& P, std::size_t slot, Snapshot& s) {
     for (int c = 0; c < 3; ++c) s.angular_velocity_rad_s[3 * k + c] = P.angular_velocity[slot][c];
 }
 
-template <class T>
-void append(std::vector<char>& out, const T& value) {
-  const auto at = out.size();
-  out.resize(at + sizeof(T));
-  std::memcpy(out.data() + at, &value, sizeof(T));
-}
-
-template <class T>
-T take(const char*& in) {
-  T value;
-  std::memcpy(&value, in, sizeof(T));
-  in += sizeof(T);
-  return value;
-}
 
 }  // namespace
 
@@ -64,17 +48,17 @@ void complete_snapshot(const Simulation<D>& sim, Snapshot& s) {
   std::vector<char> mine;
   for (std::size_t slot = s.rank_first_slot; slot < s.rank_end_slot; ++slot) {
     const std::size_t k = static_cast<std::size_t>(sim.particles.id[slot]);
-    append(mine, static_cast<std::uint64_t>(k));
-    for (int c = 0; c < 3; ++c) append(mine, s.position_m[3 * k + c]);
-    for (int c = 0; c < 3; ++c) append(mine, s.velocity_m_s[3 * k + c]);
-    for (int c = 0; c < 3; ++c) append(mine, s.angular_velocity_rad_s[3 * k + c]);
+    append_record(mine, static_cast<std::uint64_t>(k));
+    for (int c = 0; c < 3; ++c) append_record(mine, s.position_m[3 * k + c]);
+    for (int c = 0; c < 3; ++c) append_record(mine, s.velocity_m_s[3 * k + c]);
+    for (int c = 0; c < 3; ++c) append_record(mine, s.angular_velocity_rad_s[3 * k + c]);
   }
   const auto bond_mark = mine.size();
   for (std::size_t b = 0; b < s.bond_failure.size(); ++b) {
     const auto i = static_cast<std::size_t>(sim.bonds.i[b]);
     if (i >= s.rank_first_slot && i < s.rank_end_slot) {
-      append(mine, static_cast<std::uint64_t>(b));
-      append(mine, s.bond_failure[b]);
+      append_record(mine, static_cast<std::uint64_t>(b));
+      append_record(mine, s.bond_failure[b]);
     }
   }
   // Spheres and bonds as two gathers: a record's kind is then known from where it is.
@@ -82,15 +66,15 @@ void complete_snapshot(const Simulation<D>& sim, Snapshot& s) {
   std::vector<char> bonds(mine.begin() + static_cast<std::ptrdiff_t>(bond_mark), mine.end());
   const std::vector<char> all_spheres = sim.exchange->gather_all(spheres);
   for (const char *in = all_spheres.data(), *e = in + all_spheres.size(); in < e;) {
-    const auto k = static_cast<std::size_t>(take<std::uint64_t>(in));
-    for (int c = 0; c < 3; ++c) s.position_m[3 * k + c] = take<double>(in);
-    for (int c = 0; c < 3; ++c) s.velocity_m_s[3 * k + c] = take<double>(in);
-    for (int c = 0; c < 3; ++c) s.angular_velocity_rad_s[3 * k + c] = take<double>(in);
+    const auto k = static_cast<std::size_t>(take_record<std::uint64_t>(in));
+    for (int c = 0; c < 3; ++c) s.position_m[3 * k + c] = take_record<double>(in);
+    for (int c = 0; c < 3; ++c) s.velocity_m_s[3 * k + c] = take_record<double>(in);
+    for (int c = 0; c < 3; ++c) s.angular_velocity_rad_s[3 * k + c] = take_record<double>(in);
   }
   const std::vector<char> all_bonds = sim.exchange->gather_all(bonds);
   for (const char *in = all_bonds.data(), *e = in + all_bonds.size(); in < e;) {
-    const auto b = static_cast<std::size_t>(take<std::uint64_t>(in));
-    s.bond_failure[b] = take<std::uint8_t>(in);
+    const auto b = static_cast<std::size_t>(take_record<std::uint64_t>(in));
+    s.bond_failure[b] = take_record<std::uint8_t>(in);
   }
   s.partial = false;
   s.rank_first_slot = 0;
