@@ -41,7 +41,7 @@ void append_record(std::vector<char>& out, const T& value) {
 template <class T>
 T take_record(const char*& in) {
   T value;
-  std::memcpy(&value, in, sizeof(T));
+  std::memcpy(static_cast<void*>(&value), in, sizeof(T));  // T is plain data (Eigen's fixed vectors too)
   in += sizeof(T);
   return value;
 }

@@ -1,5 +1,6 @@
-// The engine's side of a run split over ranks (rank_layout.hpp): the forces passed up between the
-// colours, the spheres passed down after the leapfrog, and the whole state shared when it is read.
+// The engine's side of a run split over ranks (rank_layout.hpp): the forces on the blocks at the cuts
+// during the force stage, the spheres passed down after the leapfrog, and the whole state shared
+// when it is read.
 
 #include "simulation.hpp"
 
@@ -15,6 +16,14 @@ void share_by_range(RankExchange& ex, std::vector<T>& v, const std::vector<std::
   ex.share_ranges(v.data(), bytes);
 }
 
+// The spheres of block b at a cut: [begin, end), empty where there is no rank on that side.
+struct CutBlock {
+  std::size_t begin = 0, end = 0;
+};
+CutBlock cut_block(const ForceBlocks& blocks, std::size_t spheres, std::size_t b, bool rank_there) {
+  const std::size_t begin = std::min(spheres, blocks.begin(b));
+  return {begin, rank_there ? blocks.end(b) : begin};
+}
 
 }  // namespace
 
@@ -25,8 +34,8 @@ void Simulation<D>::pass_cut_forces(int colour) {
   const auto [first, last] = rank_blocks_;
   // The cut below this rank (at its first block) and the one above (the next rank's first block),
   // as sphere ranges; empty where there is no rank.
-  const std::size_t below0 = block_first_particle(first), below1 = first > 0 ? force_blocks_.end(first) : below0;
-  const std::size_t above0 = block_first_particle(last), above1 = last < force_blocks_.count() ? force_blocks_.end(last) : above0;
+  const auto [below0, below1] = cut_block(force_blocks_, particles.size(), first, first > 0);
+  const auto [above0, above1] = cut_block(force_blocks_, particles.size(), last, last < force_blocks_.count());
   const bool below_odd = first % 2 == 1, above_odd = last % 2 == 1;
   auto& F = particles.force;
   auto& T = particles.torque;
@@ -66,8 +75,8 @@ void Simulation<D>::pass_halo_spheres() {
   if (!exchange) return;
   const ScopedSeconds timed(exchange_seconds_.halo);
   const auto [first, last] = rank_blocks_;
-  const std::size_t own0 = block_first_particle(first), own1 = first > 0 ? force_blocks_.end(first) : own0;
-  const std::size_t up0 = block_first_particle(last), up1 = last < force_blocks_.count() ? force_blocks_.end(last) : up0;
+  const auto [own0, own1] = cut_block(force_blocks_, particles.size(), first, first > 0);
+  const auto [up0, up1] = cut_block(force_blocks_, particles.size(), last, last < force_blocks_.count());
   auto pass = [&](auto& field) {
     using T = typename std::remove_reference_t<decltype(field)>::value_type;
     exchange->pass_down(field.data() + own0, (own1 - own0) * sizeof(T), field.data() + up0, (up1 - up0) * sizeof(T));

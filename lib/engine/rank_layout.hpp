@@ -40,7 +40,7 @@ inline std::vector<std::size_t> split_blocks(const std::vector<double>& work_per
   for (std::size_t r = 1; r < R; ++r) {
     const double target = prefix[n] * static_cast<double>(r) / static_cast<double>(R);
     std::size_t b = static_cast<std::size_t>(std::lower_bound(prefix.begin(), prefix.end(), target) - prefix.begin());
-    if (b > 0 && (b > n || target - prefix[b - 1] < prefix[b] - target)) --b;
+    if (b > 0 && target - prefix[b - 1] < prefix[b] - target) --b;  // the nearer boundary (b <= n: target < the total)
     cut[r] = std::clamp(b, cut[r - 1] + 1, n - (R - r));
   }
   return cut;
