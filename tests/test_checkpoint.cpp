@@ -16,6 +16,7 @@
 #include <fstream>
 #include <functional>
 #include <random>
+#include <regex>
 #include <thread>
 
 #include "io/checkpoint_file.hpp"
@@ -62,9 +63,16 @@ std::int64_t wait_for_checkpoint(const std::string& dir, std::int64_t after) {
   return -1;
 }
 
+// The steps and stepping seconds a run's log reports ("N steps in T s").
+std::pair<std::int64_t, double> steps_and_seconds(const std::string& log) {
+  std::smatch m;
+  REQUIRE(std::regex_search(log, m, std::regex(R"(([0-9]+) steps in ([0-9.eE+-]+) s)")));
+  return {std::stoll(m[1]), std::stod(m[2])};
+}
+
 // The run of SCENE uninterrupted into DIR/whole (on `threads`), then killed with SIGKILL `kills`
-// times into DIR/parts (each time soon after a new checkpoint, at a random moment), resumed on
-// alternating thread counts, and finished; both ends compared.
+// times into DIR/parts (each time after a new checkpoint, at a random moment before the run could
+// end), resumed on alternating thread counts, and finished; both ends compared.
 // `inspect`, if given, sees the uninterrupted run's directory before it is removed.
 void check_kill_and_resume(const std::string& scene, const std::vector<std::string>& sets, int kills, int threads,
                            std::int64_t every_steps, const std::function<void(const std::string&)>& inspect = {}) {
@@ -79,12 +87,21 @@ void check_kill_and_resume(const std::string& scene, const std::vector<std::stri
     return a;
   };
   REQUIRE(wait_status(spawn_run(scene, dir + "/whole", with_threads(args, threads, false))) == 0);
+  const auto [total_steps, stepping_s] = steps_and_seconds(slurp(dir + "/whole.log"));
+  INFO(total_steps << " steps, a checkpoint every " << every_steps);
+  REQUIRE(kills * every_steps < total_steps);  // each part writes a new checkpoint before the end
   std::mt19937 random(12345);
   std::int64_t last = -1;
   for (int k = 0; k < kills; ++k) {
     const pid_t child = spawn_run(scene, dir + "/parts", with_threads(args, k % 2 ? threads : 3 - threads, k > 0));
     last = wait_for_checkpoint(dir + "/parts", last);
-    std::this_thread::sleep_for(std::chrono::milliseconds(random() % 60));
+    // A random moment up to 60 ms on, but within a quarter of the time the steps left took the
+    // uninterrupted run: a fast machine must not finish the run before the kill (speed here
+    // swings by 2x from minute to minute).
+    const double left_ms = 1e3 * stepping_s * static_cast<double>(total_steps - last) / static_cast<double>(total_steps);
+    const double bound_ms = std::min(60.0, 0.25 * left_ms);
+    std::this_thread::sleep_for(std::chrono::microseconds(
+        static_cast<std::int64_t>(1e3 * bound_ms * std::uniform_real_distribution<double>(0.0, 1.0)(random))));
     kill(child, SIGKILL);
     INFO("part " << k << " (" << slurp(dir + "/parts.log") << ")");
     REQUIRE(wait_status(child) == 128 + SIGKILL);  // killed while running, not ended on its own
