@@ -49,10 +49,17 @@ int main(int argc, char** argv) {
 
   kolsky::SpecimenOptions specimen;
   auto* specimen_cmd = app.add_subcommand(
-      "specimen", "build a scene's specimen and write it as text: spheres.csv, bonds.csv (with each bond's law values), phases.csv");
+      "specimen", "build a scene's specimen and write it as text: spheres.csv, bonds.csv (with each bond's law values), phases.csv; "
+      "or YADE's sphere text, or a LAMMPS data file");
   specimen_cmd->add_option("scene", specimen.scene_path, "scene file (TOML, docs/scene.md)")->required();
   specimen_cmd->add_option("--set", specimen.overrides, "KEY=VALUE over the scene's value (repeatable)")->allow_extra_args(false);
   specimen_cmd->add_option("-o,--output", specimen.output_dir, "output directory (default: out/<scene name>-specimen)");
+  specimen_cmd
+      ->add_option("--format", specimen.formats,
+                   "csv (spheres.csv, bonds.csv, phases.csv), yade (spheres.yade.txt for ymport.textExt, and the CSV files), "
+                   "lammps (specimen.data for read_data, atom_style bpm/sphere); repeatable (default csv)")
+      ->check(CLI::IsMember({"csv", "yade", "lammps"}))
+      ->delimiter(',');
 
   kolsky::ReduceOptions reduce;
   auto* rcmd = app.add_subcommand("reduce", "SHPB data reduction of recorded signals: a kolsky run.h5, or a .toml describing a lab's CSV");

@@ -2,6 +2,8 @@ include(Catch)
 add_executable(kolsky_tests
   main.cpp
   test_contact_law.cpp
+  test_contact_conventions.cpp
+  test_bond_import.cpp
   test_contact_batch.cpp
   test_damped_leapfrog.cpp
   test_collision.cpp

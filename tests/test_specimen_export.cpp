@@ -83,7 +83,7 @@ TEST_CASE("every exported bond has K_n = E_c 2 R_A R_B / (R_A + R_B), K_s = nu_c
   const auto bonds = csv_rows(dir + "/bonds.csv", &bh);
   const auto phases = csv_rows(dir + "/phases.csv", &ph);
   REQUIRE(sh == std::vector<std::string>{"x", "y", "z", "r", "phase", "clump"});
-  REQUIRE(bh == std::vector<std::string>{"i", "j", "interface", "U_0_m", "k_n_N_per_m", "k_s_N_per_m", "tensile_strength_N",
+  REQUIRE(bh == std::vector<std::string>{"i", "j", "interface", "U_0_m", "state", "k_n_N_per_m", "k_s_N_per_m", "tensile_strength_N",
                                          "cohesion_N", "tan_friction"});
   REQUIRE(bonds.size() > 100);
   // The scene's literal values (test::platen_scene): E_c 11.2 GPa, nu_c 0.2, mu_c 18 deg, C 48 MPa, T 24 MPa.
@@ -92,11 +92,12 @@ TEST_CASE("every exported bond has K_n = E_c 2 R_A R_B / (R_A + R_B), K_s = nu_c
     const double ra = std::stod(spheres[std::stoul(b[0])][3]), rb = std::stod(spheres[std::stoul(b[1])][3]);
     const double k_n = E * 2.0 * ra * rb / (ra + rb), r = std::min(ra, rb);
     // 17 significant digits written; the engine's product order may differ by an ulp or two.
-    CHECK(std::stod(b[4]) == Approx(k_n).epsilon(1e-14));
-    CHECK(std::stod(b[5]) == Approx(nu * k_n).epsilon(1e-14));
-    CHECK(std::stod(b[6]) == Approx(T * r * r).epsilon(1e-14));
-    CHECK(std::stod(b[7]) == Approx(C * r * r).epsilon(1e-14));
-    CHECK(std::stod(b[8]) == Approx(tan_mu).epsilon(1e-14));
+    CHECK(b[4] == "intact");
+    CHECK(std::stod(b[5]) == Approx(k_n).epsilon(1e-14));
+    CHECK(std::stod(b[6]) == Approx(nu * k_n).epsilon(1e-14));
+    CHECK(std::stod(b[7]) == Approx(T * r * r).epsilon(1e-14));
+    CHECK(std::stod(b[8]) == Approx(C * r * r).epsilon(1e-14));
+    CHECK(std::stod(b[9]) == Approx(tan_mu).epsilon(1e-14));
     // Bonded by coordination 4.6: pairs closer than 1.5 (R_A + R_B), U_0 = R_A + R_B - d.
     CHECK(std::stod(b[3]) > -0.5 * (ra + rb));
   }

@@ -99,6 +99,13 @@ TEST_CASE("a 3D platen run (touching pairs on SIMD lanes) split over 2, 3 and 4 
   check_split_runs(kCases + "/compression/cube-3d.toml", {}, {2, 3, 4});
 }
 
+TEST_CASE("a 3D platen run under YADE's conventions (tensile breaks delete their contacts) split over 2 ranks ends bit-identical",
+          "[ranks][conventions]") {
+  // A deleted contact's pair changes its bond code and its interface on the rank that owns it; the
+  // bond's break reaches the others through its row, though no pair names the bond any more.
+  check_split_runs(kCases + "/compression/cube-3d.toml", {"--set", "contacts.preset=yade"}, {2});
+}
+
 TEST_CASE("an SHPB run with its bars split over 2 and 4 ranks ends bit-identical", "[ranks]") {
   check_split_runs(kCases + "/shpb/small-2d.toml", {});
 }

@@ -27,7 +27,12 @@ void Simulation<D>::contact_forces() {
   const auto between = [this] { pass_cut_forces(0); };
   auto run = [&]<bool Energy>() {
     if constexpr (D == 3 && Shear) {
-      force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { batched_force_block<Bonds, Energy>(b); }, between);
+      // The conventions the sorting of pairs reads (contact_conventions.hpp): compiled out without them.
+      const auto& c = interfaces.conventions();
+      if (c.signed_broken_reference || c.material_new_contacts)
+        force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { batched_force_block<Bonds, Energy, true>(b); }, between);
+      else
+        force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { batched_force_block<Bonds, Energy, false>(b); }, between);
     } else if (Bonds && !bonds.plastic_stretch_m.empty()) {
       force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { scalar_force_block<Bonds, Shear, true, Energy>(b); },
                                             between);
@@ -61,6 +66,13 @@ void Simulation<D>::record_break(std::int32_t pair, std::int32_t bond, FailureMo
   bonds.step_broken[bond] = step;
   bonds.failure[bond] = mode;
   ++acc.broken[pairs.interface_type[pair] * 2 + (static_cast<int>(mode) - 1)];
+  if (mode == FailureMode::tensile && interfaces.conventions().delete_on_tensile_break) [[unlikely]] {
+    // The law left no contact: the pair is a new one from now on, of a new contact's interface.
+    const auto i = bonds.i[bond], j = bonds.j[bond];
+    pairs.bond[pair] = PairList<D>::kNoBond;
+    pairs.interface_type[pair] =
+        interfaces.resolve_new_contact(particles.phase[i], particles.phase[j], particles.clump[i], particles.clump[j]);
+  }
 }
 
 // The pair law of contact_law.hpp on every pair of one block's rows, one pair at a time; with
@@ -86,7 +98,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
   // U_0 is written only by a yielding bond's law, through slots derived from this pointer.
   double* __restrict u0s = bonds.initial_overlap_m.data();
   double* __restrict stretch = bonds.plastic_stretch_m.empty() ? nullptr : bonds.plastic_stretch_m.data();
-  const InterfaceParams* __restrict ifaces = interfaces.interfaces().data();
+  const InterfaceParams* __restrict ifaces = interfaces.params();
   // Sums in locals: through the block's accumulator every store to a double array could alias them.
   double friction_J = 0.0, release_J = 0.0, plastic_J = 0.0;
   PairEnergySum stored;
@@ -142,7 +154,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
 // spring of a contact that just separated needs the scalar law, and so does a pair whose bond
 // breaks or yields this step.
 template <int D>
-template <bool Bonds, bool Energy>
+template <bool Bonds, bool Energy, bool Conventions>
 void Simulation<D>::batched_force_block(std::size_t blk) {
   static_assert(D == 3, "the lanes hold 3-vectors");
   const auto& P = particles;
@@ -161,7 +173,9 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
   // U_0 is written only by a yielding bond's law, through slots derived from this pointer.
   double* __restrict u0s = bonds.initial_overlap_m.data();
   double* __restrict stretch = bonds.plastic_stretch_m.empty() ? nullptr : bonds.plastic_stretch_m.data();
-  const InterfaceParams* __restrict ifaces = interfaces.interfaces().data();
+  const InterfaceParams* __restrict ifaces = interfaces.params();
+  const bool signed_reference = Conventions && interfaces.conventions().signed_broken_reference;
+  const bool material_pairs = Conventions && interfaces.conventions().material_new_contacts;
   // The j side of a row spans about one layer of cells: more streams than the hardware prefetcher
   // follows, so the x and r of the pair this many places ahead are fetched by hand (measured at
   // 200,000 spheres: 10 % faster; 8, 32 or 64 places ahead, or all six arrays, no better).
@@ -265,12 +279,15 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
       const auto b = PairList<D>::bond_state(Bonds ? pbond[p] : PairList<D>::kNoBond, u0s);
       const bool is_bond = b.intact;
       const double u0 = b.u0_m;
-      const double u_ref = is_bond ? 0.0 : std::max(u0, 0.0);
+      const double u_ref = is_bond ? 0.0 : signed_reference ? u0 : std::max(u0, 0.0);  // broken_bond_reference
       const Vec dx = x[j] - xi;
       const double d2 = dx.squaredNorm();
       const double r_sum = ri + r[j];
       if (is_bond || d2 < (r_sum - u_ref) * (r_sum - u_ref)) {
-        enqueue(p, i, j, dx, d2, ri, is_bond, is_bond ? u0 : u_ref);
+        if (material_pairs && ifaces[piface[p]].two_materials()) [[unlikely]]
+          scalar_pair(i, p);  // the lanes hold eq. 3 only (pair_stiffness.hpp)
+        else
+          enqueue(p, i, j, dx, d2, ri, is_bond, is_bond ? u0 : u_ref);
       } else if (shear[p].squaredNorm() > 0.0) {
         scalar_pair(i, p);  // a contact that separated: its spring is lost to friction
       }

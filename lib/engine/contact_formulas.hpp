@@ -13,6 +13,13 @@ template <class T>
   return E_c * 2.0 * r_a * r_b / r_sum;
 }
 
+// Two springs of stiffness a and b in series, doubled: 2 a b / (a + b), the rule YADE combines two
+// materials' stiffnesses E R with (contact_conventions.hpp); eq. 3 is it with a = E R_A, b = E R_B.
+template <class T>
+[[gnu::always_inline]] inline T harmonic_stiffness(const T& a, const T& b) {
+  return 2.0 * a * b / (a + b);
+}
+
 // A sphere against a plane (a wall, a bar face): eq. 3 with R_B -> infinity, K_n = E_c 2 R.
 template <class T>
 [[gnu::always_inline]] inline T wall_normal_stiffness(const T& E_c, const T& r) {

@@ -13,6 +13,7 @@
 #include "contact_formulas.hpp"
 #include "dimension.hpp"
 #include "interface_table.hpp"
+#include "pair_stiffness.hpp"
 
 namespace kolsky {
 
@@ -124,7 +125,9 @@ template <int D>
 // bond's initial overlap U_0 for an intact bond, and for a frictional contact its stress-free
 // overlap: 0 for a new contact, max(U_0, 0) for the contact left by a broken bond, so that a bond
 // made on overlapping spheres does not push them apart with K_n U_0 once it breaks (with U itself as
-// the reference, that would create energy at every such break: docs/model.md section 2).
+// the reference, that would create energy at every such break: docs/model.md section 2); U_0 itself
+// under the signed convention, and none at all after a tensile break under delete_on_tensile_break
+// (contact_conventions.hpp).
 // A bond that yields (`slots` set) has its U_0 and plastic stretch updated in place first (yield_bond).
 // Returns false when the pair does not touch (no force).
 template <int D, bool Bonds, bool Shear>
@@ -139,22 +142,22 @@ template <int D, bool Bonds, bool Shear>
   const double r_sum = k.r_a + k.r_b;
   const bool is_bond = Bonds && bonded;
 
-  const double u_ref = is_bond ? 0.0 : std::max(u0, 0.0);  // frictional reference
+  const double u_ref = is_bond ? 0.0 : broken_bond_reference(p, u0);  // frictional reference
   if (!is_bond && d2 >= (r_sum - u_ref) * (r_sum - u_ref)) {
     // A frictional contact that separates is deleted; what its shear spring held is lost to friction.
     // Most pairs of the list are such neighbours with no spring: no stiffness, no division for them.
     if constexpr (Shear) {
       const double fs2 = S::norm2(fs);
       if (fs2 > 0.0) {
-        const double ks = contact::shear_stiffness(p.nu_c, contact::normal_stiffness(p.E_c_Pa, k.r_a, k.r_b, r_sum));
+        const double ks = pair_shear_stiffness(p, pair_normal_stiffness(p, k.r_a, k.r_b, r_sum), k.r_a, k.r_b);
         if (ks > 0.0) ev.friction_J += contact::spring_energy_from_force(fs2, ks);
         fs = S::zero_shear();
       }
     }
     return false;
   }
-  const double kn = contact::normal_stiffness(p.E_c_Pa, k.r_a, k.r_b, r_sum);
-  const double ks = contact::shear_stiffness(p.nu_c, kn);
+  const double kn = pair_normal_stiffness(p, k.r_a, k.r_b, r_sum);
+  const double ks = pair_shear_stiffness(p, kn, k.r_a, k.r_b);
   const PairGeometry<D> g = pair_geometry<D>(dx, d2, k.r_a, k.r_b, r_sum);
   const Vec& n = g.n;
   const double overlap = g.overlap;
@@ -166,7 +169,7 @@ template <int D, bool Bonds, bool Shear>
       ev.plastic_J += yield_bond(p, kn, r_min, fn, slots);
       u0 = *slots.u0_m;
     }
-  const double u_after = std::max(u0, 0.0);  // reference of the contact a broken bond leaves
+  const double u_after = broken_bond_reference(p, u0);  // reference of the contact a broken bond leaves
 
   double stored_before = 0.0;  // elastic energy the bond held, for the ledger when it breaks
   if constexpr (Bonds) {
@@ -174,6 +177,15 @@ template <int D, bool Bonds, bool Shear>
       bonded = false;
       ev.broke = FailureMode::tensile;
       stored_before = contact::spring_energy_from_force(fn * fn, kn);
+      if (p.deletes_on_tensile_break) [[unlikely]] {
+        // No contact is left (the caller makes the pair a new one): all the bond held is released.
+        ev.bond_release_J += stored_before;
+        if constexpr (Shear) {
+          if (ks > 0.0) ev.bond_release_J += contact::spring_energy_from_force(S::norm2(fs), ks);
+          fs = S::zero_shear();
+        }
+        return false;
+      }
       fn = overlap > u_after ? kn * (overlap - u_after) : 0.0;  // continues as frictional, if touching
       if constexpr (!Shear) ev.bond_release_J += stored_before - contact::spring_energy_from_force(fn * fn, kn);
       if (overlap <= u_after) {

@@ -79,7 +79,7 @@ void Simulation<D>::sample_energy() {
               const double r = P.radius[i];
               const double overlap = r + w.bedding(static_cast<std::size_t>(i)) - Surface::distance(w, P.position[i], normal);
               if (overlap <= 0.0 && !w.is_glued(static_cast<std::size_t>(i))) continue;
-              const double kn = Surface::normal_stiffness(w, r);
+              const double kn = Surface::normal_stiffness(w, r, w.contact_modulus_Pa(P.phase[i]));
               acc.normal_J += contact::spring_energy(kn, overlap);
               if (w.frictional())
                 acc.shear_J += contact::spring_energy_from_force(Dim<D>::norm2(w.shear_force_N[i]), contact::shear_stiffness(w.nu_c, kn));

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <span>
 #include <vector>
+
+#include "contact_conventions.hpp"
 
 namespace kolsky {
 
@@ -25,6 +28,16 @@ struct InterfaceParams {
   double T_yield_Pa = 0.0;
   double hardening = 0.0;
   bool yields() const { return T_yield_Pa > 0.0; }
+  // The conventions of the run (contact_conventions.hpp), the same on every interface, where the
+  // law reads them: a broken bond's contact keeps U_0 signed; a tensile break deletes the contact.
+  bool signed_broken_reference = false;
+  bool deletes_on_tensile_break = false;
+  // A new contact between two materials (new_contact_stiffness = "material"): E_c_Pa and nu_c are
+  // sphere i's material, these sphere j's (i < j in the pair list), and K_n, K_s take the harmonic
+  // rule (pair_stiffness.hpp); 0 on every other interface.
+  double E_c_j_Pa = 0.0;
+  double nu_c_j = 0.0;
+  bool two_materials() const { return E_c_j_Pa > 0.0; }
   // The tension at which a bond leaves the elastic path: where the 3D lanes hand it to the scalar law.
   double first_tension_Pa() const { return yields() ? std::min(T_yield_Pa, T_Pa) : T_Pa; }
 };
@@ -72,21 +85,44 @@ class InterfaceTable {
     return rule_[phase_a * kMaxPhases + phase_b];
   }
 
+  // The conventions (contact_conventions.hpp), set once every phase and interface is in: copies
+  // them onto every interface and, for material new contacts, adds one interface for each ordered
+  // pair of two phases (after the scene's, so that those keep their indices).
+  void set_conventions(const ContactConventions& c);
+  const ContactConventions& conventions() const { return conventions_; }
+  // The interface of a contact made during the run (no bond): resolve(), or with material new
+  // contacts the pair of the two spheres' own materials (a phase's material: its interface with
+  // itself; two spheres of one phase take it, whatever their clumps).
+  std::uint8_t resolve_new_contact(std::uint8_t phase_a, std::uint8_t phase_b, std::int32_t clump_a,
+                                   std::int32_t clump_b) const {
+    if (!conventions_.material_new_contacts) return resolve(phase_a, phase_b, clump_a, clump_b);
+    if (clumps_rigid_ && clump_a >= 0 && clump_a == clump_b) return kNone;
+    return new_contact_[phase_a * kMaxPhases + phase_b];
+  }
+  // A phase's own material: its interface with itself.
+  const InterfaceParams& material(std::uint8_t phase) const { return interfaces_[rule(phase, phase)]; }
+
   const InterfaceParams& operator[](std::uint8_t k) const { return interfaces_[k]; }
-  const std::vector<InterfaceParams>& interfaces() const { return interfaces_; }
+  // The scene's interfaces, those bonds and tables are reported by.
+  std::span<const InterfaceParams> interfaces() const { return {interfaces_.data(), scene_interfaces_}; }
+  // Every interface a pair may index, the conventions' too: what the force stage reads.
+  const InterfaceParams* params() const { return interfaces_.data(); }
   const std::vector<Phase>& phases() const { return phases_; }
   int phase_index(const std::string& name) const;
   int interface_index(const std::string& name) const;
   double max_modulus_Pa() const;
 
   static constexpr int kMaxPhases = 16;
-  static constexpr int kMaxInterfaces = 16;
+  static constexpr int kMaxInterfaces = 32;
 
  private:
   std::vector<Phase> phases_;
   std::vector<InterfaceParams> interfaces_;
   std::vector<std::uint8_t> rule_ = std::vector<std::uint8_t>(kMaxPhases * kMaxPhases, kNone);
   std::vector<std::uint8_t> between_clumps_ = std::vector<std::uint8_t>(kMaxPhases * kMaxPhases, kNone);
+  std::vector<std::uint8_t> new_contact_ = std::vector<std::uint8_t>(kMaxPhases * kMaxPhases, kNone);
+  std::size_t scene_interfaces_ = 0;
+  ContactConventions conventions_;
   bool clumps_rigid_ = false;
 };
 

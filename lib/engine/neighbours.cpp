@@ -177,7 +177,7 @@ void Simulation<D>::rebuild_pairs() {
   remap_rows_in_place(pairs.bond, from, to, segments, [](std::size_t, std::size_t) { return PairList<D>::kNoBond; });
   remap_rows_in_place(pairs.interface_type, from, to, segments, [&](std::size_t i, std::size_t p) {
     const auto j = pairs.j[p];
-    return interfaces.resolve(particles.phase[i], particles.phase[j], particles.clump[i], particles.clump[j]);
+    return interfaces.resolve_new_contact(particles.phase[i], particles.phase[j], particles.clump[i], particles.clump[j]);
   });
   remap_rows_in_place(pairs.shear_force_N, from, to, segments,
                       [](std::size_t, std::size_t) { return Dim<D>::zero_shear(); });

@@ -1,7 +1,7 @@
 #pragma once
 // What a pair of the list stores for the energy ledger's sample (docs/model.md section 7): the
 // normal spring's K_n u^2 / 2 with u the overlap beyond the pair's stress-free reference (U_0 for an
-// intact bond, max(U_0, 0) for the contact a broken bond leaves, 0 for a plain contact), the shear
+// intact bond, broken_bond_reference for the contact a broken bond leaves, 0 for a plain contact), the shear
 // spring's |F_s|^2 / (2 K_s), and u over the smaller radius (the largest is the watchdog's overlap).
 // One definition for the force stage, which adds it up while it has the pair in hand on the steps
 // the ledger samples, and for the sample's own pass over the list on any other step.
@@ -13,6 +13,7 @@
 #include "dimension.hpp"
 #include "interface_table.hpp"
 #include "pair_list.hpp"
+#include "pair_stiffness.hpp"
 
 namespace kolsky {
 
@@ -34,15 +35,15 @@ template <int D, bool Shear>
   const double rs = r_a + r_b;
   double reference = 0.0;
   if (code >= 0) reference = u0_m[code];
-  else if (code != PairList<D>::kNoBond) reference = std::max(0.0, u0_m[PairList<D>::broken_index(code)]);
+  else if (code != PairList<D>::kNoBond) reference = broken_bond_reference(ip, u0_m[PairList<D>::broken_index(code)]);
   // A contact that does not touch stores nothing: the law's own test, before the square root (most
   // pairs of the list are such neighbours).
   if (code < 0 && d2_m2 >= (rs - reference) * (rs - reference)) return;
   const double u = rs - std::sqrt(d2_m2) - reference;
-  const double kn = contact::normal_stiffness(ip.E_c_Pa, r_a, r_b, rs);
+  const double kn = pair_normal_stiffness(ip, r_a, r_b, rs);
   acc.normal_J += contact::spring_energy(kn, u);
   if (Shear && ip.nu_c > 0.0)
-    acc.shear_J += contact::spring_energy_from_force(Dim<D>::norm2(spring), contact::shear_stiffness(ip.nu_c, kn));
+    acc.shear_J += contact::spring_energy_from_force(Dim<D>::norm2(spring), pair_shear_stiffness(ip, kn, r_a, r_b));
   acc.max_overlap = std::max(acc.max_overlap, u / std::min(r_a, r_b));
 }
 

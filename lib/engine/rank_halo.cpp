@@ -105,18 +105,20 @@ void Simulation<D>::share_state() const {
   share_by_range(*exchange, particles.velocity, sphere);
   if (needs_rotation_) share_by_range(*exchange, particles.angular_velocity, sphere);
   share_by_range(*exchange, pairs.bond, pair);
+  // A pair's interface changes when a tensile break deletes its contact (contact_conventions.hpp).
+  if (interfaces.conventions().delete_on_tensile_break) share_by_range(*exchange, pairs.interface_type, pair);
   if (needs_shear_) share_by_range(*exchange, pairs.shear_force_N, pair);
   for (auto& w : walls) {
     if (!w.shear_force_N.empty()) share_by_range(*exchange, w.shear_force_N, sphere);
     if (!w.glued.empty()) share_by_range(*exchange, w.glued, sphere);
   }
-  // The bonds of this rank's rows: what their law changed (breaks; U_0 and stretch when they yield).
+  // The bonds of this rank's rows (a bond is in the row of its sphere i): what their law changed
+  // (breaks; U_0 and stretch when they yield), including bonds whose contact a break deleted.
   const bool plastic = !bonds.plastic_stretch_m.empty();
   std::vector<char> mine;
-  for (std::size_t p = pair[exchange->rank()]; p < pair[exchange->rank() + 1]; ++p) {
-    const auto code = pairs.bond[p];
-    if (code == PairList<D>::kNoBond) continue;
-    const std::int32_t b = code >= 0 ? code : PairList<D>::broken_index(code);
+  const auto own0 = static_cast<std::int32_t>(sphere[exchange->rank()]), own1 = static_cast<std::int32_t>(sphere[exchange->rank() + 1]);
+  for (std::int32_t b = 0; b < static_cast<std::int32_t>(bonds.size()); ++b) {
+    if (bonds.i[b] < own0 || bonds.i[b] >= own1) continue;
     append_record(mine, b);
     append_record(mine, bonds.step_broken[b]);
     append_record(mine, bonds.failure[b]);

@@ -56,6 +56,10 @@ void Simulation<D>::initialise() {
     if (ip.nu_c > 0.0 && (has_bonds() || ip.tan_mu > 0.0)) needs_shear_ = true;
   bool wall_friction = false;
   for (auto& w : walls) {
+    w.sphere_modulus_by_phase_Pa.clear();
+    if (interfaces.conventions().material_walls)
+      for (std::size_t ph = 0; ph < interfaces.phases().size(); ++ph)
+        w.sphere_modulus_by_phase_Pa.push_back(interfaces.material(static_cast<std::uint8_t>(ph)).E_c_Pa);
     if (w.frictional()) {
       wall_friction = true;
       w.shear_force_N.assign(n, Dim<D>::zero_shear());
@@ -76,6 +80,7 @@ void Simulation<D>::initialise() {
                     (needs_shear_ ? "frictional contacts with shear springs" : "normal-only contacts (no shear stiffness)");
   if (D == 3 && needs_shear_)
     law += "; touching pairs " + std::to_string(TouchingPairQueue::kLanes) + " at a time on SIMD lanes";
+  law += "; [contacts] " + interfaces.conventions().text();
   if (exchange)
     law += "; split over " + std::to_string(exchange->size()) + " ranks, " + std::to_string(rank_blocks_.last - rank_blocks_.first) +
            " of the " + std::to_string(force_blocks_.count()) + " force blocks here (the forces on a cut's block pass between the colours)";

@@ -164,8 +164,9 @@ class Simulation {
   // Energy: the step is one the ledger samples, and the blocks add up what the pairs store.
   template <bool Bonds, bool Shear, bool Plastic, bool Energy>
   void scalar_force_block(std::size_t block);
-  template <bool Bonds, bool Energy>
-  void batched_force_block(std::size_t block);  // 3D with shear springs
+  // 3D with shear springs; Conventions: a signed broken-bond reference or material new contacts.
+  template <bool Bonds, bool Energy, bool Conventions>
+  void batched_force_block(std::size_t block);
   void record_break(std::int32_t pair, std::int32_t bond, FailureMode mode, ContactBlock& acc);
   template <bool Friction>
   void wall_forces();

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "contact_formulas.hpp"
+#include "pair_stiffness.hpp"
 #include "wall_shape.hpp"
 
 namespace kolsky {
@@ -25,12 +26,12 @@ void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vec
   const auto& r = particles.radius;
   kn_sum_of.assign(n, 0.0);
   ks_sum_of.assign(n, 0.0);
-  auto stiffness = [&](std::int32_t p, std::size_t i, std::size_t j, double& kn, double& nu) {
+  auto stiffness = [&](std::int32_t p, std::size_t i, std::size_t j, double& kn, double& ks) {
     const double rs = r[i] + r[j];
     if (pairs.bond[p] < 0 && (x[j] - x[i]).squaredNorm() >= rs * rs) return false;  // not touching
     const auto& ip = interfaces[pairs.interface_type[p]];
-    kn = contact::normal_stiffness(ip.E_c_Pa, r[i], r[j], rs);
-    nu = ip.nu_c;
+    kn = pair_normal_stiffness(ip, r[i], r[j], rs);
+    ks = pair_shear_stiffness(ip, kn, r[i], r[j]);
     return true;
   };
   const long blocks = static_cast<long>(force_blocks_.count());
@@ -41,10 +42,10 @@ void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vec
       for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
         for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
           const std::size_t j = pairs.j[p];
-          double kn, nu;
-          if (j < end || !stiffness(p, i, j, kn, nu)) continue;
+          double kn, ks;
+          if (j < end || !stiffness(p, i, j, kn, ks)) continue;
           kn_sum_of[j] += kn;
-          ks_sum_of[j] += contact::shear_stiffness(nu, kn);
+          ks_sum_of[j] += ks;
         }
     // implicit barrier
 #pragma omp for schedule(static)
@@ -52,13 +53,13 @@ void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vec
       for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
         for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
           const std::size_t j = pairs.j[p];
-          double kn, nu;
-          if (!stiffness(p, i, j, kn, nu)) continue;
+          double kn, ks;
+          if (!stiffness(p, i, j, kn, ks)) continue;
           kn_sum_of[i] += kn;
-          ks_sum_of[i] += contact::shear_stiffness(nu, kn);
+          ks_sum_of[i] += ks;
           if (j < end) {
             kn_sum_of[j] += kn;
-            ks_sum_of[j] += contact::shear_stiffness(nu, kn);
+            ks_sum_of[j] += ks;
           }
         }
   }
@@ -88,7 +89,7 @@ double Simulation<D>::critical_dt() const {
       with_wall_shape(w, [&]<class Surface>() {
         Vec normal;
         if (Surface::distance(w, x[i], normal) < r[i] + w.bedding(i)) {
-          const double kn = Surface::normal_stiffness(w, r[i]);
+          const double kn = Surface::normal_stiffness(w, r[i], w.contact_modulus_Pa(particles.phase[i]));
           kn_sum += kn;
           ks_sum += contact::shear_stiffness(w.nu_c, kn);
         }

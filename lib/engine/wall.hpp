@@ -65,6 +65,16 @@ struct Wall {
   std::vector<typename Dim<D>::Shear> shear_force_N;
 
   bool frictional() const { return tan_mu > 0.0 && nu_c > 0.0; }
+
+  // wall_stiffness = "material" (contact_conventions.hpp): each phase's modulus, by phase index, and
+  // a sphere's contact takes the wall and its material in series, E_w E_s / (E_w + E_s), for E_c in
+  // K_n (YADE's box against a sphere). Empty: every sphere's contact takes E_c_Pa.
+  std::vector<double> sphere_modulus_by_phase_Pa;
+  double contact_modulus_Pa(std::uint8_t phase) const {
+    if (sphere_modulus_by_phase_Pa.empty()) return E_c_Pa;
+    const double e_s = sphere_modulus_by_phase_Pa[phase];
+    return E_c_Pa * e_s / (E_c_Pa + e_s);
+  }
 };
 
 // A frictionless wall on the plane x[axis] = at, its normal along +axis (`facing_up`) or -axis: the

@@ -36,12 +36,13 @@ void Simulation<D>::wall_forces() {
           for (auto c = std::lower_bound(cand.begin(), cand.end(), static_cast<int>(b)); c != cand.end() && *c < static_cast<int>(e); ++c) {
             const int i = *c;
             const double r = P.radius[i], bed = w.bedding(static_cast<std::size_t>(i));
+            const double e_c = w.contact_modulus_Pa(P.phase[i]);
             Vec normal;
             double overlap, kn;
             bool glue = w.is_glued(static_cast<std::size_t>(i));
             if (glue) {
               overlap = r + bed - Surface::distance(w, P.position[i], normal);
-              kn = Surface::normal_stiffness(w, r);
+              kn = Surface::normal_stiffness(w, r, e_c);
               if (w.glue_strength_Pa > 0.0 && -kn * overlap > w.glue_strength_Pa * r * r) {
                 // The glue breaks: its springs' energy here is released, as a bond's, and the wall's
                 // work over this step ends on the force they held here (so that the ledger closes).
@@ -58,18 +59,18 @@ void Simulation<D>::wall_forces() {
                 glue = false;
               }
             }
-            if (!glue && !Surface::touch(w, P.position[i], r + bed, overlap, normal, kn)) {
+            if (!glue && !Surface::touch(w, P.position[i], r + bed, e_c, overlap, normal, kn)) {
               if constexpr (Frictional) {
                 auto& fs = w.shear_force_N[i];
                 if (Dim<D>::norm2(fs) > 0.0) {
-                  const double k_last = Surface::normal_stiffness(w, r);
+                  const double k_last = Surface::normal_stiffness(w, r, e_c);
                   a.friction_J += contact::spring_energy_from_force(Dim<D>::norm2(fs), contact::shear_stiffness(w.nu_c, k_last));
                   fs = Dim<D>::zero_shear();
                 }
               }
               continue;
             }
-            if (bed != 0.0) kn = Surface::normal_stiffness(w, r);  // the sphere's own, the layer only moves the contact
+            if (bed != 0.0) kn = Surface::normal_stiffness(w, r, e_c);  // the sphere's own, the layer only moves the contact
             const double fn = kn * overlap;
             Vec f = fn * normal;
             if constexpr (Frictional) {

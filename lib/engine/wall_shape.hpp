@@ -1,7 +1,7 @@
 #pragma once
 // Where a sphere meets a wall of each shape (wall.hpp): its centre's distance from the wall's surface
 // (negative inside it), the unit normal there pointing from the wall towards the centre, and the normal
-// stiffness of the contact. The stages that touch walls (forces, candidates, the stable step, the
+// stiffness of the contact for the contact modulus `E_c` (Wall::contact_modulus_Pa of the sphere's phase). The stages that touch walls (forces, candidates, the stable step, the
 // energy sample) take the shape as a template parameter, chosen once per wall (with_wall_shape), so
 // that no contact branches on it.
 #include <cmath>
@@ -22,13 +22,13 @@ struct WallSurface<D, WallShape::plane> {
     normal = w.normal;
     return (x - w.point).dot(w.normal);
   }
-  static double normal_stiffness(const Wall<D>& w, double r) { return contact::wall_normal_stiffness(w.E_c_Pa, r); }
+  static double normal_stiffness(const Wall<D>&, double r, double E_c) { return contact::wall_normal_stiffness(E_c, r); }
   // The contact of a sphere of radius r at x, if it touches: overlap U > 0, normal and K_n.
-  static bool touch(const Wall<D>& w, const Vec& x, double r, double& overlap, Vec& normal, double& kn) {
+  static bool touch(const Wall<D>& w, const Vec& x, double r, double E_c, double& overlap, Vec& normal, double& kn) {
     overlap = r - (x - w.point).dot(w.normal);
     if (overlap <= 0.0) return false;
     normal = w.normal;
-    kn = normal_stiffness(w, r);
+    kn = normal_stiffness(w, r, E_c);
     return true;
   }
 };
@@ -57,12 +57,12 @@ struct RollerSurface {
     return d - w.radius_m;
   }
   // Eq. 3 with R_B = R_roller: K_n = E_c 2 R R_roller / (R + R_roller).
-  static double normal_stiffness(const Wall<D>& w, double r) {
-    return contact::normal_stiffness(w.E_c_Pa, r, w.radius_m, r + w.radius_m);
+  static double normal_stiffness(const Wall<D>& w, double r, double E_c) {
+    return contact::normal_stiffness(E_c, r, w.radius_m, r + w.radius_m);
   }
   // As the plane's: a candidate that does not touch is told by the squared distance (no root); one
   // that does takes one root and one division for its normal and K_n (1 / (d (R + r)) serves both).
-  static bool touch(const Wall<D>& w, const Vec& x, double r, double& overlap, Vec& normal, double& kn) {
+  static bool touch(const Wall<D>& w, const Vec& x, double r, double E_c, double& overlap, Vec& normal, double& kn) {
     const Vec across = across_axis(w, x);
     const double reach = w.radius_m + r, d2 = across.squaredNorm();
     if (d2 >= reach * reach) return false;
@@ -70,13 +70,13 @@ struct RollerSurface {
     if (!(d > 0.0)) {
       overlap = reach;
       normal = -Vec::Unit(1);
-      kn = normal_stiffness(w, r);
+      kn = normal_stiffness(w, r, E_c);
       return true;
     }
     const double q = 1.0 / (d * reach);
     overlap = reach - d;
     normal = (q * reach) * across;
-    kn = 2.0 * w.E_c_Pa * r * w.radius_m * q * d;
+    kn = 2.0 * E_c * r * w.radius_m * q * d;
     return true;
   }
 };

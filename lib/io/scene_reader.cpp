@@ -339,12 +339,13 @@ std::vector<double> SceneReader::vector(const std::string& key, Unit unit, std::
 }
 
 std::vector<std::string> SceneReader::string_list(const std::string& key, std::size_t size) {
-  const std::string expected = "an array of " + std::to_string(size) + " strings";
+  const std::string expected = size == kAnyLength ? "a non-empty array of strings" : "an array of " + std::to_string(size) + " strings";
   const auto& n = require(key, expected);
   const auto* a = n.as_array();
-  if (!a || a->size() != size) fail(key, expected, a ? "an array of " + std::to_string(a->size()) : describe(n));
+  if (!a || (size == kAnyLength ? a->empty() : a->size() != size))
+    fail(key, expected, a ? "an array of " + std::to_string(a->size()) : describe(n));
   std::vector<std::string> out;
-  for (std::size_t k = 0; k < size; ++k) {
+  for (std::size_t k = 0; k < a->size(); ++k) {
     const auto* s = a->get(k)->as_string();
     if (!s) fail(key + "[" + std::to_string(k) + "]", "a string", describe(*a->get(k)));
     out.emplace_back(s->get());

@@ -52,7 +52,7 @@ class SceneReader {
   static constexpr std::size_t kAnyLength = 0;  // vector(): any non-empty length
   std::vector<double> vector(const std::string& key, Unit unit, std::size_t size, Range range,
                              std::optional<std::vector<double>> fallback = {});
-  std::vector<std::string> string_list(const std::string& key, std::size_t size);
+  std::vector<std::string> string_list(const std::string& key, std::size_t size);  // size kAnyLength: any non-empty
   // A non-empty array of strings, numbers or booleans, each as the text of a --set value ("0.1 1/s",
   // "5", "true"); any length unless `size` is given.
   std::vector<std::string> value_texts(const std::string& key, std::size_t size = kAnyLength);

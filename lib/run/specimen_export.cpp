@@ -7,39 +7,9 @@
 #include <memory>
 
 #include "engine/contact_formulas.hpp"
-#include "io/output_error.hpp"
+#include "io/text_output.hpp"
 
 namespace kolsky {
-
-namespace {
-
-// One output file, written through stdio (a million lines with %.17g: a stream's formatting costs
-// several times more); every failure names the file.
-class TextFile {
- public:
-  explicit TextFile(std::string path) : path_(std::move(path)), f_(std::fopen(path_.c_str(), "w"), &std::fclose) {
-    if (!f_) throw OutputError(output_failure(path_, "creating the file", errno));
-  }
-  template <class... A>
-  void line(const char* format, A... a) {
-    if (std::fprintf(f_.get(), format, a...) < 0) throw OutputError(output_failure(path_, "writing", errno));
-  }
-  void close() {
-    std::FILE* f = f_.release();
-    if (std::fflush(f) != 0 || std::ferror(f)) {
-      const int e = errno;
-      std::fclose(f);
-      throw OutputError(output_failure(path_, "writing", e));
-    }
-    if (std::fclose(f) != 0) throw OutputError(output_failure(path_, "closing", errno));
-  }
-
- private:
-  std::string path_;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f_;
-};
-
-}  // namespace
 
 template <int D>
 SpecimenFiles write_specimen_csv(const Simulation<D>& sim, const std::string& dir) {
@@ -66,17 +36,17 @@ SpecimenFiles write_specimen_csv(const Simulation<D>& sim, const std::string& di
 
   const auto& B = sim.bonds;
   TextFile bonds(out.bonds);
-  bonds.line("# %zu bonds; i, j: rows of spheres.csv; U_0 the overlap the bond is stress-free at (as made); the law's values per bond\n",
+  bonds.line("# %zu bonds; i, j: rows of spheres.csv; U_0 the overlap the bond is stress-free at (as made); state: intact, or cut by a notch; the law's values per bond\n",
              B.size());
-  bonds.line("i,j,interface,U_0_m,k_n_N_per_m,k_s_N_per_m,tensile_strength_N,cohesion_N,tan_friction\n");
+  bonds.line("i,j,interface,U_0_m,state,k_n_N_per_m,k_s_N_per_m,tensile_strength_N,cohesion_N,tan_friction\n");
   for (std::size_t b = 0; b < B.size(); ++b) {
     const auto i = static_cast<std::size_t>(B.i[b]), j = static_cast<std::size_t>(B.j[b]);
     const auto& ip = table[B.interface_type[b]];
     const double ra = P.radius[i], rb = P.radius[j], r_min = std::min(ra, rb);
     const double k_n = contact::normal_stiffness(ip.E_c_Pa, ra, rb, ra + rb);
     const double u0 = B.as_built_overlap_m.empty() ? B.initial_overlap_m[b] : B.as_built_overlap_m[b];
-    bonds.line("%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", static_cast<int>(P.id[i]), static_cast<int>(P.id[j]),
-               ip.name.c_str(), u0, k_n, contact::shear_stiffness(ip.nu_c, k_n),
+    bonds.line("%d,%d,%s,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g\n", static_cast<int>(P.id[i]), static_cast<int>(P.id[j]),
+               ip.name.c_str(), u0, B.failure[b] == FailureMode::cut ? "cut" : "intact", k_n, contact::shear_stiffness(ip.nu_c, k_n),
                contact::tensile_strength(ip.T_Pa, r_min),
                contact::bond_shear_strength(ip.C_Pa, r_min, 0.0, ip.tan_mu) /* its cohesion: at F_n = 0 */, ip.tan_mu);
   }

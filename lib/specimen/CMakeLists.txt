@@ -10,6 +10,9 @@ add_library(kolsky_specimen
   label_image.cpp
   image_mesostructure.cpp
   sphere_csv.cpp
+  bond_csv.cpp
+  yade_text.cpp
+  lammps_data.cpp
   notch.cpp
   reinforcement.cpp
   disc_split.cpp

@@ -4,12 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
+#include "bond_csv.hpp"
+#include "lammps_data.hpp"
 #include "mesostructure.hpp"
 #include "packing.hpp"
 #include "reinforcement.hpp"
 #include "sphere_csv.hpp"
+#include "yade_text.hpp"
 
 namespace kolsky {
 
@@ -35,7 +39,8 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
   o << "), " << bonds << " bonds (";
   for (std::size_t k = 0; k < table.interfaces().size(); ++k)
     o << (k ? ", " : "") << bonds_per_interface[k] << " " << table.interfaces()[k].name;
-  o << ")\n  coordination " << coordination << " (bonded up to d = " << bond_range << " (R_A + R_B)), porosity "
+  o << ")\n  coordination " << coordination << " (" << (bonds_source.empty() ? "" : "bonds from " + bonds_source + ", ")
+    << "bonded up to d = " << bond_range << " (R_A + R_B)), porosity "
     << 100.0 * porosity << " %, mean diameter " << mean_diameter_m * 1e3 << " mm";
   if (depth_m > 0) o << ", depth " << depth_m * 1e3 << " mm";
   if (shape == "cylinder")
@@ -71,6 +76,8 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
       << 100.0 * b.sphere_measure / b.profile_measure << " % of its profile; its axial force every "
       << b.station_spacing_m * 1e3 << " mm";
   }
+  if (bonds_to_removed_spheres > 0)
+    o << "\n  " << bonds_to_removed_spheres << " bonds of the list join spheres the notch removed: left out";
   if (rigid)
     o << "\n  rigid clumps: " << rigid_clumps << " bodies of " << rigid_members << " spheres; "
       << bonds_inside_rigid_clumps << " bonds inside them dropped (coordination counts the bonds left)";
@@ -239,6 +246,8 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
   const auto& src = scene.particles;
   auto& P = sim.particles;
   double box_measure = 0.0;
+  std::optional<std::vector<ImportedBond>> imported_bonds;
+  std::size_t src_rows = 0;  // the sphere list's rows
   if (src.kind == "generate") {
     PackingSpec spec;
     spec.box_m = src.box_m;
@@ -320,14 +329,20 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
       }
     }
   } else {
-    read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
+    if (src.kind == "csv") read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
+    else if (src.kind == "yade") read_yade_text<D>(src.csv_path, src.phase_of_material, src.import_phase, scene.interfaces, P);
+    else imported_bonds = read_lammps_data<D>(src.csv_path, src.phase_of_material, src.interface_of_bond_type, scene.interfaces, P);
+    src_rows = P.size();
+    if (!src.bonds_csv_path.empty()) imported_bonds = read_bond_csv<D>(src.bonds_csv_path, scene.interfaces, P);
   }
   const TakenRegion<D> near_a_bar = [&bars](const Vec& x, double grow) { return near_bars<D>(bars, x, grow); };
   if (scene.mesostructure)
     apply_mesostructure<D>(*scene.mesostructure, scene.interfaces, P, rep, bars.empty() ? TakenRegion<D>{} : near_a_bar);
   if (scene.image_mesostructure) apply_image_mesostructure<D>(*scene.image_mesostructure, scene.interfaces, P, rep);
+  std::vector<std::int32_t> list_row;  // a notched list's row of each sphere the notch left (empty: ids are rows)
   if (scene.notch) {
     rep.notch = cut_notch_slot<D>(*scene.notch, P);
+    list_row = P.id;
     std::iota(P.id.begin(), P.id.end(), 0);
   }
   // The bars' spheres after the matrix's, with the ids that follow (a bar crosses a notch whole).
@@ -351,8 +366,19 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
   // aggregate modes differ only in the aggregates); then the bonds inside a clump are dropped.
   InterfaceTable bonding = sim.interfaces;
   bonding.set_clumps_rigid(false);
-  BondReport b = src.coordination ? make_bonds_to_coordination<D>(P, bonding, *src.coordination, sim.bonds)
-                                  : make_bonds<D>(P, bonding, src.bond_range, sim.bonds);
+  BondReport b;
+  if (imported_bonds) {
+    std::vector<std::int32_t> slot_of_row(src_rows, -1);
+    for (std::size_t s = 0; s < n; ++s) slot_of_row[static_cast<std::size_t>(list_row.empty() ? P.id[s] : list_row[P.id[s]])] =
+        static_cast<std::int32_t>(s);
+    const auto listed = bonds_from_list<D>(P, *imported_bonds, slot_of_row, sim.bonds);
+    b = listed.report;
+    rep.bonds_source = src.bonds_csv_path.empty() ? src.csv_path : src.bonds_csv_path;
+    rep.bonds_to_removed_spheres = listed.dropped;
+  } else {
+    b = src.coordination ? make_bonds_to_coordination<D>(P, bonding, *src.coordination, sim.bonds)
+                         : make_bonds<D>(P, bonding, src.bond_range, sim.bonds);
+  }
   if (sim.interfaces.clumps_rigid()) {
     rep.rigid = true;
     BondTable kept;
@@ -363,6 +389,7 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
         ++rep.bonds_inside_rigid_clumps;
       } else {
         kept.add(sim.bonds.i[k], sim.bonds.j[k], sim.bonds.interface_type[k], sim.bonds.initial_overlap_m[k]);
+        kept.failure.back() = sim.bonds.failure[k];  // a listed bond may come cut
       }
     }
     sim.bonds = std::move(kept);
@@ -376,7 +403,7 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
   }
   if (rep.notch.present) {
     cut_notch_bonds<D>(rep.notch, P, sim.bonds, b.per_interface, bar_phases);
-    b.bonds = sim.bonds.size() - rep.notch.bonds_cut;
+    b.bonds = static_cast<std::size_t>(std::count(sim.bonds.failure.begin(), sim.bonds.failure.end(), FailureMode::intact));
     b.coordination = n ? 2.0 * static_cast<double>(b.bonds) / static_cast<double>(n) : 0.0;
   }
   rep.particles = n;

@@ -18,6 +18,8 @@ struct SpecimenReport {
   std::size_t bonds = 0;
   double coordination = 0.0;
   double bond_range = 0.0;         // largest d / (R_A + R_B) that was bonded
+  std::string bonds_source;        // the bond list the bonds came from (empty: made by the scene's rule)
+  std::size_t bonds_to_removed_spheres = 0;  // listed bonds of spheres a notch removed
   double porosity = 0.0;           // 1 - solid fraction of the bounding box (overlaps ignored)
   double mean_diameter_m = 0.0;
   double depth_m = 0.0;            // 2D: the thickness used for stresses

@@ -127,6 +127,27 @@ void read_concrete(SceneReader& r, SpecimenScene& s) {
   t.set_clumps_rigid(c.aggregates == "rigid");
 }
 
+// [contacts]: where the law's conventions part from other codes' (contact_conventions.hpp,
+// docs/conventions.md); a preset sets all four, each key on its own overrides it.
+void read_contact_conventions(SceneReader& r, SpecimenScene& s) {
+  const std::string k = "contacts.";
+  const auto preset = r.text_value(k + "preset", {"kolsky", "yade"}, std::string("kolsky"));
+  const ContactConventions base = preset == "yade" ? ContactConventions::yade() : ContactConventions{};
+  ContactConventions c;
+  c.material_new_contacts = r.text_value(k + "new_contact_stiffness", {"interface", "material"},
+                                         std::string(base.material_new_contacts ? "material" : "interface")) == "material";
+  c.signed_broken_reference = r.text_value(k + "broken_bond_reference", {"clamped", "signed"},
+                                           std::string(base.signed_broken_reference ? "signed" : "clamped")) == "signed";
+  c.delete_on_tensile_break = r.boolean(k + "delete_on_tensile_break", base.delete_on_tensile_break);
+  c.material_walls = r.text_value(k + "wall_stiffness", {"wall", "material"},
+                                  std::string(base.material_walls ? "material" : "wall")) == "material";
+  try {
+    s.interfaces.set_conventions(c);
+  } catch (const std::length_error& e) {
+    r.fail(k + "new_contact_stiffness", "at most " + std::to_string(InterfaceTable::kMaxInterfaces) + " interfaces in all", e.what());
+  }
+}
+
 // [mesostructure]: aggregates from a grading curve and macropores, in a generated packing.
 MesostructureSpec read_mesostructure(SceneReader& r, const SpecimenScene& s) {
   const std::string m = "mesostructure.";
@@ -331,10 +352,11 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
   } else {
     read_interface_table(r, s);
   }
+  read_contact_conventions(r, s);
 
   if (r.has("mesostructure.image")) {
-    if (r.text_value("particles.source", {"generate", "csv"}) != "generate")
-      r.fail("mesostructure.image", "particles.source = \"generate\" (imported spheres carry their own phases)", "csv");
+    if (const auto kind = r.text_value("particles.source", {"generate", "csv", "yade", "lammps"}); kind != "generate")
+      r.fail("mesostructure.image", "particles.source = \"generate\" (imported spheres carry their own phases)", kind);
     if (s.interfaces.phase_index("aggregate") < 0)
       r.fail("mesostructure", "a phase named \"aggregate\" (use [concrete], or define it under [materials])", "none");
     s.image_mesostructure = read_image_mesostructure(r, s.dimension);
@@ -342,7 +364,7 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
 
   // Particles.
   auto& ps = s.particles;
-  ps.kind = r.text_value("particles.source", {"generate", "csv"});
+  ps.kind = r.text_value("particles.source", {"generate", "csv", "yade", "lammps"});
   if (ps.kind == "generate") {
     const std::string g = "particles.generate.";
     if (s.image_mesostructure) {
@@ -443,7 +465,36 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
     ps.phase = r.text_value(g + "phase", {});
     if (s.interfaces.phase_index(ps.phase) < 0) r.fail(g + "phase", "a phase defined under [materials]", "\"" + ps.phase + "\"");
   } else {
-    ps.csv_path = r.path_value("particles.csv.file");
+    // An imported specimen: a sphere list, a YADE sphere text or a LAMMPS data file (whose bonds
+    // come with it), and for the first two an optional bond list.
+    const std::string k = "particles." + ps.kind + ".";
+    ps.csv_path = r.path_value(k + "file");
+    auto phases_named = [&](const std::string& key) {
+      std::vector<std::uint8_t> out;
+      for (const auto& name : r.string_list(key, SceneReader::kAnyLength)) out.push_back(phase_named(r, s, key, name));
+      return out;
+    };
+    if (ps.kind == "yade") {
+      if (r.has(k + "materials")) ps.phase_of_material = phases_named(k + "materials");
+      if (r.has(k + "phase")) ps.import_phase = phase_named(r, s, k + "phase", r.text_value(k + "phase", {}));
+      else if (s.interfaces.phases().size() > 1 && ps.phase_of_material.empty())
+        r.fail(k + "phase", "the phase of the file's spheres (or particles.yade.materials, matId k -> phase)", "neither");
+    }
+    if (ps.kind == "lammps") {
+      if (r.has(k + "atom_types")) ps.phase_of_material = phases_named(k + "atom_types");
+      if (r.has(k + "bond_types"))
+        for (const auto& name : r.string_list(k + "bond_types", SceneReader::kAnyLength)) {
+          const int i = s.interfaces.interface_index(name);
+          if (i < 0) r.fail(k + "bond_types", "names of interfaces of the scene's table", "\"" + name + "\"");
+          ps.interface_of_bond_type.push_back(static_cast<std::uint8_t>(i));
+        }
+    }
+    if (ps.kind != "lammps" && r.has(k + "bonds")) ps.bonds_csv_path = r.path_value(k + "bonds");
+    if (!ps.bonds_csv_path.empty() || ps.kind == "lammps")
+      for (const char* rule : {"particles.coordination", "particles.bond_range"})
+        if (r.has(rule))
+          r.fail(rule, "no bonding rule with bonds read from a file (" + k + (ps.kind == "lammps" ? "file" : "bonds") + " gives them)",
+                 std::string(rule) + " as well");
   }
   if (r.has("particles.coordination")) {
     ps.coordination = r.quantity("particles.coordination", Unit::none, {0.0, 20.0});

@@ -24,8 +24,14 @@ struct ParticleSource {
   SpecimenShape shape;  // box (2D: rectangle) or cylinder, in box_m
   double r_min_m = 0.0, r_max_m = 0.0, packing_fraction = 0.0;
   std::string phase;
-  // csv
+  // csv, yade or lammps: the file; a yade text's phase, or its matId k's phase (a LAMMPS file's atom
+  // type k + 1's), and a LAMMPS bond type k + 1's interface (empty: the table's order); and a csv
+  // or yade specimen's bond list (bond_csv.hpp) instead of bonds made by the rule below
   std::string csv_path;
+  std::uint8_t import_phase = 0;
+  std::vector<std::uint8_t> phase_of_material;
+  std::vector<std::uint8_t> interface_of_bond_type;
+  std::string bonds_csv_path;
   // bonds: on pairs closer than bond_range (R_A + R_B), or the closest pairs up to a coordination
   double bond_range = 1.0;
   std::optional<double> coordination;

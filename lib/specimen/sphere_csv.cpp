@@ -11,33 +11,35 @@
 
 #include "engine/cell_list.hpp"
 #include "io/checked_number.hpp"
+#include "io/csv_line.hpp"
 #include "io/input_file.hpp"
 
 namespace kolsky {
 
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) {
-    const auto b = cell.find_first_not_of(" \t\r");
-    const auto e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-// Two spheres overlapping by more than half the smaller radius (coincident ones included) are no
-// specimen: the engine's watchdog stops any run at that overlap, and coincident centres have no
-// normal. Refused with both spheres' numbers and lines.
+// A specimen a million times wider than its largest sphere is a unit mistake (mm for m) or a stray
+// row: named with the sphere farthest from the first one. Two spheres overlapping by more than half
+// the smaller radius (coincident ones included) are no specimen: the engine's watchdog stops any run
+// at that overlap, and coincident centres have no normal. Refused with both spheres' numbers and lines.
 template <int D>
-void refuse_gross_overlaps(const std::string& path, const ParticleStore<D>& p, const std::vector<int>& lines) {
+void check_imported_spheres(const std::string& path, const ParticleStore<D>& p, const std::vector<int>& lines) {
   const std::size_t n = p.size();
-  double r_max = 0.0;
-  for (double r : p.radius) r_max = std::max(r_max, r);
+  if (n == 0) return;
+  double r_max = 0.0, far = 0.0;
+  std::size_t farthest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    r_max = std::max(r_max, p.radius[i]);
+    const double d2 = (p.position[i] - p.position[0]).squaredNorm();
+    if (d2 > far) {
+      far = d2;
+      farthest = i;
+    }
+  }
+  if (std::sqrt(far) > 1e6 * 2.0 * r_max) {
+    std::ostringstream m;
+    m << path << ":" << lines[farthest] << ": expected spheres within a million diameters of each other (" << 2e6 * r_max
+      << " m), found sphere " << farthest << " at " << std::sqrt(far) << " m from the first (a unit mistake, or a stray row?)";
+    throw InputError(m.str());
+  }
   CellList<D> cells;
   cells.build(p.position, 2.0 * r_max);
   for (std::size_t i = 0; i < n; ++i)
@@ -56,8 +58,6 @@ void refuse_gross_overlaps(const std::string& path, const ParticleStore<D>& p, c
     });
 }
 
-}  // namespace
-
 template <int D>
 void read_sphere_csv(const std::string& path, const InterfaceTable& table, ParticleStore<D>& out) {
   require_input_file(path, "a sphere list (CSV)");
@@ -72,7 +72,7 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
     ++ln;
     if (!line.empty() && line[0] != '#') break;
   }
-  const auto header = split(line);
+  const auto header = split_csv_line(line);
   const std::vector<std::string> want = {"x", "y", "z", "r", "phase", "clump"};
   if (header != want) {
     std::string got;
@@ -86,7 +86,7 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
   while (std::getline(in, line)) {
     ++ln;
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const auto c = split(line);
+    const auto c = split_csv_line(line);
     if (c.size() != 6) fail(ln, "expected 6 comma-separated values, found " + std::to_string(c.size()));
     std::array<double, 4> v{};
     for (int k = 0; k < 4; ++k) {
@@ -115,25 +115,6 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
     clump.push_back(static_cast<std::int32_t>(cl));
   }
   if (rows.empty()) fail(ln, "expected at least one sphere after the header, found none");
-  // A specimen a million times wider than its largest sphere is a unit mistake (mm for m) or a
-  // stray row: named with the sphere farthest from the first one.
-  double r_max = 0.0, far = 0.0;
-  std::size_t farthest = 0;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    r_max = std::max(r_max, rows[i][3]);
-    double d2 = 0.0;
-    for (int k = 0; k < D; ++k) d2 += (rows[i][k] - rows[0][k]) * (rows[i][k] - rows[0][k]);
-    if (d2 > far) {
-      far = d2;
-      farthest = i;
-    }
-  }
-  if (std::sqrt(far) > 1e6 * 2.0 * r_max) {
-    std::ostringstream m;
-    m << "expected spheres within a million diameters of each other (" << 2e6 * r_max << " m), found sphere " << farthest
-      << " at " << std::sqrt(far) << " m from the first (a unit mistake, or a stray row?)";
-    fail(lines[farthest], m.str());
-  }
   out.resize(rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     for (int k = 0; k < D; ++k) out.position[i][k] = rows[i][k];
@@ -142,9 +123,11 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
     out.clump[i] = clump[i];
     out.id[i] = static_cast<std::int32_t>(i);
   }
-  refuse_gross_overlaps(path, out, lines);
+  check_imported_spheres(path, out, lines);
 }
 
+template void check_imported_spheres<2>(const std::string&, const ParticleStore<2>&, const std::vector<int>&);
+template void check_imported_spheres<3>(const std::string&, const ParticleStore<3>&, const std::vector<int>&);
 template void read_sphere_csv<2>(const std::string&, const InterfaceTable&, ParticleStore<2>&);
 template void read_sphere_csv<3>(const std::string&, const InterfaceTable&, ParticleStore<3>&);
 

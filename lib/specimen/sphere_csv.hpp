@@ -2,6 +2,7 @@
 // Sphere list import: a CSV with a header naming the columns x,y,z,r,phase,clump (SI units; phase by
 // name or by index in [materials] order; clump -1 or empty for none). 2D scenes require z = 0.
 #include <string>
+#include <vector>
 
 #include "engine/interface_table.hpp"
 #include "engine/particles.hpp"
@@ -10,5 +11,11 @@ namespace kolsky {
 
 template <int D>
 void read_sphere_csv(const std::string& path, const InterfaceTable& table, ParticleStore<D>& out);
+
+// What every imported sphere list must be (this list, a YADE text, a LAMMPS data file): spheres
+// within a million diameters of each other, none overlapping by more than half the smaller radius.
+// `lines`: each sphere's line in `path`, for the message.
+template <int D>
+void check_imported_spheres(const std::string& path, const ParticleStore<D>& p, const std::vector<int>& lines);
 
 }  // namespace kolsky
