@@ -51,6 +51,11 @@ if(KOLSKY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Position-independent code everywhere, so that the same libraries link into the program and into
+# the Python package's module; without semantic interposition calls between the libraries' functions
+# are bound and inlined as in a program.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 # Changes no value: std::sqrt need not set errno (no argument is negative), so it is one instruction
 # instead of one with a branch to the library for negative arguments.
 add_compile_options(-fno-math-errno)
@@ -83,6 +88,7 @@ foreach(loading IN LISTS KOLSKY_LOADINGS)
 endforeach()
 add_subdirectory(analysis)
 add_subdirectory(app)
+add_subdirectory(python)
 add_subdirectory(bench)
 
 enable_testing()

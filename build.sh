@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 packages=(g++ cmake make pkg-config git libeigen3-dev libfftw3-dev libhdf5-dev hdf5-tools catch2
           libtomlplusplus-dev libcli11-dev libpng-dev zlib1g-dev python3-matplotlib python3-h5py
-          libopenmpi-dev openmpi-bin)
+          libopenmpi-dev openmpi-bin pybind11-dev python3-dev python3-numpy python3-pandas)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -71,3 +71,16 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/label_tests_include.cmake
      CONTENT "set(KOLSKY_TESTS \"$<TARGET_FILE:kolsky_tests>\")\ninclude(\"${CMAKE_CURRENT_SOURCE_DIR}/label_tests.cmake\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/label_tests_include.cmake)
 add_subdirectory(fuzz)
+# The Python package (python/): its tests run the build's package with the Python it was built for.
+if(TARGET _kolsky)
+  add_test(NAME "the Python package runs the quick start as the program does, reads its run files, stops on Ctrl-C and draws the DIF example"
+           COMMAND ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_package.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:kolsky>
+                   ${CMAKE_BINARY_DIR}/python-tests)
+  set_tests_properties("the Python package runs the quick start as the program does, reads its run files, stops on Ctrl-C and draws the DIF example"
+                       PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OMP_NUM_THREADS=1" LABELS "python")
+  add_test(NAME "the Python package installs into a prefix's user site and imports from there, with the program for sweeps"
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/python-install
+                   -DPYTHON=${PYTHON_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.cmake)
+  set_tests_properties("the Python package installs into a prefix's user site and imports from there, with the program for sweeps"
+                       PROPERTIES LABELS "python")
+endif()
