@@ -1,6 +1,8 @@
 // A bonded specimen moved across as its sphere list and bond list (particles.csv.bonds): exported by
 // `kolsky specimen` and imported back it is the same specimen bond for bond, and the engine steps it
-// the same to the last bit; a list that is not a bond list is refused with its line and column.
+// the same to the last bit, and so is the specimen taken from an earlier run's file; a YADE sphere
+// text and a LAMMPS data file carry the spheres and bonds as well (not the clumps, and U_0 only to
+// round-off); a list that is not one is refused with its line and column.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -178,6 +180,32 @@ TEST_CASE("a YADE sphere text and a LAMMPS data file name the line of what they 
   SceneRun<3> read(parse_scene(lammps_scene));
   REQUIRE(read.sim.bonds.size() == 1);
   CHECK(read.sim.bonds.initial_overlap_m[0] == 0.0);  // stress-free as placed: touching
+}
+
+TEST_CASE("a specimen taken from an earlier run's file is the specimen that run was built with, and steps the same",
+          "[import][output]") {
+  const auto dir = test::temp_dir("from-run");
+  const std::string small = std::string(KOLSKY_SOURCE_DIR) + "/cases/compression/small-2d.toml";
+  // The earlier run: a short one (its specimen is what matters, not how far it went).
+  REQUIRE(test::run_kolsky(small, dir + "/earlier", 0, {"stop.steps=200"}).status == 0);
+  SceneRun<2> built(parse_scene(small));
+  const std::string table = "seed = 11\n[concrete]\naggregate_factor = 2\n";
+  const std::string rest = "[platen]\nstrain_rate = \"10 1/s\"\n[damping]\nalpha = 0.05\n[stop]\nstrain = 0.01\n";
+  SceneRun<2> again(parse_scene(test::write_scene(
+      "dimension = 2\n" + table + "[particles]\nsource = \"run\"\n[particles.run]\nfile = \"" + dir + "/earlier/run.h5\"\n" + rest,
+      "from-run")));
+  require_same_specimen(built.sim, again.sim);
+  require_same_steps(built.sim, again.sim, 1000);
+  // Another dimension, or a table without the run's phases, is refused with the reason.
+  const auto wrong = test::write_scene("dimension = 3\n" + table + "[particles]\nsource = \"run\"\n[particles.run]\nfile = \"" + dir +
+                                           "/earlier/run.h5\"\n" + rest,
+                                       "from-run-3d");
+  CHECK_THROWS_WITH(SceneRun<3>(parse_scene(wrong)), Catch::Contains("a 2D run's specimen; expected a 3D one"));
+  const auto other = test::write_scene(
+      "dimension = 2\n[materials.paste]\ndensity = 2400\n[interfaces.paste]\nphases = [\"paste\", \"paste\"]\nE_c = 1e9\nnu_c = 0.2\n"
+      "mu_c = 18\nC = 1e6\nT = 1e6\n[particles]\nsource = \"run\"\n[particles.run]\nfile = \"" + dir + "/earlier/run.h5\"\n" + rest,
+      "from-run-other");
+  CHECK_THROWS_WITH(SceneRun<2>(parse_scene(other)), Catch::Contains("the run's phase \"mortar\": expected a phase of this scene's table"));
 }
 
 TEST_CASE("a bond list names the line and column of what it cannot take", "[csv][import][input]") {

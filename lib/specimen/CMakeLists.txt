@@ -13,6 +13,7 @@ add_library(kolsky_specimen
   bond_csv.cpp
   yade_text.cpp
   lammps_data.cpp
+  run_file_specimen.cpp
   notch.cpp
   reinforcement.cpp
   disc_split.cpp

@@ -9,6 +9,7 @@
 
 #include "bond_csv.hpp"
 #include "lammps_data.hpp"
+#include "run_file_specimen.hpp"
 #include "mesostructure.hpp"
 #include "packing.hpp"
 #include "reinforcement.hpp"
@@ -331,7 +332,9 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
   } else {
     if (src.kind == "csv") read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
     else if (src.kind == "yade") read_yade_text<D>(src.csv_path, src.phase_of_material, src.import_phase, scene.interfaces, P);
-    else imported_bonds = read_lammps_data<D>(src.csv_path, src.phase_of_material, src.interface_of_bond_type, scene.interfaces, P);
+    else if (src.kind == "lammps")
+      imported_bonds = read_lammps_data<D>(src.csv_path, src.phase_of_material, src.interface_of_bond_type, scene.interfaces, P);
+    else imported_bonds = read_run_file_specimen<D>(src.csv_path, scene.interfaces, P);
     src_rows = P.size();
     if (!src.bonds_csv_path.empty()) imported_bonds = read_bond_csv<D>(src.bonds_csv_path, scene.interfaces, P);
   }

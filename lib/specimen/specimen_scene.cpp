@@ -355,7 +355,7 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
   read_contact_conventions(r, s);
 
   if (r.has("mesostructure.image")) {
-    if (const auto kind = r.text_value("particles.source", {"generate", "csv", "yade", "lammps"}); kind != "generate")
+    if (const auto kind = r.text_value("particles.source", {"generate", "csv", "yade", "lammps", "run"}); kind != "generate")
       r.fail("mesostructure.image", "particles.source = \"generate\" (imported spheres carry their own phases)", kind);
     if (s.interfaces.phase_index("aggregate") < 0)
       r.fail("mesostructure", "a phase named \"aggregate\" (use [concrete], or define it under [materials])", "none");
@@ -364,7 +364,7 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
 
   // Particles.
   auto& ps = s.particles;
-  ps.kind = r.text_value("particles.source", {"generate", "csv", "yade", "lammps"});
+  ps.kind = r.text_value("particles.source", {"generate", "csv", "yade", "lammps", "run"});
   if (ps.kind == "generate") {
     const std::string g = "particles.generate.";
     if (s.image_mesostructure) {
@@ -465,8 +465,8 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
     ps.phase = r.text_value(g + "phase", {});
     if (s.interfaces.phase_index(ps.phase) < 0) r.fail(g + "phase", "a phase defined under [materials]", "\"" + ps.phase + "\"");
   } else {
-    // An imported specimen: a sphere list, a YADE sphere text or a LAMMPS data file (whose bonds
-    // come with it), and for the first two an optional bond list.
+    // An imported specimen: a sphere list, a YADE sphere text, a LAMMPS data file or an earlier run's
+    // file (whose bonds come with them), and for the first two an optional bond list.
     const std::string k = "particles." + ps.kind + ".";
     ps.csv_path = r.path_value(k + "file");
     auto phases_named = [&](const std::string& key) {
@@ -489,11 +489,12 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
           ps.interface_of_bond_type.push_back(static_cast<std::uint8_t>(i));
         }
     }
-    if (ps.kind != "lammps" && r.has(k + "bonds")) ps.bonds_csv_path = r.path_value(k + "bonds");
-    if (!ps.bonds_csv_path.empty() || ps.kind == "lammps")
+    const bool bonds_in_file = ps.kind == "lammps" || ps.kind == "run";
+    if (!bonds_in_file && r.has(k + "bonds")) ps.bonds_csv_path = r.path_value(k + "bonds");
+    if (!ps.bonds_csv_path.empty() || bonds_in_file)
       for (const char* rule : {"particles.coordination", "particles.bond_range"})
         if (r.has(rule))
-          r.fail(rule, "no bonding rule with bonds read from a file (" + k + (ps.kind == "lammps" ? "file" : "bonds") + " gives them)",
+          r.fail(rule, "no bonding rule with bonds read from a file (" + k + (bonds_in_file ? "file" : "bonds") + " gives them)",
                  std::string(rule) + " as well");
   }
   if (r.has("particles.coordination")) {
