@@ -2,6 +2,7 @@
 // One line of an input CSV (sphere and bond lists) split at its commas, each cell without the
 // spaces, tabs and carriage return around it; a trailing comma ends in an empty cell. The lists
 // Kolsky reads hold numbers and names, never quoted commas.
+#include <istream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,6 +20,16 @@ inline std::vector<std::string> split_csv_line(const std::string& line) {
   }
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
+}
+
+// Reads up to the first line that is neither empty nor a '#' comment (a header), counting lines in
+// `ln`; false at the end of the input.
+inline bool read_header_line(std::istream& in, std::string& line, int& ln) {
+  while (std::getline(in, line)) {
+    ++ln;
+    if (!line.empty() && line[0] != '#') return true;
+  }
+  return false;
 }
 
 }  // namespace kolsky

@@ -43,10 +43,7 @@ std::vector<ImportedBond> read_bond_csv(const std::string& path, const Interface
   auto fail = [&](int line, const std::string& what) { throw InputError(path + ":" + std::to_string(line) + ": " + what); };
   std::string line;
   int ln = 0;
-  while (std::getline(in, line)) {
-    ++ln;
-    if (!line.empty() && line[0] != '#') break;
-  }
+  read_header_line(in, line, ln);
   const auto header = split_csv_line(line);
   std::map<std::string, std::size_t> column;
   for (std::size_t k = 0; k < header.size(); ++k) {

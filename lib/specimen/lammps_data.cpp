@@ -62,11 +62,8 @@ std::vector<ImportedBond> read_lammps_data(const std::string& path, const std::v
   std::int64_t atoms = -1, bonds_declared = 0, atom_types = 0, bond_types = 0;
   std::string section, atom_style;
   int section_line = 0;
-  std::vector<int> lines;
   std::vector<std::int64_t> atom_ids;
-  std::vector<std::array<double, 4>> rows;
-  std::vector<std::uint8_t> phases;
-  std::vector<std::int32_t> clumps;
+  SphereRows rows;
   std::vector<std::array<std::int64_t, 4>> bond_rows;  // type, atom 1, atom 2, line
   const std::int64_t big = INT32_MAX;
   while (std::getline(in, line)) {
@@ -124,10 +121,8 @@ std::vector<ImportedBond> read_lammps_data(const std::string& path, const std::v
       for (int k = 0; k < 3; ++k) v[k] = number(ln, w[c + static_cast<std::size_t>(k)], std::string(1, static_cast<char>('x' + k)));
       if (D == 2 && v[2] != 0.0) fail(ln, "z: a 2D scene needs z = 0, found \"" + w[c + 2] + "\"");
       v[3] = 0.5 * diameter;
-      rows.push_back(v);
-      phases.push_back(phase_of_type.empty() ? static_cast<std::uint8_t>(type - 1) : phase_of_type[static_cast<std::size_t>(type - 1)]);
-      clumps.push_back(clump);
-      lines.push_back(ln);
+      rows.add(v, phase_of_type.empty() ? static_cast<std::uint8_t>(type - 1) : phase_of_type[static_cast<std::size_t>(type - 1)],
+               clump, ln);
     } else if (section == "Bonds") {
       if (w.size() != 4) fail(ln, "Bonds: expected bond-ID bond-type atom-1 atom-2, found " + std::to_string(w.size()) + " columns");
       const auto n_ifaces = interface_of_type.empty() ? table.interfaces().size() : interface_of_type.size();
@@ -136,8 +131,8 @@ std::vector<ImportedBond> read_lammps_data(const std::string& path, const std::v
     }
   }
   if (atoms < 0) fail(ln, "expected a header line \"N atoms\", found none");
-  if (static_cast<std::int64_t>(rows.size()) != atoms)
-    fail(section_line, "expected " + std::to_string(atoms) + " atoms (the header's count), found " + std::to_string(rows.size()) +
+  if (static_cast<std::int64_t>(rows.xyzr.size()) != atoms)
+    fail(section_line, "expected " + std::to_string(atoms) + " atoms (the header's count), found " + std::to_string(rows.xyzr.size()) +
                            " in the Atoms section");
   if (static_cast<std::int64_t>(bond_rows.size()) != bonds_declared)
     fail(ln, "expected " + std::to_string(bonds_declared) + " bonds (the header's count), found " + std::to_string(bond_rows.size()));
@@ -145,16 +140,8 @@ std::vector<ImportedBond> read_lammps_data(const std::string& path, const std::v
   std::map<std::int64_t, std::int32_t> row_of_atom;
   for (std::size_t k = 0; k < atom_ids.size(); ++k)
     if (!row_of_atom.emplace(atom_ids[k], static_cast<std::int32_t>(k)).second)
-      fail(lines[k], "atom-ID " + std::to_string(atom_ids[k]) + " twice; expected each atom once");
-  out.resize(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (int k = 0; k < D; ++k) out.position[i][k] = rows[i][k];
-    out.radius[i] = rows[i][3];
-    out.phase[i] = phases[i];
-    out.clump[i] = clumps[i];
-    out.id[i] = static_cast<std::int32_t>(i);
-  }
-  check_imported_spheres(path, out, lines);
+      fail(rows.line[k], "atom-ID " + std::to_string(atom_ids[k]) + " twice; expected each atom once");
+  take_sphere_rows(path, rows, out);
   std::vector<ImportedBond> bonds;
   std::set<std::pair<std::int32_t, std::int32_t>> seen;
   for (const auto& [type, a, b, at] : bond_rows) {

@@ -1,7 +1,6 @@
 #include "run_file_specimen.hpp"
 
 #include <cmath>
-#include <numeric>
 
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
@@ -42,19 +41,15 @@ std::vector<ImportedBond> read_run_file_specimen(const std::string& path, const 
     if (k < 0) fail("the run's interface \"" + name + "\": expected an interface of this scene's table with that name, found none");
     interface_of.push_back(static_cast<std::uint8_t>(k));
   }
-  out.resize(n);
+  SphereRows rows;
   for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < D; ++k) out.position[i][k] = x[3 * i + static_cast<std::size_t>(k)];
-    out.radius[i] = r[i];
     if (phase[i] < 0 || static_cast<std::size_t>(phase[i]) >= phase_of.size())
       fail("/particles/phase[" + std::to_string(i) + "]: expected a phase of /particles/phase_names, found " + std::to_string(phase[i]));
-    out.phase[i] = phase_of[static_cast<std::size_t>(phase[i])];
-    out.clump[i] = static_cast<std::int32_t>(clump[i]);
-    out.id[i] = static_cast<std::int32_t>(i);
+    // A sphere's "line" in the messages: its row.
+    rows.add({x[3 * i], x[3 * i + 1], x[3 * i + 2], r[i]}, phase_of[static_cast<std::size_t>(phase[i])],
+             static_cast<std::int32_t>(clump[i]), static_cast<int>(i));
   }
-  std::vector<int> lines(n);
-  std::iota(lines.begin(), lines.end(), 0);  // a sphere's "line" in the messages: its row
-  check_imported_spheres(path + " (rows of /snapshots/initial)", out, lines);
+  take_sphere_rows(path + " (rows of /snapshots/initial)", rows, out);
   const auto pairs = f.ints("/bonds/particles");
   const auto iface = f.ints("/bonds/interface");
   const auto u0 = f.doubles("/bonds/initial_overlap");

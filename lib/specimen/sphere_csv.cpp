@@ -68,10 +68,7 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
   };
   std::string line;
   int ln = 0;
-  while (std::getline(in, line)) {
-    ++ln;
-    if (!line.empty() && line[0] != '#') break;
-  }
+  read_header_line(in, line, ln);
   const auto header = split_csv_line(line);
   const std::vector<std::string> want = {"x", "y", "z", "r", "phase", "clump"};
   if (header != want) {
@@ -79,10 +76,7 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
     for (const auto& h : header) got += (got.empty() ? "" : ",") + h;
     fail(ln, "expected the header x,y,z,r,phase,clump, found \"" + got + "\"");
   }
-  std::vector<std::array<double, 4>> rows;
-  std::vector<std::uint8_t> phase;
-  std::vector<std::int32_t> clump;
-  std::vector<int> lines;  // the file line of each sphere, for messages
+  SphereRows rows;
   while (std::getline(in, line)) {
     ++ln;
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -109,23 +103,27 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
         fail(ln, "column clump: expected an integer from -1 to " + std::to_string(INT32_MAX) + ", found \"" + c[5] + "\"");
       cl = *k;
     }
-    rows.push_back(v);
-    lines.push_back(ln);
-    phase.push_back(static_cast<std::uint8_t>(ph));
-    clump.push_back(static_cast<std::int32_t>(cl));
+    rows.add(v, static_cast<std::uint8_t>(ph), static_cast<std::int32_t>(cl), ln);
   }
-  if (rows.empty()) fail(ln, "expected at least one sphere after the header, found none");
-  out.resize(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (int k = 0; k < D; ++k) out.position[i][k] = rows[i][k];
-    out.radius[i] = rows[i][3];
-    out.phase[i] = phase[i];
-    out.clump[i] = clump[i];
-    out.id[i] = static_cast<std::int32_t>(i);
-  }
-  check_imported_spheres(path, out, lines);
+  if (rows.xyzr.empty()) fail(ln, "expected at least one sphere after the header, found none");
+  take_sphere_rows(path, rows, out);
 }
 
+template <int D>
+void take_sphere_rows(const std::string& path, const SphereRows& rows, ParticleStore<D>& out) {
+  out.resize(rows.xyzr.size());
+  for (std::size_t i = 0; i < rows.xyzr.size(); ++i) {
+    for (int k = 0; k < D; ++k) out.position[i][k] = rows.xyzr[i][k];
+    out.radius[i] = rows.xyzr[i][3];
+    out.phase[i] = rows.phase[i];
+    out.clump[i] = rows.clump[i];
+    out.id[i] = static_cast<std::int32_t>(i);
+  }
+  check_imported_spheres(path, out, rows.line);
+}
+
+template void take_sphere_rows<2>(const std::string&, const SphereRows&, ParticleStore<2>&);
+template void take_sphere_rows<3>(const std::string&, const SphereRows&, ParticleStore<3>&);
 template void check_imported_spheres<2>(const std::string&, const ParticleStore<2>&, const std::vector<int>&);
 template void check_imported_spheres<3>(const std::string&, const ParticleStore<3>&, const std::vector<int>&);
 template void read_sphere_csv<2>(const std::string&, const InterfaceTable&, ParticleStore<2>&);

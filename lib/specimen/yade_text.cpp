@@ -22,10 +22,7 @@ void read_yade_text(const std::string& path, const std::vector<std::uint8_t>& ph
   auto fail = [&](int line, const std::string& what) { throw InputError(path + ":" + std::to_string(line) + ": " + what); };
   std::string format = "x_y_z_r", line;
   int ln = 0;
-  std::vector<int> lines;
-  std::vector<std::array<double, 4>> rows;
-  std::vector<std::uint8_t> phases;
-  std::vector<std::int32_t> clumps;
+  SphereRows rows;
   while (std::getline(in, line)) {
     ++ln;
     std::istringstream words(line);
@@ -35,7 +32,7 @@ void read_yade_text(const std::string& path, const std::vector<std::uint8_t>& ph
     if (w[0] == "#format") {
       if (w.size() < 2 || (w[1] != "x_y_z_r" && w[1] != "x_y_z_r_matId" && w[1] != "x_y_z_r_clumpId"))
         fail(ln, "expected \"#format x_y_z_r\", \"#format x_y_z_r_matId\" or \"#format x_y_z_r_clumpId\", found \"" + line + "\"");
-      if (!rows.empty()) fail(ln, "a #format line after spheres; expected it before the first sphere");
+      if (!rows.xyzr.empty()) fail(ln, "a #format line after spheres; expected it before the first sphere");
       format = w[1];
       continue;
     }
@@ -65,22 +62,11 @@ void read_yade_text(const std::string& path, const std::vector<std::uint8_t>& ph
       if (!c || *c < -1 || *c > INT32_MAX) fail(ln, "clumpId: expected an integer from -1, found \"" + w[4] + "\"");
       clump = static_cast<std::int32_t>(*c);
     }
-    rows.push_back(v);
-    phases.push_back(ph);
-    clumps.push_back(clump);
-    lines.push_back(ln);
+    rows.add(v, ph, clump, ln);
   }
-  if (rows.empty()) fail(ln, "expected at least one sphere, found none");
+  if (rows.xyzr.empty()) fail(ln, "expected at least one sphere, found none");
   (void)table;
-  out.resize(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (int k = 0; k < D; ++k) out.position[i][k] = rows[i][k];
-    out.radius[i] = rows[i][3];
-    out.phase[i] = phases[i];
-    out.clump[i] = clumps[i];
-    out.id[i] = static_cast<std::int32_t>(i);
-  }
-  check_imported_spheres(path, out, lines);
+  take_sphere_rows(path, rows, out);
 }
 
 template <int D>
