@@ -70,3 +70,31 @@ TEST_CASE("a scene built from a sphere list bonds touching spheres and keeps the
   const double x_file[6] = {0.005, 0.001, 0.003, 0.000, 0.004, 0.002};
   for (int k = 0; k < 6; ++k) CHECK(pos[3 * k] == Approx(x_file[k]).margin(1e-5));
 }
+
+TEST_CASE("a sphere list with velocities starts its spheres moving, each with its own", "[input][csv]") {
+  const auto dir = test::temp_dir("csvvelocity");
+  std::filesystem::create_directories(dir);
+  // Three spheres far apart (no contact, no bond): each moves at its own constant velocity.
+  std::ofstream(dir + "/moving.csv") << "x,y,z,r,phase,clump,vx,vy,vz\n0.02,0,0,0.001,mortar,-1,0,0,0\n"
+                                        "0,0,0,0.001,mortar,-1,1.5,0,-2\n0,0.02,0,0.001,mortar,-1,0,0.25,0\n";
+  std::ofstream(dir + "/scene.toml")
+      << "dimension = 3\n[materials.mortar]\ndensity = 2400\n[interfaces.mortar]\nphases = [\"mortar\", \"mortar\"]\n"
+         "E_c = 1e9\nnu_c = 0.2\nmu_c = 18\nC = 1e6\nT = 1e6\n[particles]\nsource = \"csv\"\nbond_range = 1.0\n"
+         "[particles.csv]\nfile = \"moving.csv\"\n[stop]\nsteps = 100\n";
+  SceneRun<3> run(parse_scene(dir + "/scene.toml"));
+  REQUIRE(run.sim.bonds.size() == 0);
+  const double dt = run.sim.dt_s;
+  for (int k = 0; k < 100; ++k) run.sim.advance();
+  const Eigen::Vector3d start[] = {{0.02, 0, 0}, {0, 0, 0}, {0, 0.02, 0}}, v[] = {{0, 0, 0}, {1.5, 0, -2}, {0, 0.25, 0}};
+  for (std::size_t s = 0; s < 3; ++s) {
+    const auto k = static_cast<std::size_t>(run.sim.particles.id[s]);  // the file's row
+    // x = x0 + v t, 100 leapfrog steps of a free sphere: round-off only (1e-12 of the 0.02 m scale).
+    CHECK((run.sim.particles.position[s] - (start[k] + v[k] * (100 * dt))).norm() < 1e-12 * 0.02);
+  }
+  // A 2D list with vz != 0 is refused, naming the line.
+  InterfaceTable t;
+  t.add_phase({"mortar", 2400});
+  ParticleStore<2> q;
+  std::ofstream(dir + "/flat.csv") << "x,y,z,r,phase,clump,vx,vy,vz\n0,0,0,1e-3,mortar,-1,0,0,1\n";
+  CHECK_THROWS_WITH(read_sphere_csv<2>(dir + "/flat.csv", t, q), Catch::Contains("flat.csv:2") && Catch::Contains("vz = 0"));
+}

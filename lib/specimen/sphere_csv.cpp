@@ -70,18 +70,35 @@ void read_sphere_csv(const std::string& path, const InterfaceTable& table, Parti
   int ln = 0;
   read_header_line(in, line, ln);
   const auto header = split_csv_line(line);
-  const std::vector<std::string> want = {"x", "y", "z", "r", "phase", "clump"};
+  // The six columns, and optionally the initial velocity (m/s) after them.
+  std::vector<std::string> want = {"x", "y", "z", "r", "phase", "clump"};
+  const std::vector<std::string> moving = {"x", "y", "z", "r", "phase", "clump", "vx", "vy", "vz"};
+  const bool velocities = header == moving;
+  if (velocities) want = moving;
   if (header != want) {
     std::string got;
     for (const auto& h : header) got += (got.empty() ? "" : ",") + h;
-    fail(ln, "expected the header x,y,z,r,phase,clump, found \"" + got + "\"");
+    fail(ln, "expected the header x,y,z,r,phase,clump (or x,y,z,r,phase,clump,vx,vy,vz), found \"" + got + "\"");
   }
   SphereRows rows;
   while (std::getline(in, line)) {
     ++ln;
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto c = split_csv_line(line);
-    if (c.size() != 6) fail(ln, "expected 6 comma-separated values, found " + std::to_string(c.size()));
+    if (c.size() != want.size())
+      fail(ln, "expected " + std::to_string(want.size()) + " comma-separated values, found " + std::to_string(c.size()));
+    if (velocities) {
+      std::array<double, 3> u{};
+      for (int k = 0; k < 3; ++k) {
+        const auto& text = c[6 + static_cast<std::size_t>(k)];
+        char* end = nullptr;
+        u[k] = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(u[k]))
+          fail(ln, "column " + want[6 + static_cast<std::size_t>(k)] + ": expected a finite velocity (m/s), found \"" + text + "\"");
+      }
+      if (D == 2 && u[2] != 0.0) fail(ln, "column vz: a 2D scene needs vz = 0, found \"" + c[8] + "\"");
+      rows.velocity.push_back(u);
+    }
     std::array<double, 4> v{};
     for (int k = 0; k < 4; ++k) {
       char* end = nullptr;
@@ -118,6 +135,8 @@ void take_sphere_rows(const std::string& path, const SphereRows& rows, ParticleS
     out.phase[i] = rows.phase[i];
     out.clump[i] = rows.clump[i];
     out.id[i] = static_cast<std::int32_t>(i);
+    if (!rows.velocity.empty())
+      for (int k = 0; k < D; ++k) out.velocity[i][k] = rows.velocity[i][k];
   }
   check_imported_spheres(path, out, rows.line);
 }

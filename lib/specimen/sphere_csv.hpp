@@ -1,6 +1,7 @@
 #pragma once
 // Sphere list import: a CSV with a header naming the columns x,y,z,r,phase,clump (SI units; phase by
-// name or by index in [materials] order; clump -1 or empty for none). 2D scenes require z = 0.
+// name or by index in [materials] order; clump -1 or empty for none), optionally followed by
+// vx,vy,vz (each sphere's initial velocity, m/s). 2D scenes require z = 0 (and vz = 0).
 #include <array>
 #include <cstdint>
 #include <string>
@@ -20,6 +21,7 @@ struct SphereRows {
   std::vector<std::uint8_t> phase;
   std::vector<std::int32_t> clump;
   std::vector<int> line;
+  std::vector<std::array<double, 3>> velocity;  // empty: at rest
   void add(const std::array<double, 4>& v, std::uint8_t ph, std::int32_t cl, int ln) {
     xyzr.push_back(v);
     phase.push_back(ph);

@@ -1,5 +1,6 @@
 """A run file (run.h5, docs/output.md) read with h5py: metadata and the summary as dicts, the series
-as a pandas DataFrame, and any dataset as a numpy array when asked for, not before."""
+and any table as pandas DataFrames, and any dataset as a numpy array when asked for, not before.
+The other commands' HDF5 files (DIF tables, fragments) read the same way."""
 import os
 
 import h5py
@@ -91,6 +92,25 @@ class RunFile:
         """/series as a pandas DataFrame, one column per dataset (docs/output.md)."""
         import pandas
         return pandas.DataFrame(self.series_array())
+
+    def table(self, group, columns=None):
+        """The 1D datasets of `group` as a pandas DataFrame: the named `columns`, or all those of the
+        length most of them share. Reads the tables other commands write as well: a DIF table's
+        "/dif" (kolsky dif, a sweep's dif.h5), `kolsky fragments`' "/fragments" (per fragment; its
+        curve is columns=["sieve", "passing_by_mass", "passing_by_number"])."""
+        import pandas
+        with self._open() as f:
+            g = f[group]
+            if columns is None:
+                one_d = {k: d.shape[0] for k, d in g.items() if isinstance(d, h5py.Dataset) and len(d.shape) == 1}
+                lengths = list(one_d.values())
+                common = max(set(lengths), key=lengths.count) if lengths else 0
+                columns = [k for k, n in one_d.items() if n == common]
+            data = {}
+            for name in columns:
+                values = g[name][()]
+                data[name] = [_text(v) for v in values] if values.dtype.kind in "OS" else values
+            return pandas.DataFrame(data)
 
     def _group(self, path):
         with self._open() as f:

@@ -68,6 +68,13 @@ class Package(unittest.TestCase):
         self.assertLessEqual(frame["stress"].max(), result.summary["strength_Pa"])
         self.assertIn("initial", result.snapshots())
         self.assertEqual(result.snapshot("initial")["position"].shape, (result.meta["particles"], 3))
+        # The other commands' tables: `kolsky fragments` of its end, as kolsky.RunFile(...).table.
+        subprocess.run([PROGRAM, "fragments", result.path, "-o", os.path.join(py, "fragments")], check=True, capture_output=True)
+        pieces = kolsky.RunFile(os.path.join(py, "fragments.h5")).table("/fragments")
+        self.assertEqual(set(pieces.columns), {"mass", "size", "aspect_ratio", "holds_aggregate", "particles"})
+        self.assertEqual(pieces.particles.sum(), result.meta["particles"])  # every sphere in one fragment
+        curve = kolsky.RunFile(os.path.join(py, "fragments.h5")).table("/fragments", ["sieve", "passing_by_mass"])
+        self.assertTrue((numpy.diff(curve.passing_by_mass) >= 0).all())
 
     def test_the_specimens_arrays_are_what_kolsky_specimen_exports(self):
         out = os.path.join(WORK, "specimen")
@@ -138,6 +145,12 @@ class Package(unittest.TestCase):
         at = lambda rate: (rate / 30e-6) ** 0.014 if rate <= 30 else 0.012 * (rate / 30e-6) ** (1 / 3)
         self.assertAlmostEqual(kolsky.code_dif("mc2010", 300), at(300), places=12)
         self.assertAlmostEqual(table.mc2010[2], at(100) / at(1), places=9)
+        # `kolsky dif`'s file holds the same table.
+        runs = [os.path.join(out, f"rate-{r}", "run.h5") for r in (1, 10, 100)]
+        subprocess.run([PROGRAM, "dif", *runs, "-o", os.path.join(out, "table")], check=True, capture_output=True)
+        written = kolsky.RunFile(os.path.join(out, "table.h5")).table("/dif")
+        numpy.testing.assert_allclose(written.dif, table.dif, rtol=1e-12)
+        self.assertEqual(list(written.label), list(table.label))
 
 
 if __name__ == "__main__":
