@@ -211,6 +211,32 @@ TEMPLATE_TEST_CASE_SIG("a wall's K_n is 2 E_w R, or the wall and the sphere's ma
   }
 }
 
+TEST_CASE("a wall far stiffer than the spheres, in series with them, leaves the stable step the spheres' own",
+          "[contact][conventions]") {
+  // YADE's platens are made far stiffer than the spheres; in series with a sphere such a wall gives
+  // K_n = 2 R E_s (nearly), so the step a sphere that touches nothing is bounded by (an equal sphere
+  // of the stiffest material) must not take the wall's nominal modulus.
+  auto step_with = [](bool material, bool wall) {
+    ContactConventions c;
+    c.material_walls = material;
+    auto sim = two_spheres<3>(0, 1, 1.0, c);
+    for (std::size_t i = 0; i < 2; ++i) sim.particles.set_sphere_mass(i, 2400.0);  // free spheres
+    sim.time_step.fixed_s.reset();
+    if (wall) {
+      Wall<3> w;
+      w.name = "far";
+      w.normal = Dim<3>::Vec::Unit(1);
+      w.point = Dim<3>::Vec::Constant(-1.0);
+      w.E_c_Pa = 1e13;
+      sim.walls.push_back(w);
+    }
+    sim.initialise();
+    return sim.critical_dt();
+  };
+  CHECK(step_with(true, true) == step_with(true, false));
+  CHECK(step_with(false, true) < 0.1 * step_with(false, false));  // the wall's own modulus, 1e13 Pa
+}
+
 TEST_CASE("the YADE preset sets all four conventions, and each is named in the contact stage", "[conventions]") {
   const auto y = ContactConventions::yade();
   CHECK(y.material_new_contacts);

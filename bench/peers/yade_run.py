@@ -5,7 +5,9 @@
 # between two frictionless platens, the top one moving at the speed Kolsky's platen moves, with
 # Cundall's damping and the time step of the Kolsky run, and times STEPS steps after a warm-up.
 # Prints one line of key=value pairs.
-#   yade -n -j THREADS -x bench/peers/yade_run.py DIR DIMENSION DT_S STEPS PLATEN_SPEED_M_S DAMPING
+#   yade -n -j THREADS -x bench/peers/yade_run.py DIR DIMENSION DT_S STEPS PLATEN_SPEED_M_S DAMPING [RECORD.csv EVERY]
+# With RECORD.csv, runs STEPS steps without the warm-up and writes time and the top platen's force
+# every EVERY steps instead of timing (bench/yade_conventions.sh).
 import csv
 import math
 import sys
@@ -91,6 +93,17 @@ for bond in rows(f"{folder}/bonds.csv"):
     p.tangensOfFrictionAngle = float(bond["tan_friction"])
     p.cohesionBroken, p.fragile, p.momentRotationLaw = False, True, False
     bonds += 1
+
+if len(sys.argv) > 8:
+    record, every = sys.argv[7], int(sys.argv[8])
+    with open(record, "w") as out:
+        out.write("step,time_s,top_force_N\n")
+        out.write(f"0,0,{abs(O.forces.f(top)[axis]):.10g}\n")
+        for k in range(steps // every):
+            O.run(every, True)
+            out.write(f"{O.iter},{O.time:.10g},{abs(O.forces.f(top)[axis]):.10g}\n")
+    print(f"yade spheres={spheres} bonds={bonds} steps={O.iter} recorded={record} interactions={len(O.interactions)}")
+    sys.exit(0)
 
 warm = max(10, steps // 20)  # the first collider pass and the caches, outside the timed steps
 O.run(warm, True)

@@ -75,7 +75,7 @@ double Simulation<D>::critical_dt() const {
   const auto& x = particles.position;
   const auto& r = particles.radius;
   double e_max = interfaces.max_modulus_Pa();
-  for (const auto& w : walls) e_max = std::max(e_max, w.E_c_Pa);
+  for (const auto& w : walls) e_max = std::max(e_max, w.max_contact_modulus_Pa());
   std::vector<double> kn_sum_of, ks_sum_of;
   pair_stiffness_sums(kn_sum_of, ks_sum_of);
   // Members of rigid clumps move with their body: the body's step replaces theirs.

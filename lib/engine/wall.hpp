@@ -6,6 +6,7 @@
 // U = R - distance and K_n = E_c,wall 2R, a roller with U = R + R_roller - distance to the axis and
 // K_n = E_c,wall 2 R R_roller / (R + R_roller) (docs/model.md section 2, eq. 3 with the roller as the
 // pair's other sphere in the plane across its axis); frictionless unless tan_mu > 0.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -74,6 +75,13 @@ struct Wall {
     if (sphere_modulus_by_phase_Pa.empty()) return E_c_Pa;
     const double e_s = sphere_modulus_by_phase_Pa[phase];
     return E_c_Pa * e_s / (E_c_Pa + e_s);
+  }
+  // The stiffest of its contacts' moduli (for the stable step's bound of a sphere that touches nothing).
+  double max_contact_modulus_Pa() const {
+    double e = sphere_modulus_by_phase_Pa.empty() ? E_c_Pa : 0.0;
+    for (std::size_t p = 0; p < sphere_modulus_by_phase_Pa.size(); ++p)
+      e = std::max(e, contact_modulus_Pa(static_cast<std::uint8_t>(p)));
+    return e;
   }
 };
 

@@ -17,7 +17,7 @@ struct WatchdogSettings {
 template <int D>
 void install_watchdog(Simulation<D>& sim, WatchdogSettings ws = {}) {
   double e_max = sim.interfaces.max_modulus_Pa();
-  for (const auto& w : sim.walls) e_max = std::max(e_max, w.E_c_Pa);
+  for (const auto& w : sim.walls) e_max = std::max(e_max, w.max_contact_modulus_Pa());
   // Floor below which an energy is noise: strain ~1e-5 in every sphere.
   double floor = 0.0;
   for (double r : sim.particles.radius) floor += 1e-9 * e_max * r * r * r;
