@@ -180,6 +180,15 @@ TEST_CASE("a YADE sphere text and a LAMMPS data file name the line of what they 
   SceneRun<3> read(parse_scene(lammps_scene));
   REQUIRE(read.sim.bonds.size() == 1);
   CHECK(read.sim.bonds.initial_overlap_m[0] == 0.0);  // stress-free as placed: touching
+  // A file without bonds (fix bond/create makes them in LAMMPS) takes the scene's bonding rule; a
+  // rule beside a file's bonds is a contradiction.
+  const auto ruled = test::write_scene("dimension = 3\n" + table + "[particles]\nsource = \"lammps\"\nbond_range = 1.01\n"
+                                       "[particles.lammps]\nfile = \"" + dir + "/s.data\"\n" + rest,
+                                       "lammps-ruled");
+  CHECK_THROWS_WITH(SceneRun<3>(parse_scene(ruled)), Catch::Contains("its Bonds section gives 1 bonds"));
+  std::ofstream(dir + "/s.data") << "title\n\n2 atoms\n1 atom types\n\n" << atoms;
+  SceneRun<3> bonded(parse_scene(ruled));
+  CHECK(bonded.sim.bonds.size() == 1);  // the two touching spheres, within 1.01 (R_A + R_B)
 }
 
 TEST_CASE("a specimen taken from an earlier run's file is the specimen that run was built with, and steps the same",

@@ -243,7 +243,9 @@ TEST_CASE("the YADE preset sets all four conventions, and each is named in the c
   CHECK(y.signed_broken_reference);
   CHECK(y.delete_on_tensile_break);
   CHECK(y.material_walls);
-  CHECK_FALSE(ContactConventions{}.any());
+  const ContactConventions kolsky;
+  CHECK_FALSE((kolsky.material_new_contacts || kolsky.signed_broken_reference || kolsky.delete_on_tensile_break ||
+               kolsky.material_walls));
   auto sim = two_spheres<2>(0, 1, -1e-6, y);
   sim.initialise();
   const auto text = sim.pipeline.explain();

@@ -29,7 +29,6 @@ struct ContactConventions {
 
   // YADE's CohFrictMat with fragile bonds, as Kolsky's YADE peer script sets it up.
   static ContactConventions yade() { return {true, true, true, true}; }
-  bool any() const { return material_new_contacts || signed_broken_reference || delete_on_tensile_break || material_walls; }
   // The four as [contacts] keys, for --explain.
   std::string text() const {
     return std::string("new_contact_stiffness = ") +

@@ -72,7 +72,7 @@ int InterfaceTable::phase_index(const std::string& name) const {
 }
 
 int InterfaceTable::interface_index(const std::string& name) const {
-  for (std::size_t k = 0; k < interfaces_.size(); ++k)
+  for (std::size_t k = 0; k < scene_interfaces_; ++k)  // the scene's: no bond takes a convention's pair
     if (interfaces_[k].name == name) return static_cast<int>(k);
   return -1;
 }

@@ -6,7 +6,8 @@
 // atom-2). Atom type k is the phase atom_types[k - 1], bond type k the interface bond_types[k - 1]
 // (empty lists: the table's phases and interfaces in order, as they are written); a molecule is a
 // clump (0: none); the density column is the phase's. Other sections (Masses, Velocities, Coeffs)
-// are skipped. BPM bonds are stress-free as placed, so a read bond's U_0 is the pair's overlap.
+// are skipped. BPM bonds are stress-free as placed, so a read bond's U_0 is the pair's overlap; a
+// file without bonds gives none (the scene's bonding rule makes them).
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bond_csv.hpp"
+#include "io/input_error.hpp"
 #include "lammps_data.hpp"
 #include "run_file_specimen.hpp"
 #include "mesostructure.hpp"
@@ -332,8 +333,15 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
   } else {
     if (src.kind == "csv") read_sphere_csv<D>(src.csv_path, scene.interfaces, P);
     else if (src.kind == "yade") read_yade_text<D>(src.csv_path, src.phase_of_material, src.import_phase, scene.interfaces, P);
-    else if (src.kind == "lammps")
-      imported_bonds = read_lammps_data<D>(src.csv_path, src.phase_of_material, src.interface_of_bond_type, scene.interfaces, P);
+    else if (src.kind == "lammps") {
+      auto listed = read_lammps_data<D>(src.csv_path, src.phase_of_material, src.interface_of_bond_type, scene.interfaces, P);
+      if (!listed.empty()) {
+        if (src.bonding_rule_given)
+          throw InputError(src.csv_path + ": its Bonds section gives " + std::to_string(listed.size()) +
+                           " bonds; expected no particles.bond_range or particles.coordination beside them (or a file without bonds)");
+        imported_bonds = std::move(listed);
+      }
+    }
     else imported_bonds = read_run_file_specimen<D>(src.csv_path, scene.interfaces, P);
     src_rows = P.size();
     if (!src.bonds_csv_path.empty()) imported_bonds = read_bond_csv<D>(src.bonds_csv_path, scene.interfaces, P);

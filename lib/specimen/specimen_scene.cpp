@@ -489,8 +489,11 @@ SpecimenScene read_specimen_scene(SceneReader& r) {
           ps.interface_of_bond_type.push_back(static_cast<std::uint8_t>(i));
         }
     }
-    const bool bonds_in_file = ps.kind == "lammps" || ps.kind == "run";
-    if (!bonds_in_file && r.has(k + "bonds")) ps.bonds_csv_path = r.path_value(k + "bonds");
+    // A LAMMPS file may come without a Bonds section (bonds made by fix bond/create in the run):
+    // its spheres then take the bonding rule (build_specimen refuses a rule beside listed bonds).
+    ps.bonding_rule_given = r.has("particles.coordination") || r.has("particles.bond_range");
+    const bool bonds_in_file = ps.kind == "run";
+    if (!bonds_in_file && ps.kind != "lammps" && r.has(k + "bonds")) ps.bonds_csv_path = r.path_value(k + "bonds");
     if (!ps.bonds_csv_path.empty() || bonds_in_file)
       for (const char* rule : {"particles.coordination", "particles.bond_range"})
         if (r.has(rule))

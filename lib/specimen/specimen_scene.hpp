@@ -32,6 +32,7 @@ struct ParticleSource {
   std::vector<std::uint8_t> phase_of_material;
   std::vector<std::uint8_t> interface_of_bond_type;
   std::string bonds_csv_path;
+  bool bonding_rule_given = false;  // coordination or bond_range in the scene
   // bonds: on pairs closer than bond_range (R_A + R_B), or the closest pairs up to a coordination
   double bond_range = 1.0;
   std::optional<double> coordination;

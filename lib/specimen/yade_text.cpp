@@ -52,6 +52,8 @@ void read_yade_text(const std::string& path, const std::vector<std::uint8_t>& ph
     std::uint8_t ph = phase;
     std::int32_t clump = -1;
     if (format == "x_y_z_r_matId") {
+      if (phase_of_material.empty())
+        fail(ln, "matId: a phase for each material id in particles.yade.materials (matId k -> materials[k]), found none given");
       const auto m = parse_integer(w[4]);
       if (!m || *m < 0 || *m >= static_cast<std::int64_t>(phase_of_material.size()))
         fail(ln, "matId: expected a material with a phase in particles.yade.materials (0 to " +
