@@ -52,7 +52,7 @@ double peak_rss_bytes() {
 }
 
 template <int D>
-void bench(std::size_t particles, std::int64_t steps, int rounds, const std::vector<int>& threads, double rate) {
+void bench(std::size_t particles, std::int64_t steps, int rounds, const std::vector<int>& threads, double rate, bool own_values) {
   const std::string path = "/tmp/kolsky-bench-" + std::to_string(D) + "d.toml";
   std::ofstream(path) << scene_text(D, particles, rate);
   const auto parsed = parse_scene(path);
@@ -61,6 +61,11 @@ void bench(std::size_t particles, std::int64_t steps, int rounds, const std::vec
   SceneRun<D> run(parsed);
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto& sim = run.sim;
+  // Every bond with values of its own, equal to its interface's: the same forces, read per bond.
+  if (own_values) {
+    sim.bonds.own_params.reserve(sim.bonds.size());
+    for (std::size_t b = 0; b < sim.bonds.size(); ++b) sim.bonds.own_params.push_back(sim.interfaces[sim.bonds.interface_type[b]]);
+  }
   const std::size_t n = sim.particles.size();
   std::printf("\n%dD bonded %s: %zu spheres, %zu bonds, coordination %.2f, built in %.1f s; %zu pairs in the list;"
               " platen at %g 1/s\n", D, D == 2 ? "plate" : "block", n, sim.bonds.size(), run.specimen.coordination, build_s,
@@ -124,6 +129,7 @@ int main(int argc, char** argv) {
   std::string which = "both";
   double rate = 100.0;
   int rounds = 5;
+  bool own_values = false;
   app.add_option("--2d-particles", n2, "spheres in the 2D plate");
   app.add_option("--3d-particles", n3, "spheres in the 3D block");
   app.add_option("--2d-steps", s2, "timed steps, 2D");
@@ -134,10 +140,12 @@ int main(int argc, char** argv) {
   app.add_option("--only", which, "2d, 3d or both")->check(CLI::IsMember({"2d", "3d", "both"}));
   app.add_option("--rate", rate, "platen strain rate in 1/s (high rates rebuild the pair list more often)")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--own-bond-values", own_values,
+               "give every bond values of its own (its interface's, so the same forces): the cost of reading them per bond");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (which != "3d") bench<2>(n2, s2, rounds, threads, rate);
-    if (which != "2d") bench<3>(n3, s3, rounds, threads, rate);
+    if (which != "3d") bench<2>(n2, s2, rounds, threads, rate, own_values);
+    if (which != "2d") bench<3>(n3, s3, rounds, threads, rate, own_values);
   } catch (const InputError& e) {
     std::fprintf(stderr, "kolsky_bench: %s\n", e.what());
     return 2;

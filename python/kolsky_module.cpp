@@ -19,6 +19,7 @@
 #include "run/run_summary.hpp"
 #include "run/scene_run.hpp"
 #include "run/version.hpp"
+#include "specimen/bond_csv.hpp"
 #include "sweep_command.hpp"
 
 namespace py = pybind11;
@@ -84,6 +85,19 @@ py::dict specimen_arrays(const ParsedScene& scene) {
   auto it = interface.mutable_unchecked<1>();
   auto uu = u0.mutable_unchecked<1>();
   auto fm = failure.mutable_unchecked<1>();
+  // The law's values of each bond (its own, or its interface's): as bonds.csv lists them.
+  py::array_t<double> k_n(m), k_s(m), tensile(m), cohesion(m), tan_friction(m);
+  auto kn = k_n.mutable_unchecked<1>(), ks = k_s.mutable_unchecked<1>(), ft = tensile.mutable_unchecked<1>(),
+       fc = cohesion.mutable_unchecked<1>(), tf = tan_friction.mutable_unchecked<1>();
+  for (py::ssize_t b = 0; b < m; ++b) {
+    const auto v = interface_bond_values(B.has_own_params() ? B.own_params[b] : run.sim.interfaces[B.interface_type[b]],
+                                         P.radius[B.i[b]], P.radius[B.j[b]]);
+    kn(b) = v.k_n_N_per_m;
+    ks(b) = v.k_s_N_per_m;
+    ft(b) = v.tensile_strength_N;
+    fc(b) = v.cohesion_N;
+    tf(b) = v.tan_friction;
+  }
   for (py::ssize_t b = 0; b < m; ++b) {
     pr(b, 0) = P.id[B.i[b]];
     pr(b, 1) = P.id[B.j[b]];
@@ -104,6 +118,11 @@ py::dict specimen_arrays(const ParsedScene& scene) {
   d["bond_interface"] = interface;
   d["bond_initial_overlap"] = u0;
   d["bond_failure_mode"] = failure;
+  d["bond_k_n"] = k_n;
+  d["bond_k_s"] = k_s;
+  d["bond_tensile_strength"] = tensile;
+  d["bond_cohesion"] = cohesion;
+  d["bond_tan_friction"] = tan_friction;
   d["phase_names"] = phases;
   d["interface_names"] = interfaces;
   d["report"] = run.specimen.text(run.sim.interfaces);

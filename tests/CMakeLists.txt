@@ -4,6 +4,7 @@ add_executable(kolsky_tests
   test_contact_law.cpp
   test_contact_conventions.cpp
   test_bond_import.cpp
+  test_bond_values.cpp
   test_contact_batch.cpp
   test_damped_leapfrog.cpp
   test_collision.cpp

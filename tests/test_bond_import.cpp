@@ -239,8 +239,8 @@ TEST_CASE("a bond list names the line and column of what it cannot take", "[csv]
   refused("i,j,interface\n0,1,steel\n", "column interface: expected an interface name or index");
   refused("i,j,interface,U_0_m\n0,1,mortar,x\n", "column U_0_m: expected a finite number");
   refused("i,j,interface,state\n0,1,mortar,broken\n", "column state: expected \"intact\" or \"cut\"");
-  // K_n = E_c 2 R_A R_B / (R_A + R_B) = 1e6 N/m for these spheres; a list with another is refused.
-  refused("i,j,interface,k_n_N_per_m\n0,1,mortar,2e6\n", "column k_n_N_per_m: expected 1000000");
+  refused("i,j,interface,k_n_N_per_m\n0,1,mortar,-2e6\n", "column k_n_N_per_m: expected a number > 0, found -2e6");
+  refused("i,j,interface,tensile_strength_N\n0,1,mortar,-1\n", "column tensile_strength_N: expected a number >= 0, found -1");
   std::ofstream(dir + "/bonds.csv") << "i,j,interface,k_n_N_per_m,U_0_m\n1,0,0,1e6,\n1,2,mortar,1e6,-1e-5\n";
   SceneRun<2> ok(parse_scene(scene));
   REQUIRE(ok.sim.bonds.size() == 2);

@@ -103,8 +103,18 @@ TEST_CASE("calibration steps multiply each factor by target / measured, and writ
   CHECK(c.tension_ratio == Approx(4.0));  // ratio^0.5 = 2 needs ratio 4
 
   InterfaceTable table;
-  table.add_interface({"mortar", 11.2e9, 0.2, 0.32, 48e6, 24e6});
-  table.add_interface({"aggregate", 22.4e9, 0.2, 0.32, 96e6, 48e6});
+  auto named = [](const char* name, double E, double C, double T) {
+    InterfaceParams p;
+    p.name = name;
+    p.E_c_Pa = E;
+    p.nu_c = 0.2;
+    p.tan_mu = 0.32;
+    p.C_Pa = C;
+    p.T_Pa = T;
+    return p;
+  };
+  table.add_interface(named("mortar", 11.2e9, 48e6, 24e6));
+  table.add_interface(named("aggregate", 22.4e9, 96e6, 48e6));
   CalibrationStep f;
   f.stiffness_factor = 2.0;
   f.strength_factor = 0.5;

@@ -26,7 +26,7 @@ struct RandomPair {
   bool bonded;
 };
 
-RandomPair make_pair(Kind kind, std::mt19937_64& rng, const InterfaceParams& ip) {
+RandomPair make_pair(Kind kind, std::mt19937_64& rng, const ContactParams& ip) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), radius(0.125e-3, 0.25e-3);
   auto unit = [&] {
     Vec a(u(rng), u(rng), u(rng));
@@ -65,10 +65,10 @@ RandomPair make_pair(Kind kind, std::mt19937_64& rng, const InterfaceParams& ip)
   return p;
 }
 
-}  // namespace
-
-TEST_CASE("the batched 3D law gives the scalar law's forces, torques, springs and friction on every branch",
-          "[contact]") {
+// Every branch of the law on random pairs, through the lanes and through the scalar law. With
+// `own_params`, each pair has values of its own (a bond list's: bond_table.hpp), E_c, nu_c, tan mu_c,
+// C and T each scaled by a random factor in [0.5, 2], which the lanes read through the pair's pointer.
+void check_batched_law(bool own_params) {
   const InterfaceParams ip = test::interface(11.2e9, 0.2, 18.0, 48e6, 24e6);
   const double dt = 2e-8;
   std::mt19937_64 rng(2026);
@@ -76,9 +76,20 @@ TEST_CASE("the batched 3D law gives the scalar law's forces, torques, springs an
   constexpr int per_kind = 13;  // 65 pairs: over one queue (64) and not a multiple of the lanes
   std::vector<RandomPair> pairs;
   std::vector<Kind> kind_of;
+  std::vector<ContactParams> params;
+  std::uniform_real_distribution<double> factor(0.5, 2.0);
   for (int k = 0; k < per_kind; ++k)
     for (Kind kind : kinds) {
-      pairs.push_back(make_pair(kind, rng, ip));
+      ContactParams own = ip;
+      if (own_params) {
+        own.E_c_Pa *= factor(rng);
+        own.nu_c *= factor(rng);
+        own.tan_mu *= factor(rng);
+        own.C_Pa *= factor(rng);
+        own.T_Pa *= factor(rng);
+      }
+      params.push_back(own);
+      pairs.push_back(make_pair(kind, rng, own));
       kind_of.push_back(kind);
     }
   const int n = static_cast<int>(pairs.size());
@@ -103,8 +114,10 @@ TEST_CASE("the batched 3D law gives the scalar law's forces, torques, springs an
       const Vec dx = p.xb - p.xa;
       queue.push(k, 2 * k, 2 * k + 1, 0, dx.data(), dx.squaredNorm(), p.ra, p.rb, p.bonded,
                  p.bonded ? p.u0 : std::max(p.u0, 0.0));
+      if (own_params) queue.set_last_params(&params[k]);
     }
-    queue.compute<true>(v.data()->data(), w.data()->data(), shear.data()->data(), table.data(), dt);
+    if (own_params) queue.compute<true, false, true>(v.data()->data(), w.data()->data(), shear.data()->data(), table.data(), dt);
+    else queue.compute<true>(v.data()->data(), w.data()->data(), shear.data()->data(), table.data(), dt);
     for (int q = 0; q < queue.size(); ++q) {
       const int k = queue.pair(q);
       REQUIRE(k == start + q);
@@ -114,7 +127,7 @@ TEST_CASE("the batched 3D law gives the scalar law's forces, torques, springs an
       PairForce<3> out{Vec::Zero(), Vec::Zero(), Vec::Zero()};
       PairEvents ev;
       const PairKinematics<3> kin{p.xa, p.xb, p.va, p.vb, p.wa, p.wb, p.ra, p.rb};
-      const bool touching = contact_law<3, true, true>(kin, ip, bonded, p.u0, fs, dt, out, ev);
+      const bool touching = contact_law<3, true, true>(kin, params[k], bonded, p.u0, fs, dt, out, ev);
       const bool broke = ev.broke != FailureMode::intact;
       INFO("pair " << k << " kind " << static_cast<int>(kind_of[k]));
       REQUIRE(queue.to_scalar(q) == broke);
@@ -141,4 +154,15 @@ TEST_CASE("the batched 3D law gives the scalar law's forces, torques, springs an
   CHECK(checked == 3 * per_kind);
   CHECK(breaks == 2 * per_kind);
   CHECK(slides == per_kind);  // every sliding contact dissipated, no other did
+}
+
+}  // namespace
+
+TEST_CASE("the batched 3D law gives the scalar law's forces, torques, springs and friction on every branch",
+          "[contact]") {
+  check_batched_law(false);
+}
+
+TEST_CASE("the batched 3D law reads each pair's own values as the scalar law does", "[contact][import]") {
+  check_batched_law(true);
 }

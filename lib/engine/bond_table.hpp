@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "interface_table.hpp"
+
 namespace kolsky {
 
 // cut: a bond of the packing across a notch's plane, never intact: its pair is a contact that is
@@ -25,6 +27,13 @@ struct BondTable {
   // kept beside it (the specimen's record; rebuilt with the specimen, so never checkpointed).
   std::vector<double> plastic_stretch_m;
   std::vector<double> as_built_overlap_m;
+  // The law's values of each bond, when the specimen gave its bonds values of their own (a bond
+  // list's k_n, k_s, strengths: bond_csv.hpp): the bond's interface with E_c, nu_c, T, C and tan mu_c
+  // that give those values at the bond's radii (eqs. 3, 6), for the bond and for the contact it
+  // leaves when it breaks. Empty when every bond takes its interface's values: the force stage then
+  // reads the interface table only.
+  std::vector<ContactParams> own_params;
+  bool has_own_params() const { return !own_params.empty(); }
 
   std::size_t size() const { return i.size(); }
   // Bonds are added one by one while the specimen is built; the run keeps them all, so the growth
@@ -38,6 +47,7 @@ struct BondTable {
     failure.shrink_to_fit();
     plastic_stretch_m.shrink_to_fit();
     as_built_overlap_m.shrink_to_fit();
+    own_params.shrink_to_fit();
   }
 
   void add(std::int32_t a, std::int32_t b, std::uint8_t iface, double u0) {

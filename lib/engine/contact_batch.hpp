@@ -49,17 +49,23 @@ class TouchingPairQueue {
     bonded_[k] = static_cast<double>(bonded);
     reference_[k] = reference_m;
   }
+  // The law's values of the pair pushed last, when they may not be its interface's (compute with
+  // OwnParams reads these instead of the table).
+  void set_last_params(const ContactParams* params) { params_[count_ - 1] = params; }
 
   // Runs the law on every queued pair. v, w: velocities and angular velocities (3 doubles per
   // particle); shear: the pairs' springs (3 doubles per pair), read only: the caller writes the
   // new springs of the pairs that did not break. Energy: also what each pair stores (pair_energy.hpp).
-  template <bool Bonds, bool Energy = false>
+  template <bool Bonds, bool Energy = false, bool OwnParams = false>
   void compute(const double* __restrict v, const double* __restrict w, const double* __restrict shear,
                const InterfaceParams* __restrict ifaces, double dt) {
     // Pad the last group with copies of the last pair: valid memory, results never read.
     const int padded = (count_ + kLanes - 1) / kLanes * kLanes;
-    for (int k = count_; k < padded; ++k) copy_entry(k, count_ - 1);
-    for (int k = 0; k < padded; k += kLanes) lanes<Bonds, Energy>(k, v, w, shear, ifaces, dt);
+    for (int k = count_; k < padded; ++k) {
+      copy_entry(k, count_ - 1);
+      if constexpr (OwnParams) params_[k] = params_[count_ - 1];
+    }
+    for (int k = 0; k < padded; k += kLanes) lanes<Bonds, Energy, OwnParams>(k, v, w, shear, ifaces, dt);
   }
 
   // Results of queued pair k.
@@ -123,13 +129,17 @@ class TouchingPairQueue {
     a.z.copy_to(&to[2][k], aligned);
   }
 
-  template <bool Bonds, bool Energy>
+  template <bool Bonds, bool Energy, bool OwnParams>
   [[gnu::always_inline]] void lanes(int k, const double* __restrict v, const double* __restrict w, const double* __restrict shear,
              const InterfaceParams* __restrict ifaces, double dt) {
     const std::uint8_t* it = &iface_[k];
-    const V E([&](auto l) { return ifaces[it[l]].E_c_Pa; });
-    const V nu([&](auto l) { return ifaces[it[l]].nu_c; });
-    const V tan_mu([&](auto l) { return ifaces[it[l]].tan_mu; });
+    auto params = [&](auto l) -> const ContactParams& {
+      if constexpr (OwnParams) return *params_[k + l];
+      else return ifaces[it[l]];
+    };
+    const V E([&](auto l) { return params(l).E_c_Pa; });
+    const V nu([&](auto l) { return params(l).nu_c; });
+    const V tan_mu([&](auto l) { return params(l).tan_mu; });
     const V3 dx{V(&dx_[0][k], aligned), V(&dx_[1][k], aligned), V(&dx_[2][k], aligned)};
     const V d2(&d2_[k], aligned), r_a(&r_i_[k], aligned), r_b(&r_j_[k], aligned);
     const V reference(&reference_[k], aligned);
@@ -149,7 +159,7 @@ class TouchingPairQueue {
     M breaks(false);
     if constexpr (Bonds) {
       // Eq. 6, or the first yield of a bond that yields (the lanes carry no plastic state).
-      const V T([&](auto l) { return ifaces[it[l]].first_tension_Pa(); });
+      const V T([&](auto l) { return params(l).first_tension_Pa(); });
       breaks = is_bond && fn < -contact::tensile_strength(T, r_min);
     }
 
@@ -174,7 +184,7 @@ class TouchingPairQueue {
     const V trial2 = dot(trial, trial);
 
     if constexpr (Bonds) {
-      const V C([&](auto l) { return ifaces[it[l]].C_Pa; });
+      const V C([&](auto l) { return params(l).C_Pa; });
       const V strength = contact::bond_shear_strength(C, r_min, fn, tan_mu);  // eq. 4
       breaks = breaks || (is_bond && (trial2 > strength * strength || strength < 0.0));
     }
@@ -225,6 +235,7 @@ class TouchingPairQueue {
   int count_ = 0;
   std::int32_t pair_[kCapacity], i_[kCapacity], j_[kCapacity];
   std::uint8_t iface_[kCapacity];
+  const ContactParams* params_[kCapacity];  // with OwnParams only
   alignas(64) double dx_[3][kCapacity], d2_[kCapacity], r_i_[kCapacity], r_j_[kCapacity];
   alignas(64) double bonded_[kCapacity], reference_[kCapacity];
   alignas(64) double force_[3][kCapacity], n_cross_spring_[3][kCapacity], arm_i_[kCapacity], arm_j_[kCapacity];

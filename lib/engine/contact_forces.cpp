@@ -27,13 +27,14 @@ void Simulation<D>::contact_forces() {
   const auto between = [this] { pass_cut_forces(0); };
   auto run = [&]<bool Energy>() {
     if constexpr (D == 3 && Shear) {
-      // The conventions the sorting of pairs reads (contact_conventions.hpp): compiled out without them.
+      // The conventions the sorting of pairs reads (contact_conventions.hpp) and bonds' own values:
+      // compiled out without them.
       const auto& c = interfaces.conventions();
-      if (c.signed_broken_reference || c.material_new_contacts)
+      if (c.signed_broken_reference || c.material_new_contacts || bonds.has_own_params())
         force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { batched_force_block<Bonds, Energy, true>(b); }, between);
       else
         force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { batched_force_block<Bonds, Energy, false>(b); }, between);
-    } else if (Bonds && !bonds.plastic_stretch_m.empty()) {
+    } else if (Bonds && (!bonds.plastic_stretch_m.empty() || bonds.has_own_params())) {
       force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { scalar_force_block<Bonds, Shear, true, Energy>(b); },
                                             between);
     } else {
@@ -76,10 +77,10 @@ void Simulation<D>::record_break(std::int32_t pair, std::int32_t bond, FailureMo
 }
 
 // The pair law of contact_law.hpp on every pair of one block's rows, one pair at a time; with
-// Plastic, the bonds of yielding interfaces get their state's slots (a run without them carries none
-// of that bookkeeping per pair).
+// PerBond, the bonds of yielding interfaces get their state's slots and bonds with values of their
+// own are computed with them (a run without either carries none of that bookkeeping per pair).
 template <int D>
-template <bool Bonds, bool Shear, bool Plastic, bool Energy>
+template <bool Bonds, bool Shear, bool PerBond, bool Energy>
 void Simulation<D>::scalar_force_block(std::size_t blk) {
   const auto& P = particles;
   const double dt = dt_s;
@@ -99,6 +100,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
   double* __restrict u0s = bonds.initial_overlap_m.data();
   double* __restrict stretch = bonds.plastic_stretch_m.empty() ? nullptr : bonds.plastic_stretch_m.data();
   const InterfaceParams* __restrict ifaces = interfaces.params();
+  const ContactParams* __restrict own = bonds.has_own_params() ? bonds.own_params.data() : nullptr;
   // Sums in locals: through the block's accumulator every store to a double array could alias them.
   double friction_J = 0.0, release_J = 0.0, plastic_J = 0.0;
   PairEnergySum stored;
@@ -117,9 +119,12 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
       PairForce<D> f;
       PairEvents ev;
       BondSlots slots;
-      if constexpr (Plastic)
-        if (b.intact) slots = {u0s + b.index, stretch + b.index};
-      if (contact_law<D, Bonds, Shear>(kin, ifaces[piface[p]], bonded, b.u0_m, shear[p], dt, f, ev, slots)) {
+      const ContactParams* params = &ifaces[piface[p]];
+      if constexpr (PerBond) {
+        if (stretch && b.intact) slots = {u0s + b.index, stretch + b.index};
+        if (own && pbond[p] != PairList<D>::kNoBond) params = &own[b.index];
+      }
+      if (contact_law<D, Bonds, Shear>(kin, *params, bonded, b.u0_m, shear[p], dt, f, ev, slots)) {
         F[j] += f.on_b;
         f_i -= f.on_b;
         if constexpr (Shear) {
@@ -128,7 +133,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
         }
       }
       friction_J += ev.friction_J;
-      if constexpr (Plastic) plastic_J += ev.plastic_J;
+      if constexpr (PerBond) plastic_J += ev.plastic_J;
       if constexpr (Bonds) {
         if (ev.broke != FailureMode::intact) [[unlikely]] {
           release_J += ev.bond_release_J;
@@ -136,8 +141,8 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
         }
       }
       if constexpr (Energy)
-        add_pair_energy<D, Shear>((x[j] - xi).squaredNorm(), ri, r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s,
-                                  ifaces[piface[p]], shear[p], stored);
+        add_pair_energy<D, Shear>((x[j] - xi).squaredNorm(), ri, r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s, *params,
+                                  shear[p], stored);
     }
     F[i] += f_i;
     T[i] += t_i;
@@ -152,9 +157,11 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
 // (contact_batch.hpp). A row's intact bonds come first (pair_list.hpp) and are queued without a
 // test; the other pairs are queued if they touch. Pairs that do not touch carry no force; only the
 // spring of a contact that just separated needs the scalar law, and so does a pair whose bond
-// breaks or yields this step.
+// breaks or yields this step. Options: a convention that sorts pairs otherwise (a signed broken-bond
+// reference, material new contacts) or bonds with values of their own, which the lanes then read
+// through a pointer per pair.
 template <int D>
-template <bool Bonds, bool Energy, bool Conventions>
+template <bool Bonds, bool Energy, bool Options>
 void Simulation<D>::batched_force_block(std::size_t blk) {
   static_assert(D == 3, "the lanes hold 3-vectors");
   const auto& P = particles;
@@ -174,8 +181,14 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
   double* __restrict u0s = bonds.initial_overlap_m.data();
   double* __restrict stretch = bonds.plastic_stretch_m.empty() ? nullptr : bonds.plastic_stretch_m.data();
   const InterfaceParams* __restrict ifaces = interfaces.params();
-  const bool signed_reference = Conventions && interfaces.conventions().signed_broken_reference;
-  const bool material_pairs = Conventions && interfaces.conventions().material_new_contacts;
+  const bool signed_reference = Options && interfaces.conventions().signed_broken_reference;
+  const bool material_pairs = Options && interfaces.conventions().material_new_contacts;
+  const ContactParams* __restrict own = Options && bonds.has_own_params() ? bonds.own_params.data() : nullptr;
+  // The law's values of pair p (its bond's own, or its interface's).
+  auto params_of = [&](std::int32_t p) -> const ContactParams& {
+    if (Options && own && pbond[p] != PairList<D>::kNoBond) return own[pbond[p] >= 0 ? pbond[p] : PairList<D>::broken_index(pbond[p])];
+    return ifaces[piface[p]];
+  };
   // The j side of a row spans about one layer of cells: more streams than the hardware prefetcher
   // follows, so the x and r of the pair this many places ahead are fetched by hand (measured at
   // 200,000 spheres: 10 % faster; 8, 32 or 64 places ahead, or all six arrays, no better).
@@ -194,7 +207,8 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
     PairForce<D> f;
     PairEvents ev;
     const BondSlots slots = stretch && b.intact ? BondSlots{u0s + b.index, stretch + b.index} : BondSlots{};
-    if (contact_law<D, Bonds, true>(kin, ifaces[piface[p]], bonded, b.u0_m, shear[p], dt, f, ev, slots)) {
+    const ContactParams& params = params_of(p);
+    if (contact_law<D, Bonds, true>(kin, params, bonded, b.u0_m, shear[p], dt, f, ev, slots)) {
       F[j] += f.on_b;
       F[i] -= f.on_b;
       T[j] += f.torque_b;
@@ -207,12 +221,12 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
       record_break(p, b.index, ev.broke, acc);
     }
     if constexpr (Energy)
-      add_pair_energy<D, true>((x[j] - x[i]).squaredNorm(), r[i], r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s,
-                               ifaces[piface[p]], shear[p], stored);
+      add_pair_energy<D, true>((x[j] - x[i]).squaredNorm(), r[i], r[j], Bonds ? pbond[p] : PairList<D>::kNoBond, u0s, params,
+                               shear[p], stored);
   };
   auto flush = [&] {
     if (queue.size() == 0) return;
-    queue.compute<Bonds, Energy>(v->data(), w->data(), shear->data(), ifaces, dt);
+    queue.compute<Bonds, Energy, Options>(v->data(), w->data(), shear->data(), ifaces, dt);
     // The i side of consecutive pairs of one row is summed in registers, as in the scalar loop.
     std::int32_t row_i = queue.i(0);
     Vec f_i = Vec::Zero(), t_i = Vec::Zero();
@@ -251,6 +265,7 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
   auto enqueue = [&](std::int32_t p, std::size_t i, std::int32_t j, const Vec& dx, double d2, double ri, bool is_bond,
                      double reference_m) {
     queue.push(p, static_cast<std::int32_t>(i), j, piface[p], dx.data(), d2, ri, r[j], is_bond, reference_m);
+    if constexpr (Options) queue.set_last_params(&params_of(p));
     // The lanes read these, and the forces go there, up to a queue's worth of pairs later.
     __builtin_prefetch(&v[j]);
     __builtin_prefetch(&w[j]);

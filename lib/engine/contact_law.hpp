@@ -37,7 +37,7 @@ struct BondSlots {
 // by a plastic increment dp = (F_trial - F_y) / (K_n + H) that moves U_0 by -dp. fn is the normal
 // force (positive in compression); returns the energy the trial spring gives up,
 // (F_trial^2 - F^2) / (2 K_n), what the ledger books as plastic work.
-[[gnu::always_inline]] inline double yield_bond(const InterfaceParams& p, double kn, double r_min, double& fn,
+[[gnu::always_inline]] inline double yield_bond(const ContactParams& p, double kn, double r_min, double& fn,
                                                 BondSlots slots) {
   const double hardening = p.hardening < 1.0 ? p.hardening * kn / (1.0 - p.hardening) : 0.0;
   const double f_y = contact::tensile_strength(p.T_yield_Pa, r_min) + hardening * *slots.stretch_m;
@@ -131,7 +131,7 @@ template <int D>
 // A bond that yields (`slots` set) has its U_0 and plastic stretch updated in place first (yield_bond).
 // Returns false when the pair does not touch (no force).
 template <int D, bool Bonds, bool Shear>
-[[gnu::always_inline]] inline bool contact_law(const PairKinematics<D>& k, const InterfaceParams& p, bool& bonded,
+[[gnu::always_inline]] inline bool contact_law(const PairKinematics<D>& k, const ContactParams& p, bool& bonded,
                                                double u0, typename Dim<D>::Shear& fs, double dt, PairForce<D>& out,
                                                PairEvents& ev, BondSlots slots = {}) {
   using Vec = typename Dim<D>::Vec;

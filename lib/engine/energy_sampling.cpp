@@ -110,7 +110,7 @@ PairEnergySum Simulation<D>::pair_energy_by_pass() const {
             for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
               const std::size_t j = pairs.j[p];
               add_pair_energy<D, Shear>((P.position[j] - P.position[i]).squaredNorm(), P.radius[i], P.radius[j], pairs.bond[p],
-                                        bonds.initial_overlap_m.data(), interfaces[pairs.interface_type[p]],
+                                        bonds.initial_overlap_m.data(), pair_params(p),
                                         pairs.shear_force_N[p], acc);
             }
         },

@@ -13,9 +13,9 @@
 
 namespace kolsky {
 
-// Parameters of one interface type, in SI units.
-struct InterfaceParams {
-  std::string name;
+// The law's values of one interface type, in SI units: what the force stage reads. A bond given
+// values of its own (a bond list's k_n, k_s, strengths: bond_table.hpp) carries one of these too.
+struct ContactParams {
   double E_c_Pa = 0.0;        // contact modulus, K_n = E_c 2 R_A R_B / (R_A + R_B)   (eq. 3)
   double nu_c = 0.0;          // stiffness ratio K_s / K_n                            (eq. 3)
   double tan_mu = 0.0;        // Coulomb friction, tan(mu_c)                          (eqs. 4, 5)
@@ -40,6 +40,11 @@ struct InterfaceParams {
   bool two_materials() const { return E_c_j_Pa > 0.0; }
   // The tension at which a bond leaves the elastic path: where the 3D lanes hand it to the scalar law.
   double first_tension_Pa() const { return yields() ? std::min(T_yield_Pa, T_Pa) : T_Pa; }
+};
+
+// One interface of the table: its values and the name bonds, tables and scenes know it by.
+struct InterfaceParams : ContactParams {
+  std::string name;
 };
 
 struct Phase {

@@ -30,7 +30,7 @@ struct PairEnergySum {
 // law left it; `Shear`: whether the run has shear springs.
 template <int D, bool Shear>
 [[gnu::always_inline]] inline void add_pair_energy(double d2_m2, double r_a, double r_b, std::int32_t code,
-                                                   const double* u0_m, const InterfaceParams& ip,
+                                                   const double* u0_m, const ContactParams& ip,
                                                    const typename Dim<D>::Shear& spring, PairEnergySum& acc) {
   const double rs = r_a + r_b;
   double reference = 0.0;

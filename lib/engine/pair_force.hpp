@@ -20,7 +20,7 @@ typename Dim<D>::Vec pair_force_on_j(const Simulation<D>& sim, std::size_t i, st
   const double d = dx.norm();
   const double r_sum = P.radius[i] + P.radius[j];
   const auto b = PairList<D>::bond_state(sim.pairs.bond[p], sim.bonds.initial_overlap_m.data());
-  const auto& ip = sim.interfaces[sim.pairs.interface_type[p]];
+  const auto& ip = sim.pair_params(static_cast<std::size_t>(p));
   const double reference = b.intact ? b.u0_m : broken_bond_reference(ip, b.u0_m);
   const double u = r_sum - d - reference;
   if (!b.intact && u <= 0.0) return Vec::Zero();

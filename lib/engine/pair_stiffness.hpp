@@ -12,14 +12,14 @@
 
 namespace kolsky {
 
-[[gnu::always_inline]] inline double pair_normal_stiffness(const InterfaceParams& p, double r_a, double r_b, double r_sum) {
+[[gnu::always_inline]] inline double pair_normal_stiffness(const ContactParams& p, double r_a, double r_b, double r_sum) {
   if (p.two_materials()) [[unlikely]]
     return contact::harmonic_stiffness(p.E_c_Pa * r_a, p.E_c_j_Pa * r_b);
   return contact::normal_stiffness(p.E_c_Pa, r_a, r_b, r_sum);
 }
 
 // `kn`: the pair's pair_normal_stiffness.
-[[gnu::always_inline]] inline double pair_shear_stiffness(const InterfaceParams& p, double kn, double r_a, double r_b) {
+[[gnu::always_inline]] inline double pair_shear_stiffness(const ContactParams& p, double kn, double r_a, double r_b) {
   if (p.two_materials()) [[unlikely]]
     return p.nu_c > 0.0 && p.nu_c_j > 0.0 ? contact::harmonic_stiffness(p.E_c_Pa * p.nu_c * r_a, p.E_c_j_Pa * p.nu_c_j * r_b) : 0.0;
   return contact::shear_stiffness(p.nu_c, kn);
@@ -27,7 +27,7 @@ namespace kolsky {
 
 // The stress-free overlap of the contact a broken bond with initial overlap u0 leaves (docs/model.md
 // section 2): max(U_0, 0), or U_0 itself under broken_bond_reference = "signed".
-[[gnu::always_inline]] inline double broken_bond_reference(const InterfaceParams& p, double u0) {
+[[gnu::always_inline]] inline double broken_bond_reference(const ContactParams& p, double u0) {
   return p.signed_broken_reference ? u0 : std::max(u0, 0.0);
 }
 

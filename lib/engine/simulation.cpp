@@ -177,7 +177,8 @@ std::size_t Simulation<D>::memory_bytes() const {
   b += capacity_bytes(pairs.row_start) + touched_bytes(pairs.j, pair_slots) + touched_bytes(pairs.bond, pair_slots) +
        touched_bytes(pairs.interface_type, pair_slots) + touched_bytes(pairs.shear_force_N, pair_slots);
   b += capacity_bytes(bonds.i) + capacity_bytes(bonds.j) + capacity_bytes(bonds.interface_type) +
-       capacity_bytes(bonds.initial_overlap_m) + capacity_bytes(bonds.step_broken) + capacity_bytes(bonds.failure);
+       capacity_bytes(bonds.initial_overlap_m) + capacity_bytes(bonds.step_broken) + capacity_bytes(bonds.failure) +
+       capacity_bytes(bonds.own_params);
   for (const auto& w : walls) b += capacity_bytes(w.candidates) + capacity_bytes(w.shear_force_N);
   for (const auto& B : row_buffers_)
     b += capacity_bytes(B.j) + capacity_bytes(B.source) + capacity_bytes(B.candidates) + capacity_bytes(B.old_row) +

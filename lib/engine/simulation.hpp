@@ -85,6 +85,14 @@ class Simulation {
   bool needs_shear() const { return needs_shear_; }
   bool needs_rotation() const { return needs_rotation_; }
   bool has_rigid_clumps() const { return clumps.size() > 0; }
+  // The law's values of pair p of the list: its bond's own (intact or broken) when bonds have values
+  // of their own, else its interface's.
+  const ContactParams& pair_params(std::size_t p) const {
+    const auto code = pairs.bond[p];
+    if (bonds.has_own_params() && code != PairList<D>::kNoBond) [[unlikely]]
+      return bonds.own_params[static_cast<std::size_t>(code >= 0 ? code : PairList<D>::broken_index(code))];
+    return interfaces[pairs.interface_type[p]];
+  }
 
   void initialise();
   void advance();  // one step through the pipeline
@@ -162,10 +170,12 @@ class Simulation {
     PairEnergySum stored;  // on the steps the ledger samples
   };
   // Energy: the step is one the ledger samples, and the blocks add up what the pairs store.
-  template <bool Bonds, bool Shear, bool Plastic, bool Energy>
+  // PerBond: bonds that yield or have values of their own.
+  template <bool Bonds, bool Shear, bool PerBond, bool Energy>
   void scalar_force_block(std::size_t block);
-  // 3D with shear springs; Conventions: a signed broken-bond reference or material new contacts.
-  template <bool Bonds, bool Energy, bool Conventions>
+  // 3D with shear springs; Options: a signed broken-bond reference, material new contacts or bonds
+  // with values of their own.
+  template <bool Bonds, bool Energy, bool Options>
   void batched_force_block(std::size_t block);
   void record_break(std::int32_t pair, std::int32_t bond, FailureMode mode, ContactBlock& acc);
   template <bool Friction>

@@ -29,7 +29,7 @@ void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vec
   auto stiffness = [&](std::int32_t p, std::size_t i, std::size_t j, double& kn, double& ks) {
     const double rs = r[i] + r[j];
     if (pairs.bond[p] < 0 && (x[j] - x[i]).squaredNorm() >= rs * rs) return false;  // not touching
-    const auto& ip = interfaces[pairs.interface_type[p]];
+    const auto& ip = pair_params(p);
     kn = pair_normal_stiffness(ip, r[i], r[j], rs);
     ks = pair_shear_stiffness(ip, kn, r[i], r[j]);
     return true;
@@ -76,6 +76,7 @@ double Simulation<D>::critical_dt() const {
   const auto& r = particles.radius;
   double e_max = interfaces.max_modulus_Pa();
   for (const auto& w : walls) e_max = std::max(e_max, w.max_contact_modulus_Pa());
+  for (const auto& own : bonds.own_params) e_max = std::max(e_max, own.E_c_Pa);  // their contacts after a break
   std::vector<double> kn_sum_of, ks_sum_of;
   pair_stiffness_sums(kn_sum_of, ks_sum_of);
   // Members of rigid clumps move with their body: the body's step replaces theirs.

@@ -70,6 +70,20 @@ void write_specimen(RunFile& f, const Simulation<D>& sim) {
   // As the bonds were made (a yielding bond's U_0 moves later: /bonds/plastic_stretch).
   f.write_doubles("/bonds/initial_overlap", B.as_built_overlap_m.empty() ? B.initial_overlap_m : B.as_built_overlap_m, 1,
                   "m");
+  if (B.has_own_params()) {
+    // Bonds with values of their own (bond_csv.hpp): every bond's law values as the interface values
+    // that give them at its radii (eqs. 3, 6), so that a specimen read back from here is the same to the bit.
+    std::vector<double> values(B.size());
+    auto write = [&](const char* name, double ContactParams::*field, const char* unit) {
+      for (std::size_t b = 0; b < B.size(); ++b) values[b] = B.own_params[b].*field;
+      f.write_doubles(std::string("/bonds/own_values/") + name, values, 1, unit);
+    };
+    write("E_c", &ContactParams::E_c_Pa, "Pa");
+    write("nu_c", &ContactParams::nu_c, "1");
+    write("tan_mu_c", &ContactParams::tan_mu, "1");
+    write("C", &ContactParams::C_Pa, "Pa");
+    write("T", &ContactParams::T_Pa, "Pa");
+  }
   std::vector<std::string> names, phases;
   for (const auto& ip : sim.interfaces.interfaces()) names.push_back(ip.name);
   for (const auto& ph : sim.interfaces.phases()) phases.push_back(ph.name);

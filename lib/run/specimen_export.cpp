@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "engine/contact_formulas.hpp"
+#include "specimen/bond_csv.hpp"
 #include "io/text_output.hpp"
 
 namespace kolsky {
@@ -41,14 +42,13 @@ SpecimenFiles write_specimen_csv(const Simulation<D>& sim, const std::string& di
   bonds.line("i,j,interface,U_0_m,state,k_n_N_per_m,k_s_N_per_m,tensile_strength_N,cohesion_N,tan_friction\n");
   for (std::size_t b = 0; b < B.size(); ++b) {
     const auto i = static_cast<std::size_t>(B.i[b]), j = static_cast<std::size_t>(B.j[b]);
-    const auto& ip = table[B.interface_type[b]];
-    const double ra = P.radius[i], rb = P.radius[j], r_min = std::min(ra, rb);
-    const double k_n = contact::normal_stiffness(ip.E_c_Pa, ra, rb, ra + rb);
+    const auto& iface = table[B.interface_type[b]];
+    // The bond's own values, if it has them (bond_csv.hpp), else its interface's.
+    const BondValues v = interface_bond_values(B.has_own_params() ? B.own_params[b] : iface, P.radius[i], P.radius[j]);
     const double u0 = B.as_built_overlap_m.empty() ? B.initial_overlap_m[b] : B.as_built_overlap_m[b];
     bonds.line("%d,%d,%s,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g\n", static_cast<int>(P.id[i]), static_cast<int>(P.id[j]),
-               ip.name.c_str(), u0, B.failure[b] == FailureMode::cut ? "cut" : "intact", k_n, contact::shear_stiffness(ip.nu_c, k_n),
-               contact::tensile_strength(ip.T_Pa, r_min),
-               contact::bond_shear_strength(ip.C_Pa, r_min, 0.0, ip.tan_mu) /* its cohesion: at F_n = 0 */, ip.tan_mu);
+               iface.name.c_str(), u0, B.failure[b] == FailureMode::cut ? "cut" : "intact", v.k_n_N_per_m, v.k_s_N_per_m,
+               v.tensile_strength_N, v.cohesion_N, v.tan_friction);
   }
   bonds.close();
 

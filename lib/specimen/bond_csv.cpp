@@ -6,7 +6,6 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "engine/contact_formulas.hpp"
 #include "io/checked_number.hpp"
@@ -34,6 +33,25 @@ bool same_value(double given, double expected) {
 }
 
 }  // namespace
+
+BondValues interface_bond_values(const ContactParams& ip, double r_a, double r_b) {
+  const double r_min = std::min(r_a, r_b);
+  const double kn = contact::normal_stiffness(ip.E_c_Pa, r_a, r_b, r_a + r_b);
+  return {kn, contact::shear_stiffness(ip.nu_c, kn), contact::tensile_strength(ip.T_Pa, r_min),
+          contact::bond_shear_strength(ip.C_Pa, r_min, 0.0, ip.tan_mu) /* its cohesion: at F_n = 0 */, ip.tan_mu};
+}
+
+void take_own_values(ImportedBond& bond, const BondValues& given, const ContactParams& iface, double r_a, double r_b) {
+  const BondValues has = interface_bond_values(iface, r_a, r_b);
+  auto take = [](double g, double h, double& own) {
+    if (!std::isnan(g) && !same_value(g, h)) own = g;
+  };
+  take(given.k_n_N_per_m, has.k_n_N_per_m, bond.own.k_n_N_per_m);
+  take(given.k_s_N_per_m, has.k_s_N_per_m, bond.own.k_s_N_per_m);
+  take(given.tensile_strength_N, has.tensile_strength_N, bond.own.tensile_strength_N);
+  take(given.cohesion_N, has.cohesion_N, bond.own.cohesion_N);
+  take(given.tan_friction, has.tan_friction, bond.own.tan_friction);
+}
 
 template <int D>
 std::vector<ImportedBond> read_bond_csv(const std::string& path, const InterfaceTable& table, const ParticleStore<D>& spheres) {
@@ -101,37 +119,48 @@ std::vector<ImportedBond> read_bond_csv(const std::string& path, const Interface
       if (s != "intact" && s != "cut" && !s.empty()) fail(ln, "column state: expected \"intact\" or \"cut\", found \"" + s + "\"");
       b.cut = s == "cut";
     }
-    // The values the interface gives this bond (eqs. 3, 6), against the list's.
-    const auto& ip = table[b.interface_type];
-    const double ra = spheres.radius[b.i], rb = spheres.radius[b.j], r_min = std::min(ra, rb);
-    const double kn = contact::normal_stiffness(ip.E_c_Pa, ra, rb, ra + rb);
-    const std::pair<const char*, double> expected[] = {{"k_n_N_per_m", kn},
-                                                       {"k_s_N_per_m", contact::shear_stiffness(ip.nu_c, kn)},
-                                                       {"tensile_strength_N", contact::tensile_strength(ip.T_Pa, r_min)},
-                                                       {"cohesion_N", contact::bond_shear_strength(ip.C_Pa, r_min, 0.0, ip.tan_mu)},
-                                                       {"tan_friction", ip.tan_mu}};
-    for (const auto& [name, value] : expected) {
+    // The list's values, against those the interface gives this bond (eqs. 3, 6).
+    BondValues given;
+    const std::pair<const char*, double*> value_columns[] = {{"k_n_N_per_m", &given.k_n_N_per_m},
+                                                             {"k_s_N_per_m", &given.k_s_N_per_m},
+                                                             {"tensile_strength_N", &given.tensile_strength_N},
+                                                             {"cohesion_N", &given.cohesion_N},
+                                                             {"tan_friction", &given.tan_friction}};
+    for (const auto& [name, value] : value_columns) {
       if (!column.count(name) || c[column.at(name)].empty()) continue;
-      const double given = number(name);
-      if (!same_value(given, value)) {
-        std::ostringstream m;
-        m.precision(10);
-        m << "column " << name << ": expected " << value << ", what interface '" << ip.name << "' gives this bond, found " << given
-          << "; the interface table sets every bond's values (give the bonds of other values an interface of their own)";
-        fail(ln, m.str());
-      }
+      *value = number(name);
+      const bool positive = value == &given.k_n_N_per_m;  // a bond without normal stiffness is no bond
+      if (positive ? !(*value > 0.0) : !(*value >= 0.0))
+        fail(ln, std::string("column ") + name + ": expected a number " + (positive ? "> 0" : ">= 0") + ", found " + c[column.at(name)]);
     }
+    take_own_values(b, given, table[b.interface_type], spheres.radius[b.i], spheres.radius[b.j]);
     out.push_back(b);
   }
   return out;
 }
 
+ContactParams own_bond_params(const ContactParams& iface, const BondValues& own, double r_a, double r_b) {
+  ContactParams p = iface;
+  const double r_min = std::min(r_a, r_b), r_min2 = r_min * r_min;
+  // Eq. 3 read backwards: the E_c that gives K_n at these radii; nu_c the ratio K_s / K_n.
+  const double kn = std::isnan(own.k_n_N_per_m) ? contact::normal_stiffness(iface.E_c_Pa, r_a, r_b, r_a + r_b) : own.k_n_N_per_m;
+  if (!std::isnan(own.k_n_N_per_m)) p.E_c_Pa = kn * (r_a + r_b) / (2.0 * r_a * r_b);
+  if (!std::isnan(own.k_s_N_per_m)) p.nu_c = own.k_s_N_per_m / kn;
+  // Eq. 6 read backwards: the strengths per R^2.
+  if (!std::isnan(own.tensile_strength_N)) p.T_Pa = own.tensile_strength_N / r_min2;
+  if (!std::isnan(own.cohesion_N)) p.C_Pa = own.cohesion_N / r_min2;
+  if (!std::isnan(own.tan_friction)) p.tan_mu = own.tan_friction;
+  return p;
+}
+
 template <int D>
 ListedBonds bonds_from_list(const ParticleStore<D>& p, const std::vector<ImportedBond>& list,
-                            const std::vector<std::int32_t>& slot_of_row, BondTable& bonds) {
+                            const std::vector<std::int32_t>& slot_of_row, const InterfaceTable& table, BondTable& bonds) {
   ListedBonds out;
   auto& rep = out.report;
   rep.per_interface.assign(InterfaceTable::kMaxInterfaces, 0);
+  bool own = false;
+  for (const auto& l : list) own = own || l.has_own();
   for (const auto& l : list) {
     const auto a = slot_of_row[static_cast<std::size_t>(l.i)], b = slot_of_row[static_cast<std::size_t>(l.j)];
     if (a < 0 || b < 0) {
@@ -141,6 +170,13 @@ ListedBonds bonds_from_list(const ParticleStore<D>& p, const std::vector<Importe
     const double rs = p.radius[a] + p.radius[b];
     const double d = (p.position[b] - p.position[a]).norm();
     bonds.add(a, b, l.interface_type, std::isnan(l.u0_m) ? rs - d : l.u0_m);
+    if (own) {
+      const auto& iface = table[l.interface_type];
+      const ContactParams own_p = l.own_params ? *l.own_params : own_bond_params(iface, l.own, p.radius[a], p.radius[b]);
+      bonds.own_params.push_back(own_p);
+      out.own_values += own_p.E_c_Pa != iface.E_c_Pa || own_p.nu_c != iface.nu_c || own_p.tan_mu != iface.tan_mu ||
+                        own_p.C_Pa != iface.C_Pa || own_p.T_Pa != iface.T_Pa;
+    }
     if (l.cut) {
       bonds.failure.back() = FailureMode::cut;
       continue;
@@ -156,8 +192,8 @@ ListedBonds bonds_from_list(const ParticleStore<D>& p, const std::vector<Importe
 template std::vector<ImportedBond> read_bond_csv<2>(const std::string&, const InterfaceTable&, const ParticleStore<2>&);
 template std::vector<ImportedBond> read_bond_csv<3>(const std::string&, const InterfaceTable&, const ParticleStore<3>&);
 template ListedBonds bonds_from_list<2>(const ParticleStore<2>&, const std::vector<ImportedBond>&, const std::vector<std::int32_t>&,
-                                        BondTable&);
+                                        const InterfaceTable&, BondTable&);
 template ListedBonds bonds_from_list<3>(const ParticleStore<3>&, const std::vector<ImportedBond>&, const std::vector<std::int32_t>&,
-                                        BondTable&);
+                                        const InterfaceTable&, BondTable&);
 
 }  // namespace kolsky

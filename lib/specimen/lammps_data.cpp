@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/checked_number.hpp"
+#include "io/input_error.hpp"
 #include "io/input_file.hpp"
 #include "io/text_output.hpp"
 #include "sphere_csv.hpp"
@@ -167,6 +168,9 @@ std::string write_lammps_data(const Simulation<D>& sim, const std::string& dir) 
   const std::size_t n = P.size();
   std::vector<std::size_t> slot(n);
   for (std::size_t s = 0; s < n; ++s) slot[static_cast<std::size_t>(P.id[s])] = s;
+  if (sim.bonds.has_own_params())
+    throw InputError(dir + "/specimen.data: the specimen's bonds carry values of their own, which a LAMMPS data file cannot hold "
+                           "(its bond coefficients are one set per bond type); write --format csv, whose bonds.csv lists each bond's");
   std::size_t bonds = 0;
   for (auto f : sim.bonds.failure) bonds += f != FailureMode::cut;
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY}, r_max = 0.0;

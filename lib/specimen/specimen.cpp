@@ -80,6 +80,8 @@ std::string SpecimenReport::text(const InterfaceTable& table) const {
   }
   if (bonds_to_removed_spheres > 0)
     o << "\n  " << bonds_to_removed_spheres << " bonds of the list join spheres the notch removed: left out";
+  if (bonds_with_own_values > 0)
+    o << "\n  " << bonds_with_own_values << " bonds of the list carry values of their own (k_n, k_s or strengths not their interface's)";
   if (rigid)
     o << "\n  rigid clumps: " << rigid_clumps << " bodies of " << rigid_members << " spheres; "
       << bonds_inside_rigid_clumps << " bonds inside them dropped (coordination counts the bonds left)";
@@ -382,8 +384,9 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
     std::vector<std::int32_t> slot_of_row(src_rows, -1);
     for (std::size_t s = 0; s < n; ++s) slot_of_row[static_cast<std::size_t>(list_row.empty() ? P.id[s] : list_row[P.id[s]])] =
         static_cast<std::int32_t>(s);
-    const auto listed = bonds_from_list<D>(P, *imported_bonds, slot_of_row, sim.bonds);
+    const auto listed = bonds_from_list<D>(P, *imported_bonds, slot_of_row, sim.interfaces, sim.bonds);
     b = listed.report;
+    rep.bonds_with_own_values = listed.own_values;
     rep.bonds_source = src.bonds_csv_path.empty() ? src.csv_path : src.bonds_csv_path;
     rep.bonds_to_removed_spheres = listed.dropped;
   } else {
@@ -401,6 +404,7 @@ SpecimenReport build_specimen(const SpecimenScene& scene, Simulation<D>& sim) {
       } else {
         kept.add(sim.bonds.i[k], sim.bonds.j[k], sim.bonds.interface_type[k], sim.bonds.initial_overlap_m[k]);
         kept.failure.back() = sim.bonds.failure[k];  // a listed bond may come cut
+        if (sim.bonds.has_own_params()) kept.own_params.push_back(sim.bonds.own_params[k]);
       }
     }
     sim.bonds = std::move(kept);

@@ -20,6 +20,7 @@ struct SpecimenReport {
   double bond_range = 0.0;         // largest d / (R_A + R_B) that was bonded
   std::string bonds_source;        // the bond list the bonds came from (empty: made by the scene's rule)
   std::size_t bonds_to_removed_spheres = 0;  // listed bonds of spheres a notch removed
+  std::size_t bonds_with_own_values = 0;     // listed bonds whose k_n, k_s or strengths are not their interface's
   double porosity = 0.0;           // 1 - solid fraction of the bounding box (overlaps ignored)
   double mean_diameter_m = 0.0;
   double depth_m = 0.0;            // 2D: the thickness used for stresses

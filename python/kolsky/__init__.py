@@ -51,8 +51,10 @@ def _overrides(values):
 class Specimen:
     """A scene's specimen as the run would build it, rows in specimen order (the particle ids of
     run.h5): position (N x 3, m), radius (m), phase and clump (-1: none) per sphere; per bond its
-    pair of rows, interface, initial overlap U_0 (m) and failure mode (0 intact, 3 cut by a notch);
-    the names of the phases and interfaces, and the specimen report."""
+    pair of rows, interface, initial overlap U_0 (m), failure mode (0 intact, 3 cut by a notch) and
+    law values (bond_k_n, bond_k_s in N/m, bond_tensile_strength, bond_cohesion in N,
+    bond_tan_friction: its own, or its interface's); the names of the phases and interfaces, and the
+    specimen report."""
 
     def __init__(self, arrays):
         for key, value in arrays.items():

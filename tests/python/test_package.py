@@ -89,6 +89,9 @@ class Package(unittest.TestCase):
         numpy.testing.assert_array_equal(s.bond_pairs, [[int(b["i"]), int(b["j"])] for b in bonds])
         numpy.testing.assert_array_equal(s.bond_initial_overlap, [float(b["U_0_m"]) for b in bonds])
         self.assertEqual([s.interface_names[k] for k in s.bond_interface], [b["interface"] for b in bonds])
+        for array, column in (("bond_k_n", "k_n_N_per_m"), ("bond_k_s", "k_s_N_per_m"), ("bond_tensile_strength", "tensile_strength_N"),
+                              ("bond_cohesion", "cohesion_N"), ("bond_tan_friction", "tan_friction")):
+            numpy.testing.assert_array_equal(getattr(s, array), [float(b[column]) for b in bonds])
 
     def test_values_override_the_scene_as_set_does_and_bad_ones_raise_input_error(self):
         scene = kolsky.Scene(QUICKSTART, {"stop.strain": 0.002, "output.snapshots": True}, platen__strain_rate="1000 1/s")
