@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "run/scene_run.hpp"
+#include "run/specimen_export.hpp"
 #include "specimen/sphere_csv.hpp"
 #include "support.hpp"
 
@@ -83,6 +84,22 @@ TEST_CASE("a sphere list with velocities starts its spheres moving, each with it
          "[particles.csv]\nfile = \"moving.csv\"\n[stop]\nsteps = 100\n";
   SceneRun<3> run(parse_scene(dir + "/scene.toml"));
   REQUIRE(run.sim.bonds.size() == 0);
+  // The velocities go out with the specimen (`kolsky specimen`) and come in again, to the bit.
+  write_specimen_csv(run.sim, dir + "/exported");
+  std::ofstream(dir + "/again.toml")
+      << "dimension = 3\n[materials.mortar]\ndensity = 2400\n[interfaces.mortar]\nphases = [\"mortar\", \"mortar\"]\n"
+         "E_c = 1e9\nnu_c = 0.2\nmu_c = 18\nC = 1e6\nT = 1e6\n[particles]\nsource = \"csv\"\nbond_range = 1.0\n"
+         "[particles.csv]\nfile = \"exported/spheres.csv\"\n[stop]\nsteps = 100\n";
+  SceneRun<3> again(parse_scene(dir + "/again.toml"));
+  for (std::size_t s = 0; s < 3; ++s) CHECK(again.sim.particles.velocity[s] == run.sim.particles.velocity[s]);
+  // And through a run's file (its initial snapshot): particles.source = "run".
+  REQUIRE(test::run_kolsky(dir + "/scene.toml", dir + "/earlier").status == 0);
+  std::ofstream(dir + "/from-run.toml")
+      << "dimension = 3\n[materials.mortar]\ndensity = 2400\n[interfaces.mortar]\nphases = [\"mortar\", \"mortar\"]\n"
+         "E_c = 1e9\nnu_c = 0.2\nmu_c = 18\nC = 1e6\nT = 1e6\n[particles]\nsource = \"run\"\n"
+         "[particles.run]\nfile = \"earlier/run.h5\"\n[stop]\nsteps = 100\n";
+  SceneRun<3> from_run(parse_scene(dir + "/from-run.toml"));
+  for (std::size_t s = 0; s < 3; ++s) CHECK(from_run.sim.particles.velocity[s] == run.sim.particles.velocity[s]);
   const double dt = run.sim.dt_s;
   for (int k = 0; k < 100; ++k) run.sim.advance();
   const Eigen::Vector3d start[] = {{0.02, 0, 0}, {0, 0, 0}, {0, 0.02, 0}}, v[] = {{0, 0, 0}, {1.5, 0, -2}, {0, 0.25, 0}};

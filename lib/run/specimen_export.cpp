@@ -26,12 +26,18 @@ SpecimenFiles write_specimen_csv(const Simulation<D>& sim, const std::string& di
 
   TextFile spheres(out.spheres);
   spheres.line("# %zu spheres in specimen order (row k = particle id k), SI units; kolsky's sphere list\n", n);
-  spheres.line("x,y,z,r,phase,clump\n");
+  // Velocities only when the specimen has some (a sphere list gave them): a specimen at rest keeps the six columns.
+  const bool moving = std::any_of(P.velocity.begin(), P.velocity.end(), [](const auto& v) { return v.squaredNorm() > 0.0; });
+  spheres.line(moving ? "x,y,z,r,phase,clump,vx,vy,vz\n" : "x,y,z,r,phase,clump\n");
   for (std::size_t k = 0; k < n; ++k) {
     const auto s = slot[k];
     const auto& x = P.position[s];
-    spheres.line("%.17g,%.17g,%.17g,%.17g,%s,%d\n", x[0], x[1], D == 3 ? x[D - 1] : 0.0, P.radius[s],
-                 table.phases()[P.phase[s]].name.c_str(), static_cast<int>(P.clump[s]));
+    spheres.line(moving ? "%.17g,%.17g,%.17g,%.17g,%s,%d," : "%.17g,%.17g,%.17g,%.17g,%s,%d\n", x[0], x[1], D == 3 ? x[D - 1] : 0.0,
+                 P.radius[s], table.phases()[P.phase[s]].name.c_str(), static_cast<int>(P.clump[s]));
+    if (moving) {
+      const auto& v = P.velocity[s];
+      spheres.line("%.17g,%.17g,%.17g\n", v[0], v[1], D == 3 ? v[D - 1] : 0.0);
+    }
   }
   spheres.close();
 

@@ -1,5 +1,6 @@
 #include "run_file_specimen.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/input_error.hpp"
@@ -48,6 +49,13 @@ std::vector<ImportedBond> read_run_file_specimen(const std::string& path, const 
     // A sphere's "line" in the messages: its row.
     rows.add({x[3 * i], x[3 * i + 1], x[3 * i + 2], r[i]}, phase_of[static_cast<std::size_t>(phase[i])],
              static_cast<std::int32_t>(clump[i]), static_cast<int>(i));
+  }
+  // The spheres' velocities as the run started (a sphere list may give them); at rest: none kept.
+  if (f.has_dataset("/snapshots/initial/velocity")) {
+    const auto v = f.doubles("/snapshots/initial/velocity");
+    if (v.size() != 3 * n) fail("expected /snapshots/initial/velocity of N x 3 values, N = " + std::to_string(n));
+    if (std::any_of(v.begin(), v.end(), [](double c) { return c != 0.0; }))
+      for (std::size_t i = 0; i < n; ++i) rows.velocity.push_back({v[3 * i], v[3 * i + 1], v[3 * i + 2]});
   }
   take_sphere_rows(path + " (rows of /snapshots/initial)", rows, out);
   const auto pairs = f.ints("/bonds/particles");
