@@ -106,6 +106,16 @@ TEST_CASE("a 3D platen run under YADE's conventions (tensile breaks delete their
   check_split_runs(kCases + "/compression/cube-3d.toml", {"--set", "contacts.preset=yade"}, {2});
 }
 
+TEST_CASE("a 2D run with rigid aggregates (clumps across the cuts) split over 2, 3 and 4 ranks ends bit-identical", "[ranks][clumps]") {
+  // A body's members lie in several blocks, on several ranks: their forces reach every rank, which
+  // steps every body in one order.
+  check_split_runs(kCases + "/compression/small-2d.toml", {"--set", "concrete.aggregates=rigid"}, {2, 3, 4});
+}
+
+TEST_CASE("a 3D run with rigid aggregates split over 2 ranks ends bit-identical", "[ranks][clumps]") {
+  check_split_runs(kCases + "/compression/cube-3d.toml", {"--set", "concrete.aggregates=rigid"}, {2});
+}
+
 TEST_CASE("an SHPB run with its bars split over 2 and 4 ranks ends bit-identical", "[ranks]") {
   check_split_runs(kCases + "/shpb/small-2d.toml", {});
 }
@@ -136,8 +146,7 @@ TEST_CASE("a split run that cannot be split is refused with exit status 2 and th
   };
   // An 8 mm plate of the small case's spheres is one force block: one rank at most.
   for (const auto& [ranks, sets, reason] :
-       {Refusal{2, {"--set", "particles.generate.size=[\"8 mm\", \"8 mm\"]"}, "1 force block, too few for 2 ranks"},
-        Refusal{2, {"--set", "concrete.aggregates=rigid"}, "rigid clumps are not split over ranks"}}) {
+       {Refusal{2, {"--set", "particles.generate.size=[\"8 mm\", \"8 mm\"]"}, "1 force block, too few for 2 ranks"}}) {
     const std::string out = dir + "/ranks-" + std::to_string(ranks);
     const int status = wait_status(spawn_on_ranks(ranks, scene, out, sets));
     const std::string log = test::slurp(out + ".log");
@@ -149,7 +158,10 @@ TEST_CASE("a split run that cannot be split is refused with exit status 2 and th
   fs::remove_all(dir);
 }
 
-TEST_CASE("a split run stopped by SIGTERM resumes from its checkpoint on another rank count, bit-identical", "[ranks][checkpoint]") {
+namespace {
+
+// small-2d at 2 1/s with `extra` on 1 rank, and on 2 ranks stopped by SIGTERM and resumed on 4.
+void check_split_resume(const std::vector<std::string>& extra) {
   if (!have_mpirun()) {
     WARN("mpirun not installed: runs split over ranks are not tested");
     return;
@@ -157,7 +169,8 @@ TEST_CASE("a split run stopped by SIGTERM resumes from its checkpoint on another
   const auto dir = test::temp_dir("split-resume");
   const std::string scene = kCases + "/compression/small-2d.toml";
   // At 2 1/s the run takes some 30,000 steps: the signal arrives well before its end.
-  const std::vector<std::string> sets = {"--set", "checkpoint.every_steps=100000", "--set", "platen.strain_rate=2"};
+  std::vector<std::string> sets = {"--set", "checkpoint.every_steps=100000", "--set", "platen.strain_rate=2"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
   REQUIRE(wait_status(spawn_on_ranks(1, scene, dir + "/whole", sets)) == 0);
   const pid_t child = spawn_on_ranks(2, scene, dir + "/parts", sets);
   for (int k = 0; k < 6000 && !(fs::exists(dir + "/parts/series.csv") && fs::file_size(dir + "/parts/series.csv") > 20000); ++k)
@@ -175,4 +188,15 @@ TEST_CASE("a split run stopped by SIGTERM resumes from its checkpoint on another
   CHECK_THAT(test::slurp(dir + "/parts.log"), Catch::Contains("after resuming at step " + std::to_string(progress->step)));
   CHECK(test::require_identical_runs(dir + "/whole", dir + "/parts") > 20);
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+TEST_CASE("a split run stopped by SIGTERM resumes from its checkpoint on another rank count, bit-identical", "[ranks][checkpoint]") {
+  check_split_resume({});
+}
+
+TEST_CASE("a split run with rigid aggregates stopped by SIGTERM resumes on another rank count, bit-identical",
+          "[ranks][checkpoint][clumps]") {
+  check_split_resume({"--set", "concrete.aggregates=rigid"});
 }

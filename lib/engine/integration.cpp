@@ -81,7 +81,9 @@ void Simulation<D>::integrate() {
 
 template <int D>
 void Simulation<D>::rigid_clump_forces() {
+  share_member_forces();  // split over ranks: every body's members, whichever rank computed them
   clumps.collect_forces(particles);
+  drop_shared_member_forces();
   if (damping_alpha > 0.0) ledger.damping_J += clumps.damp(damping_alpha, dt_s);
 }
 

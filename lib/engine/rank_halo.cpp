@@ -1,6 +1,6 @@
 // The engine's side of a run split over ranks (rank_layout.hpp): the forces on the blocks at the cuts
-// during the force stage, the spheres passed down after the leapfrog, and the whole state shared
-// when it is read.
+// during the force stage, the rigid clumps' member forces to every rank, the spheres passed down
+// after the leapfrog, and the whole state shared when it is read.
 
 #include "simulation.hpp"
 
@@ -162,6 +162,43 @@ void Simulation<D>::share_spheres(const std::vector<std::int32_t>& slots) const 
   }
 }
 
+template <int D>
+void Simulation<D>::share_member_forces() {
+  if (!exchange) return;
+  const ScopedSeconds timed(exchange_seconds_.halo);
+  auto& P = particles;
+  const auto own0 = static_cast<std::int32_t>(rank_first_particle()), own1 = static_cast<std::int32_t>(rank_end_particle());
+  std::vector<char> mine;
+  for (const auto i : clumps.member_slot)
+    if (i >= own0 && i < own1) {
+      append_record(mine, i);
+      append_record(mine, P.force[i]);
+      append_record(mine, P.torque[i]);
+    }
+  const std::vector<char> all = exchange->gather_all(mine);
+  for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
+    const auto i = take_record<std::int32_t>(in);
+    P.force[i] = take_record<Vec>(in);
+    P.torque[i] = take_record<Ang>(in);
+  }
+}
+
+template <int D>
+void Simulation<D>::drop_shared_member_forces() {
+  if (!exchange) return;
+  // The force stage sums onto zero on every sphere this rank does not own (rank_layout.hpp).
+  const auto own0 = static_cast<std::int32_t>(rank_first_particle()), own1 = static_cast<std::int32_t>(rank_end_particle());
+  for (const auto i : clumps.member_slot)
+    if (i < own0 || i >= own1) {
+      particles.force[i] = Vec::Zero();
+      particles.torque[i] = Dim<D>::zero_ang();
+    }
+}
+
+template void Simulation<2>::share_member_forces();
+template void Simulation<3>::share_member_forces();
+template void Simulation<2>::drop_shared_member_forces();
+template void Simulation<3>::drop_shared_member_forces();
 template void Simulation<2>::pass_cut_forces(int);
 template void Simulation<3>::pass_cut_forces(int);
 template void Simulation<2>::pass_halo_spheres();

@@ -44,9 +44,6 @@ void Simulation<D>::initialise() {
         throw std::invalid_argument("bond " + std::to_string(b) + " joins two spheres of rigid clump " +
                                     std::to_string(particles.clump[bonds.i[b]]) +
                                     "; a rigid clump has no bonds inside it");
-    if (exchange && clumps.size() > 0)
-      throw std::invalid_argument("rigid clumps are not split over ranks: run a scene with rigid aggregates on one rank "
-                                  "(several threads), or with breakable aggregates over ranks");
   }
 
   // Shear springs exist if any interface (or wall) has K_s > 0 and either bonds (which carry shear

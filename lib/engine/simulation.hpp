@@ -161,6 +161,12 @@ class Simulation {
   void pass_cut_forces(int colour);
   // After the leapfrog: this rank's first block moved, and the rank below reads it.
   void pass_halo_spheres();
+  // Before the rigid clumps collect their members' forces: each member's force and torque from the
+  // rank that owns its sphere to every rank, which then moves every body as one rank would (the
+  // bodies are few against the spheres: each rank steps them all, in the same order).
+  void share_member_forces();
+  // After they did: the members of other ranks' spheres back to no force here.
+  void drop_shared_member_forces();
   // What one force block adds to the ledger and the broken-bond counts; summed in block order.
   struct ContactBlock {
     double friction_J = 0.0;
