@@ -148,6 +148,7 @@ TEST_CASE("bonds with values of their own travel with the specimen through bonds
   REQUIRE(B.has_own_params());
   CHECK(listed.specimen.bonds_with_own_values == 1);
   CHECK_THAT(listed.header(), Catch::Contains("1 bonds of the list carry values of their own"));
+  CHECK_THAT(listed.sim.pipeline.explain(), Catch::Contains("each bond's own values"));
   const auto slot0 = static_cast<std::size_t>(B.i[0]), slot1 = static_cast<std::size_t>(B.j[0]);
   const auto& P = listed.sim.particles;
   // Read back through eqs. 3 and 6, the listed values to round-off (a few operations: 4 ulp).

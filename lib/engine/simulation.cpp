@@ -78,6 +78,7 @@ void Simulation<D>::initialise() {
   if (D == 3 && needs_shear_)
     law += "; touching pairs " + std::to_string(TouchingPairQueue::kLanes) + " at a time on SIMD lanes";
   law += "; [contacts] " + interfaces.conventions().text();
+  if (bonds.has_own_params()) law += "; each bond's own values (its bond list's), read per bond";
   if (exchange)
     law += "; split over " + std::to_string(exchange->size()) + " ranks, " + std::to_string(rank_blocks_.last - rank_blocks_.first) +
            " of the " + std::to_string(force_blocks_.count()) + " force blocks here (the forces on a cut's block pass between the colours)";

@@ -25,7 +25,7 @@ void build_and_write(const ParsedScene& scene, const std::string& dir, const std
   }
   if (has("yade")) written.push_back(write_yade_text(run.sim, dir));
   if (has("lammps")) written.push_back(write_lammps_data(run.sim, dir));
-  std::cout << "specimen: " << run.sim.particles.size() << " spheres, " << run.sim.bonds.size() << " bonds (generated in "
+  std::cout << "specimen: " << run.sim.particles.size() << " spheres, " << run.sim.bonds.size() << " bonds (built in "
             << run.specimen.build_seconds << " s)\nwritten:";
   for (std::size_t k = 0; k < written.size(); ++k) std::cout << (k ? ", " : " ") << written[k];
   std::cout << "\n";
