@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <sstream>
 
@@ -60,7 +61,7 @@ template <int D>
 void Simulation<D>::update_neighbours() {
   const double max_d = std::sqrt(max_displacement2_);  // measured by the integrator
   if (2.0 * max_d > skin_m || max_d + wall_travel_since_rebuild_ > skin_m) {
-    share_state();  // split over ranks: each rebuilds the whole list from the whole state
+    share_state();  // split over ranks: every rank searches its own rows in the whole state
     rebuild_pairs();
     const double limit = critical_dt();
     if (dt_s > limit) {
@@ -96,13 +97,20 @@ void Simulation<D>::rebuild_pairs() {
   const int nt = omp_get_max_threads();
   if (static_cast<int>(row_buffers_.size()) < nt) row_buffers_.resize(nt);
   std::vector<std::int32_t> new_start(n + 1, 0);
+  // Split over ranks, once the blocks are cut: each rank merges the rows of its own spheres (by the
+  // last rebuild's cut) and takes the other rows from the other ranks, so that every rank holds the
+  // same list, searched once in all.
+  const bool divided = exchange && rank_cut_.size() == static_cast<std::size_t>(exchange->size()) + 1;
+  const std::size_t row0 = divided ? rank_first_particle() : 0, row1 = divided ? rank_end_particle() : n;
   int threads_used = 1;
-#pragma omp parallel num_threads(nt) if (n > kParallelMin)
+#pragma omp parallel num_threads(nt) if (row1 - row0 > kParallelMin)
   {
     const int t = omp_get_thread_num();
     const int threads = omp_get_num_threads();
     std::size_t b, e;
-    thread_range(n, t, threads, b, e);
+    thread_range(row1 - row0, t, threads, b, e);
+    b += row0;
+    e += row0;
     RowBuffer& B = row_buffers_[t];
     B.j.clear();
     B.source.clear();
@@ -155,22 +163,34 @@ void Simulation<D>::rebuild_pairs() {
     }
     if (t == 0) threads_used = threads;
   }
+  std::vector<std::int32_t> all_j, all_source;  // divided: every rank's rows, in row order
+  if (divided) gather_rows(row0, row1, threads_used, new_start, all_j, all_source);
   for (std::size_t i = 0; i < n; ++i) new_start[i + 1] += new_start[i];
   std::vector<RowSegment> segments(threads_used);
   for (int t = 0; t < threads_used; ++t) {
-    thread_range(n, t, threads_used, segments[t].row_begin, segments[t].row_end);
-    segments[t].source = row_buffers_[t].source.data();
+    if (divided) {
+      thread_range(n, t, threads_used, segments[t].row_begin, segments[t].row_end);
+      segments[t].source = all_source.data() + new_start[segments[t].row_begin];
+    } else {
+      thread_range(n, t, threads_used, segments[t].row_begin, segments[t].row_end);
+      segments[t].source = row_buffers_[t].source.data();
+    }
   }
   // j: the old values were read by the merge only.
   const std::size_t total = new_start[n];
   if (total > pairs.j.capacity()) std::vector<std::int32_t>().swap(pairs.j);  // not copied when it grows
   reserve_with_growth_room(pairs.j, total);
   pairs.j.resize(total);
+  if (divided) {
+    std::copy(all_j.begin(), all_j.end(), pairs.j.begin());
+    std::vector<std::int32_t>().swap(all_j);
+  } else {
 #pragma omp parallel for num_threads(threads_used) schedule(static, 1) if (threads_used > 1)
-  for (int t = 0; t < threads_used; ++t) {
-    auto& Bj = row_buffers_[t].j;
-    std::copy(Bj.begin(), Bj.end(), pairs.j.begin() + new_start[segments[t].row_begin]);
-    std::vector<std::int32_t>().swap(Bj);
+    for (int t = 0; t < threads_used; ++t) {
+      auto& Bj = row_buffers_[t].j;
+      std::copy(Bj.begin(), Bj.end(), pairs.j.begin() + new_start[segments[t].row_begin]);
+      std::vector<std::int32_t>().swap(Bj);
+    }
   }
   const std::span<const std::int32_t> from(pairs.row_start), to(new_start);
   pairs_touched_ = std::max({pairs_touched_, total, from.empty() ? std::size_t{0} : static_cast<std::size_t>(from.back())});
@@ -185,6 +205,7 @@ void Simulation<D>::rebuild_pairs() {
   // The origins are as large as the pair list (4 bytes a pair): given back, so that between
   // rebuilds the engine holds one pair list.
   for (int t = 0; t < threads_used; ++t) std::vector<std::int32_t>().swap(row_buffers_[t].source);
+  std::vector<std::int32_t>().swap(all_source);
   build_force_blocks();
 
   for (auto& w : walls) {
@@ -203,6 +224,37 @@ void Simulation<D>::rebuild_pairs() {
   wall_travel_since_rebuild_ = 0.0;
   ++rebuilds;
   rebuild_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <int D>
+void Simulation<D>::gather_rows(std::size_t row0, std::size_t row1, int threads_used, std::vector<std::int32_t>& new_start,
+                                std::vector<std::int32_t>& all_j, std::vector<std::int32_t>& all_source) {
+  const ScopedSeconds timed(exchange_seconds_.shared_state);
+  // The ranks' rows are consecutive ranges in rank order: gathered, they are the rows in order.
+  auto gather = [&](const std::vector<std::int32_t>& mine) {
+    std::vector<char> bytes(mine.size() * sizeof(std::int32_t));
+    std::memcpy(bytes.data(), mine.data(), bytes.size());
+    const std::vector<char> all = exchange->gather_all(bytes);
+    std::vector<std::int32_t> out(all.size() / sizeof(std::int32_t));
+    std::memcpy(out.data(), all.data(), all.size());
+    return out;
+  };
+  std::vector<std::int32_t> mine(new_start.begin() + static_cast<std::ptrdiff_t>(row0) + 1,
+                                 new_start.begin() + static_cast<std::ptrdiff_t>(row1) + 1);
+  const auto counts = gather(mine);
+  std::copy(counts.begin(), counts.end(), new_start.begin() + 1);
+  mine.clear();
+  for (int t = 0; t < threads_used; ++t) {
+    mine.insert(mine.end(), row_buffers_[t].j.begin(), row_buffers_[t].j.end());
+    std::vector<std::int32_t>().swap(row_buffers_[t].j);
+  }
+  all_j = gather(mine);
+  mine.clear();
+  for (int t = 0; t < threads_used; ++t) {
+    mine.insert(mine.end(), row_buffers_[t].source.begin(), row_buffers_[t].source.end());
+    std::vector<std::int32_t>().swap(row_buffers_[t].source);
+  }
+  all_source = gather(mine);
 }
 
 template <int D>
@@ -237,6 +289,10 @@ template void Simulation<2>::seed_pairs_from_bonds();
 template void Simulation<2>::update_neighbours();
 template void Simulation<2>::rebuild_pairs();
 template void Simulation<2>::build_force_blocks();
+template void Simulation<2>::gather_rows(std::size_t, std::size_t, int, std::vector<std::int32_t>&, std::vector<std::int32_t>&,
+                                         std::vector<std::int32_t>&);
+template void Simulation<3>::gather_rows(std::size_t, std::size_t, int, std::vector<std::int32_t>&, std::vector<std::int32_t>&,
+                                         std::vector<std::int32_t>&);
 template void Simulation<3>::seed_pairs_from_bonds();
 template void Simulation<3>::update_neighbours();
 template void Simulation<3>::rebuild_pairs();

@@ -196,6 +196,11 @@ class Simulation {
   void gravity_work();
   void update_neighbours();
   void rebuild_pairs();
+  // A rebuild split over ranks: this rank's rows [row0, row1) (their counts in new_start[row + 1],
+  // their j and old pairs in the first threads_used row buffers) and every other rank's, into
+  // new_start and the whole list's j and sources.
+  void gather_rows(std::size_t row0, std::size_t row1, int threads_used, std::vector<std::int32_t>& new_start,
+                   std::vector<std::int32_t>& all_j, std::vector<std::int32_t>& all_source);
   void seed_pairs_from_bonds();
   void build_force_blocks();
   void choose_time_step();
