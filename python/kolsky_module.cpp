@@ -85,11 +85,16 @@ py::dict specimen_arrays(const ParsedScene& scene) {
   auto it = interface.mutable_unchecked<1>();
   auto uu = u0.mutable_unchecked<1>();
   auto fm = failure.mutable_unchecked<1>();
-  // The law's values of each bond (its own, or its interface's): as bonds.csv lists them.
+  // The law's values of each bond (its own, or its interface's), as bonds.csv lists them.
   py::array_t<double> k_n(m), k_s(m), tensile(m), cohesion(m), tan_friction(m);
   auto kn = k_n.mutable_unchecked<1>(), ks = k_s.mutable_unchecked<1>(), ft = tensile.mutable_unchecked<1>(),
        fc = cohesion.mutable_unchecked<1>(), tf = tan_friction.mutable_unchecked<1>();
   for (py::ssize_t b = 0; b < m; ++b) {
+    pr(b, 0) = P.id[B.i[b]];
+    pr(b, 1) = P.id[B.j[b]];
+    it(b) = B.interface_type[b];
+    uu(b) = B.as_built_overlap_m.empty() ? B.initial_overlap_m[b] : B.as_built_overlap_m[b];
+    fm(b) = static_cast<std::uint8_t>(B.failure[b]);
     const auto v = interface_bond_values(B.has_own_params() ? B.own_params[b] : run.sim.interfaces[B.interface_type[b]],
                                          P.radius[B.i[b]], P.radius[B.j[b]]);
     kn(b) = v.k_n_N_per_m;
@@ -97,13 +102,6 @@ py::dict specimen_arrays(const ParsedScene& scene) {
     ft(b) = v.tensile_strength_N;
     fc(b) = v.cohesion_N;
     tf(b) = v.tan_friction;
-  }
-  for (py::ssize_t b = 0; b < m; ++b) {
-    pr(b, 0) = P.id[B.i[b]];
-    pr(b, 1) = P.id[B.j[b]];
-    it(b) = B.interface_type[b];
-    uu(b) = B.as_built_overlap_m.empty() ? B.initial_overlap_m[b] : B.as_built_overlap_m[b];
-    fm(b) = static_cast<std::uint8_t>(B.failure[b]);
   }
   std::vector<std::string> phases, interfaces;
   for (const auto& p : run.sim.interfaces.phases()) phases.push_back(p.name);

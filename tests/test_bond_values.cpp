@@ -80,6 +80,10 @@ TEMPLATE_TEST_CASE_SIG("a bond with values of its own carries its K_n and K_s, b
   own.k_n_N_per_m = 3.7e6;
   own.k_s_N_per_m = 1.1e6;
   own.tensile_strength_N = 5.0;
+  // The values the checks below tell apart: the own K_n is not the interface's, and the tension that
+  // breaks the bond (5.55 N) is below the interface's strength.
+  REQUIRE(std::abs(own.k_n_N_per_m - kn_interface) > 0.1 * kn_interface);
+  REQUIRE(own.k_n_N_per_m * 1.5e-6 < tensile_interface);
   Simulation<D> sim = bonded_pair<D>(own);
   Forces<D> f;
   start(sim, f);
@@ -97,7 +101,6 @@ TEMPLATE_TEST_CASE_SIG("a bond with values of its own carries its K_n and K_s, b
   sim.particles.velocity[1][1] = 0.0;
   sim.pairs.shear_force_N[0] = Dim<D>::zero_shear();
   // 4.44 N of tension holds (own strength 5 N); 5.55 N breaks it, below the interface's 8.64 N.
-  REQUIRE(own.k_n_N_per_m * 1.5e-6 < tensile_interface);
   normal_force_at(sim, f, rs + 1.2e-6);
   CHECK(sim.bonds.failure[0] == FailureMode::intact);
   normal_force_at(sim, f, rs + 1.5e-6);
@@ -105,7 +108,6 @@ TEMPLATE_TEST_CASE_SIG("a bond with values of its own carries its K_n and K_s, b
   CHECK(f.on[1].norm() == 0.0);  // the contact left is not in tension
   // Pressed 1 um, the contact the bond left pushes with the bond's K_n, not the interface's.
   CHECK(normal_force_at(sim, f, rs - u) == Approx(own.k_n_N_per_m * u).epsilon(1e-12));
-  CHECK(own.k_n_N_per_m * u != Approx(kn_interface * u));
 }
 
 TEMPLATE_TEST_CASE_SIG("the stable step of a bond ten times stiffer than its interface is sqrt(10) shorter", "[contact][import]",

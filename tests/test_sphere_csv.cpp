@@ -78,26 +78,24 @@ TEST_CASE("a sphere list with velocities starts its spheres moving, each with it
   // Three spheres far apart (no contact, no bond): each moves at its own constant velocity.
   std::ofstream(dir + "/moving.csv") << "x,y,z,r,phase,clump,vx,vy,vz\n0.02,0,0,0.001,mortar,-1,0,0,0\n"
                                         "0,0,0,0.001,mortar,-1,1.5,0,-2\n0,0.02,0,0.001,mortar,-1,0,0.25,0\n";
-  std::ofstream(dir + "/scene.toml")
-      << "dimension = 3\n[materials.mortar]\ndensity = 2400\n[interfaces.mortar]\nphases = [\"mortar\", \"mortar\"]\n"
-         "E_c = 1e9\nnu_c = 0.2\nmu_c = 18\nC = 1e6\nT = 1e6\n[particles]\nsource = \"csv\"\nbond_range = 1.0\n"
-         "[particles.csv]\nfile = \"moving.csv\"\n[stop]\nsteps = 100\n";
+  // A mortar scene of 100 steps whose spheres come from `particles`.
+  auto write_scene = [&](const std::string& name, const std::string& particles) {
+    std::ofstream(dir + "/" + name)
+        << "dimension = 3\n[materials.mortar]\ndensity = 2400\n[interfaces.mortar]\nphases = [\"mortar\", \"mortar\"]\n"
+           "E_c = 1e9\nnu_c = 0.2\nmu_c = 18\nC = 1e6\nT = 1e6\n[particles]\n"
+        << particles << "[stop]\nsteps = 100\n";
+  };
+  write_scene("scene.toml", "source = \"csv\"\nbond_range = 1.0\n[particles.csv]\nfile = \"moving.csv\"\n");
   SceneRun<3> run(parse_scene(dir + "/scene.toml"));
   REQUIRE(run.sim.bonds.size() == 0);
   // The velocities go out with the specimen (`kolsky specimen`) and come in again, to the bit.
   write_specimen_csv(run.sim, dir + "/exported");
-  std::ofstream(dir + "/again.toml")
-      << "dimension = 3\n[materials.mortar]\ndensity = 2400\n[interfaces.mortar]\nphases = [\"mortar\", \"mortar\"]\n"
-         "E_c = 1e9\nnu_c = 0.2\nmu_c = 18\nC = 1e6\nT = 1e6\n[particles]\nsource = \"csv\"\nbond_range = 1.0\n"
-         "[particles.csv]\nfile = \"exported/spheres.csv\"\n[stop]\nsteps = 100\n";
+  write_scene("again.toml", "source = \"csv\"\nbond_range = 1.0\n[particles.csv]\nfile = \"exported/spheres.csv\"\n");
   SceneRun<3> again(parse_scene(dir + "/again.toml"));
   for (std::size_t s = 0; s < 3; ++s) CHECK(again.sim.particles.velocity[s] == run.sim.particles.velocity[s]);
   // And through a run's file (its initial snapshot): particles.source = "run".
   REQUIRE(test::run_kolsky(dir + "/scene.toml", dir + "/earlier").status == 0);
-  std::ofstream(dir + "/from-run.toml")
-      << "dimension = 3\n[materials.mortar]\ndensity = 2400\n[interfaces.mortar]\nphases = [\"mortar\", \"mortar\"]\n"
-         "E_c = 1e9\nnu_c = 0.2\nmu_c = 18\nC = 1e6\nT = 1e6\n[particles]\nsource = \"run\"\n"
-         "[particles.run]\nfile = \"earlier/run.h5\"\n[stop]\nsteps = 100\n";
+  write_scene("from-run.toml", "source = \"run\"\n[particles.run]\nfile = \"earlier/run.h5\"\n");
   SceneRun<3> from_run(parse_scene(dir + "/from-run.toml"));
   for (std::size_t s = 0; s < 3; ++s) CHECK(from_run.sim.particles.velocity[s] == run.sim.particles.velocity[s]);
   const double dt = run.sim.dt_s;

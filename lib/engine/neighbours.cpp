@@ -168,13 +168,8 @@ void Simulation<D>::rebuild_pairs() {
   for (std::size_t i = 0; i < n; ++i) new_start[i + 1] += new_start[i];
   std::vector<RowSegment> segments(threads_used);
   for (int t = 0; t < threads_used; ++t) {
-    if (divided) {
-      thread_range(n, t, threads_used, segments[t].row_begin, segments[t].row_end);
-      segments[t].source = all_source.data() + new_start[segments[t].row_begin];
-    } else {
-      thread_range(n, t, threads_used, segments[t].row_begin, segments[t].row_end);
-      segments[t].source = row_buffers_[t].source.data();
-    }
+    thread_range(n, t, threads_used, segments[t].row_begin, segments[t].row_end);
+    segments[t].source = divided ? all_source.data() + new_start[segments[t].row_begin] : row_buffers_[t].source.data();
   }
   // j: the old values were read by the merge only.
   const std::size_t total = new_start[n];

@@ -25,6 +25,24 @@ CutBlock cut_block(const ForceBlocks& blocks, std::size_t spheres, std::size_t b
   return {begin, rank_there ? blocks.end(b) : begin};
 }
 
+// What `put(records, i)` writes of each sphere i of `slots` that this rank owns ([own0, own1)), to
+// every rank, where `take(in, i)` reads it back: every rank calls it with the same slots.
+template <class Put, class Take>
+void share_own_slots(RankExchange& ex, const std::vector<std::int32_t>& slots, std::int32_t own0, std::int32_t own1, Put put,
+                     Take take) {
+  std::vector<char> mine;
+  for (const auto i : slots)
+    if (i >= own0 && i < own1) {
+      append_record(mine, i);
+      put(mine, i);
+    }
+  const std::vector<char> all = ex.gather_all(mine);
+  for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
+    const auto i = take_record<std::int32_t>(in);
+    take(in, i);
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -144,22 +162,18 @@ void Simulation<D>::share_spheres(const std::vector<std::int32_t>& slots) const 
   if (!exchange) return;
   const ScopedSeconds timed(exchange_seconds_.shared_state);
   auto& P = const_cast<Simulation&>(*this).particles;  // other ranks' spheres only (as share_state)
-  const auto own0 = static_cast<std::int32_t>(rank_first_particle()), own1 = static_cast<std::int32_t>(rank_end_particle());
-  std::vector<char> mine;
-  for (const auto i : slots)
-    if (i >= own0 && i < own1) {
-      append_record(mine, i);
-      append_record(mine, P.position[i]);
-      append_record(mine, P.velocity[i]);
-      append_record(mine, P.angular_velocity[i]);
-    }
-  const std::vector<char> all = exchange->gather_all(mine);
-  for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
-    const auto i = take_record<std::int32_t>(in);
-    P.position[i] = take_record<Vec>(in);
-    P.velocity[i] = take_record<Vec>(in);
-    P.angular_velocity[i] = take_record<Ang>(in);
-  }
+  share_own_slots(
+      *exchange, slots, static_cast<std::int32_t>(rank_first_particle()), static_cast<std::int32_t>(rank_end_particle()),
+      [&](std::vector<char>& out, std::int32_t i) {
+        append_record(out, P.position[i]);
+        append_record(out, P.velocity[i]);
+        append_record(out, P.angular_velocity[i]);
+      },
+      [&](const char*& in, std::int32_t i) {
+        P.position[i] = take_record<Vec>(in);
+        P.velocity[i] = take_record<Vec>(in);
+        P.angular_velocity[i] = take_record<Ang>(in);
+      });
 }
 
 template <int D>
@@ -167,20 +181,16 @@ void Simulation<D>::share_member_forces() {
   if (!exchange) return;
   const ScopedSeconds timed(exchange_seconds_.halo);
   auto& P = particles;
-  const auto own0 = static_cast<std::int32_t>(rank_first_particle()), own1 = static_cast<std::int32_t>(rank_end_particle());
-  std::vector<char> mine;
-  for (const auto i : clumps.member_slot)
-    if (i >= own0 && i < own1) {
-      append_record(mine, i);
-      append_record(mine, P.force[i]);
-      append_record(mine, P.torque[i]);
-    }
-  const std::vector<char> all = exchange->gather_all(mine);
-  for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
-    const auto i = take_record<std::int32_t>(in);
-    P.force[i] = take_record<Vec>(in);
-    P.torque[i] = take_record<Ang>(in);
-  }
+  share_own_slots(
+      *exchange, clumps.member_slot, static_cast<std::int32_t>(rank_first_particle()), static_cast<std::int32_t>(rank_end_particle()),
+      [&](std::vector<char>& out, std::int32_t i) {
+        append_record(out, P.force[i]);
+        append_record(out, P.torque[i]);
+      },
+      [&](const char*& in, std::int32_t i) {
+        P.force[i] = take_record<Vec>(in);
+        P.torque[i] = take_record<Ang>(in);
+      });
 }
 
 template <int D>

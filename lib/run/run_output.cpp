@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <sstream>
 
+#include "specimen/run_file_specimen.hpp"
+
 namespace kolsky {
 
 template <int D>
@@ -71,18 +73,13 @@ void write_specimen(RunFile& f, const Simulation<D>& sim) {
   f.write_doubles("/bonds/initial_overlap", B.as_built_overlap_m.empty() ? B.initial_overlap_m : B.as_built_overlap_m, 1,
                   "m");
   if (B.has_own_params()) {
-    // Bonds with values of their own (bond_csv.hpp): every bond's law values as the interface values
-    // that give them at its radii (eqs. 3, 6), so that a specimen read back from here is the same to the bit.
+    // Bonds with values of their own: as kOwnValueFields lists them, so that a specimen read back
+    // from here (particles.source = "run") is the same to the bit.
     std::vector<double> values(B.size());
-    auto write = [&](const char* name, double ContactParams::*field, const char* unit) {
-      for (std::size_t b = 0; b < B.size(); ++b) values[b] = B.own_params[b].*field;
-      f.write_doubles(std::string("/bonds/own_values/") + name, values, 1, unit);
-    };
-    write("E_c", &ContactParams::E_c_Pa, "Pa");
-    write("nu_c", &ContactParams::nu_c, "1");
-    write("tan_mu_c", &ContactParams::tan_mu, "1");
-    write("C", &ContactParams::C_Pa, "Pa");
-    write("T", &ContactParams::T_Pa, "Pa");
+    for (const auto& v : kOwnValueFields) {
+      for (std::size_t b = 0; b < B.size(); ++b) values[b] = B.own_params[b].*v.field;
+      f.write_doubles(v.dataset, values, 1, v.unit);
+    }
   }
   std::vector<std::string> names, phases;
   for (const auto& ip : sim.interfaces.interfaces()) names.push_back(ip.name);

@@ -65,13 +65,12 @@ std::vector<ImportedBond> read_run_file_specimen(const std::string& path, const 
   const std::size_t m = iface.size();
   if (pairs.size() != 2 * m || u0.size() != m || failure.size() != m)
     fail("expected /bonds/particles (M x 2), interface, initial_overlap and /snapshots/initial/bond_failure of one length M");
-  // Bonds with values of their own: the run file lists every bond's as interface values (run_output.cpp).
-  const char* own_sets[] = {"E_c", "nu_c", "tan_mu_c", "C", "T"};
+  // Bonds with values of their own: every bond's, as kOwnValueFields lists them.
   std::vector<std::vector<double>> own;
-  if (f.has_dataset("/bonds/own_values/E_c"))
-    for (const char* name : own_sets) {
-      const std::string d = std::string("/bonds/own_values/") + name;
-      if (!f.has_dataset(d)) fail("expected the dataset " + d + " beside /bonds/own_values/E_c, found none");
+  if (f.has_dataset(kOwnValueFields[0].dataset))
+    for (const auto& v : kOwnValueFields) {
+      const std::string d = v.dataset;
+      if (!f.has_dataset(d)) fail("expected the dataset " + d + " beside " + kOwnValueFields[0].dataset + ", found none");
       own.push_back(f.doubles(d));
       if (own.back().size() != m) fail("expected " + d + " of one value per bond (" + std::to_string(m) + ")");
     }
@@ -88,11 +87,7 @@ std::vector<ImportedBond> read_run_file_specimen(const std::string& path, const 
                      interface_of[static_cast<std::size_t>(iface[b])], u0[b], failure[b] == static_cast<std::int64_t>(FailureMode::cut)});
     if (!own.empty()) {
       ContactParams p = table[bonds.back().interface_type];
-      p.E_c_Pa = own[0][b];
-      p.nu_c = own[1][b];
-      p.tan_mu = own[2][b];
-      p.C_Pa = own[3][b];
-      p.T_Pa = own[4][b];
+      for (std::size_t k = 0; k < own.size(); ++k) p.*kOwnValueFields[k].field = own[k][b];
       bonds.back().own_params = p;
     }
   }
