@@ -8,14 +8,25 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # -O3 without -ffast-math: results must be bit-for-bit reproducible and NaN checks must work.
-# The instruction set: "auto" takes x86-64-v3 (AVX2 with fused multiply-add) when the compiler has it
-# and this machine runs it, else x86-64-v2. FMA rounds a*b+c once, so results differ in the last bits
-# between the two; set KOLSKY_ARCH=x86-64-v2 to match runs from older machines bit for bit. Every
-# output's /meta records the choice. Measured: 8-12 % faster steps (README, Performance).
-set(KOLSKY_ARCH "auto" CACHE STRING "instruction set to build for: auto, x86-64-v2, x86-64-v3, native, ...")
+# The instruction set: "auto" takes the widest of x86-64-v4 (AVX-512), x86-64-v3 (AVX2 with fused
+# multiply-add) and x86-64-v2 that the compiler has and this machine runs. FMA rounds a*b+c once, so
+# results differ in the last bits between v2 and the others; v4 widens the SIMD lanes from 4 doubles
+# to 8, each lane doing the same operations, and gives the same results as v3 to the bit on the
+# cases compared (docs/performance.md). Set KOLSKY_ARCH=x86-64-v2 to match runs from older machines
+# bit for bit. Every output's /meta records the choice.
+set(KOLSKY_ARCH "auto" CACHE STRING "instruction set to build for: auto, x86-64-v2, x86-64-v3, x86-64-v4, native, ...")
 set(KOLSKY_INSTRUCTION_SET "${KOLSKY_ARCH}")
 if(KOLSKY_ARCH STREQUAL "auto")
   include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v4")
+  check_cxx_source_runs([=[
+    #include <immintrin.h>
+    int main() {
+      volatile double a = 1.5, b = 2.0, c = 0.25;
+      __m512d v = _mm512_fmadd_pd(_mm512_set1_pd(a), _mm512_set1_pd(b), _mm512_set1_pd(c));
+      __mmask8 m = _mm512_cmp_pd_mask(v, _mm512_set1_pd(3.25), _CMP_EQ_OQ);
+      return m == 0xff ? 0 : 1;
+    }]=] KOLSKY_RUNS_X86_64_V4)
   set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
   check_cxx_source_runs([=[
     #include <immintrin.h>
@@ -25,7 +36,9 @@ if(KOLSKY_ARCH STREQUAL "auto")
       return _mm256_cvtsd_f64(v) == 3.25 ? 0 : 1;
     }]=] KOLSKY_RUNS_X86_64_V3)
   unset(CMAKE_REQUIRED_FLAGS)
-  if(KOLSKY_RUNS_X86_64_V3)
+  if(KOLSKY_RUNS_X86_64_V4)
+    set(KOLSKY_INSTRUCTION_SET "x86-64-v4")
+  elseif(KOLSKY_RUNS_X86_64_V3)
     set(KOLSKY_INSTRUCTION_SET "x86-64-v3")
   else()
     set(KOLSKY_INSTRUCTION_SET "x86-64-v2")

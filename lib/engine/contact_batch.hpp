@@ -1,6 +1,6 @@
 #pragma once
 // The 3D contact law of contact_law.hpp (docs/model.md eqs. 1-5) for touching pairs a register at a time
-// (std::experimental::simd from libstdc++: 4 lanes with AVX2 in the default build, 2 with SSE in an
+// (std::experimental::simd from libstdc++: 8 lanes with AVX-512, 4 with AVX2, 2 with SSE in an
 // x86-64-v2 build). The force stage first sorts the pairs of a few rows into touching ones, which are
 // queued here with what that test already computed (dx, |dx|^2, the radii), and the rest, which carry
 // no force; so no lane is spent on a pair that does not touch. The lanes compute the common path
@@ -25,8 +25,8 @@ namespace stdx = std::experimental;
 
 class TouchingPairQueue {
  public:
-  // The machine's register width: 4 doubles with AVX2, 2 with SSE (a 4-wide simd emulated on SSE
-  // ran 2x slower than the scalar law).
+  // The build's register width: 8 doubles with AVX-512, 4 with AVX2, 2 with SSE (a 4-wide simd
+  // emulated on SSE ran 2x slower than the scalar law).
   using V = stdx::native_simd<double>;
   static constexpr int kLanes = static_cast<int>(V::size());
   static constexpr int kCapacity = 64;  // pairs queued before they are computed: stays in L1

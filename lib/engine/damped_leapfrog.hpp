@@ -16,7 +16,7 @@
 
 namespace kolsky {
 
-// Degrees of freedom per register: 4 with AVX2, 2 with SSE.
+// Degrees of freedom per register: 8 with AVX-512, 4 with AVX2, 2 with SSE.
 inline constexpr int kLeapfrogLanes = static_cast<int>(std::experimental::native_simd<double>::size());
 
 struct LeapfrogSums {
