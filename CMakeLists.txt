@@ -50,6 +50,11 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")  # -march is a Release flag; say wha
 endif()
 message(STATUS "kolsky: instruction set ${KOLSKY_INSTRUCTION_SET}")
 add_compile_options(-Wall -Wextra)
+# GCC 12's AVX-512 square root starts from _mm512_undefined_pd, which -Wmaybe-uninitialized reports
+# wherever std::experimental::simd inlines it (GCC bug 105593, fixed in GCC 13).
+if(KOLSKY_INSTRUCTION_SET MATCHES "v4|native" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything (the program, the tests, the fuzz
 # targets): tests/sanitize.sh builds this way into build-sanitize and runs the fast tests. Any
 # finding ends the test that made it (no recovery), so the label is clean or red.

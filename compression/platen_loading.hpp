@@ -70,7 +70,7 @@ class PlatenLoading : public Loading<D> {
     return {{"strain", test_.strain()}, {"stress_Pa", test_.stress_Pa()}};
   }
 
-  bool reads_spheres_at_samples() const override { return false; }  // the platens' forces and travel
+  typename Loading<D>::SampleReads sample_reads() const override { return {false, {}}; }  // the platens' forces and travel
 
   std::vector<std::pair<std::string, const Snapshot*>> snapshots() const override {
     std::vector<std::pair<std::string, const Snapshot*>> s;
@@ -239,7 +239,7 @@ class BrazilianLoading final : public PlatenLoading<D> {
  public:
   using PlatenLoading<D>::PlatenLoading;
 
-  bool reads_spheres_at_samples() const override { return this->test_.disc().has_value(); }  // the centre gauge
+  typename Loading<D>::SampleReads sample_reads() const override { return {false, gauge_.slots()}; }  // the centre gauge
 
   void attach(Simulation<D>& sim, SeriesRecorder& recorder, std::vector<StopCondition>& stops) override {
     PlatenLoading<D>::attach(sim, recorder, stops);

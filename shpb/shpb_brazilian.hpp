@@ -152,6 +152,7 @@ class ShpbBrazilianLoading final : public ShpbGaugedLoading<D> {
   const DiscGeometry& disc() const { return *this->bar_.disc(); }  // the scene check ensures a disc
   double centre_strain() const { return gauge_.strain(this->sim_->particles); }
   double gauge_strain() const override { return centre_strain(); }
+  std::vector<std::int32_t> gauge_spheres() const override { return gauge_.slots(); }
 
  private:
   // A face region (beyond 3R/4 from the centre along the load) counts as crushed once it has lost

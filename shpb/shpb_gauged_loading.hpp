@@ -18,7 +18,7 @@ namespace kolsky {
 template <int D>
 class ShpbGaugedLoading : public ShpbLoading<D> {
  public:
-  bool reads_spheres_at_samples() const override { return true; }  // the specimen's own gauges
+  typename Loading<D>::SampleReads sample_reads() const override { return {false, gauge_spheres()}; }  // the specimen's own gauge
   std::vector<std::pair<std::string, const Snapshot*>> snapshots() const override {
     if (!peak_snapshot_) return {};
     return {{"peak", &*peak_snapshot_}};
@@ -33,8 +33,9 @@ class ShpbGaugedLoading : public ShpbLoading<D> {
     transfer_state(in);
   }
 
-  // The specimen gauge's strain now (tension positive).
+  // The specimen gauge's strain now (tension positive), and the spheres it reads.
   virtual double gauge_strain() const = 0;
+  virtual std::vector<std::int32_t> gauge_spheres() const = 0;
 
  protected:
   // `scope` names the checkpoint's fields (kept as the loadings had them).

@@ -21,7 +21,7 @@ class ShpbLoading : public Loading<D> {
   ShpbLoading(const ShpbSpec& spec, const LoadingContext& c) : spec_(spec), bar_(spec, c.specimen) {}
 
   void add_to(Simulation<D>& sim) override { bar_.add_walls(sim); }
-  bool reads_spheres_at_samples() const override { return false; }  // the bars' gauges and faces
+  typename Loading<D>::SampleReads sample_reads() const override { return {false, {}}; }  // the bars' gauges and faces
 
   void attach(Simulation<D>& sim, SeriesRecorder& recorder, std::vector<StopCondition>& stops) override {
     sim_ = &sim;

@@ -41,6 +41,8 @@ class SpallLoading final : public Loading<D> {
   void add_to(Simulation<D>& sim) override;
   void attach(Simulation<D>& sim, SeriesRecorder& recorder, std::vector<StopCondition>& stops) override;
   std::string header() const override;
+  // The face and the bar; the free end's spheres are shared at every step by the bar's stage.
+  typename Loading<D>::SampleReads sample_reads() const override { return {false, {}}; }
   std::vector<std::pair<std::string, double>> start_attributes() const override;
   void save_state(StateWriter& out) const override;
   void restore_state(StateReader& in) override;

@@ -169,3 +169,17 @@ TEST_CASE("outputs nobody asked for are not written: strain snapshots and disper
   REQUIRE(test::run_kolsky(bar, dir + "/bar", 0, {"stop.time=\"40 us\""}).status == 0);
   CHECK_FALSE(RunFileReader(dir + "/bar/run.h5").has_dataset("/shpb/gauges_nondispersive/incident_strain"));
 }
+
+TEST_CASE("stages of one hook run in the order added, and one added ahead runs before them", "[pipeline]") {
+  Pipeline p;
+  std::string ran;
+  auto stage = [&](const std::string& name, Hook hook) { return Stage{name, "", hook, [&ran, name](std::int64_t) { ran += name; }}; };
+  p.add(stage("f", Hook::forces));
+  p.add(stage("a", Hook::sample));
+  p.add(stage("b", Hook::sample));
+  p.add(stage("i", Hook::integrate));
+  p.add_ahead(stage("s", Hook::sample));  // e.g. what a split run shares before the samples read it
+  p.add_ahead(stage("n", Hook::neighbours));
+  p.run_step(0);
+  CHECK(ran == "nfsabi");
+}

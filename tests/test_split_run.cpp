@@ -124,6 +124,11 @@ TEST_CASE("a Brazilian disc whose centre gauge reads spheres at every sample, sp
   check_split_runs(kCases + "/tension/brazilian-2d.toml", {});
 }
 
+TEST_CASE("a notched half disc between the bars, whose clip gauge's spheres are shared at each sample, split over ranks ends bit-identical",
+          "[ranks]") {
+  check_split_runs(kCases + "/tension/shpb-nscb-2d.toml", {});
+}
+
 TEST_CASE("a beam in a Hopkinson bend rig (crack and momentum from the spheres) split over ranks ends bit-identical", "[ranks]") {
   check_split_runs(kCases + "/bending/hopkinson-bend-2d.toml", {});
 }

@@ -13,6 +13,12 @@ void Pipeline::add(Stage s) {
   stages_.insert(it, std::move(s));
 }
 
+void Pipeline::add_ahead(Stage s) {
+  auto it = std::find_if(stages_.begin(), stages_.end(),
+                         [&](const Stage& t) { return static_cast<int>(t.hook) >= static_cast<int>(s.hook); });
+  stages_.insert(it, std::move(s));
+}
+
 void Pipeline::run_step(std::int64_t step) {
   for (auto& s : stages_) {
     if (!s.runs_at(step)) continue;

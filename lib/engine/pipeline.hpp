@@ -30,6 +30,8 @@ struct Stage {
 class Pipeline {
  public:
   void add(Stage s);
+  // As add, but ahead of the stages already in its hook (one whose results they read).
+  void add_ahead(Stage s);
   // Records an effect the scene does not call for, and why, for --explain.
   void skip(const std::string& name, const std::string& reason) { skipped_.push_back({name, reason}); }
   void run_step(std::int64_t step);

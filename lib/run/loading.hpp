@@ -51,6 +51,12 @@ struct RunEnd {
 template <int D>
 class Loading {
  public:
+  // What the samples read of the spheres (sample_reads).
+  struct SampleReads {
+    bool whole_state = true;
+    std::vector<std::int32_t> spheres;  // without the whole state: these spheres only
+  };
+
   virtual ~Loading() = default;
   // Before Simulation::initialise(): its walls, bars or bodies. May refuse the scene for what the
   // built specimen shows (through LoadingContext::reader).
@@ -71,10 +77,10 @@ class Loading {
   // Attributes of the end snapshot (e.g. strain and stress), and snapshots of its own (peak, ...).
   virtual std::vector<std::pair<std::string, double>> end_attributes() const { return {}; }
   virtual std::vector<std::pair<std::string, const Snapshot*>> snapshots() const { return {}; }
-  // Whether its stages or columns read spheres at the samples (gauges, crack lengths, momentum). A
-  // run split over ranks then shares the whole state before each sample; one that reads only its
-  // walls and bars says false and is spared that.
-  virtual bool reads_spheres_at_samples() const { return true; }
+  // What its stages and columns read of the spheres at the samples (asked after attach). A run
+  // split over ranks shares that before each sample: the whole state (crack lengths, momentum), the
+  // listed spheres from the ranks that own them (gauges), or nothing (walls and bars only).
+  virtual SampleReads sample_reads() const { return {}; }
   // Everything it accumulated since attach() that later steps or finish() read (peaks, curves,
   // snapshots, bars' waves): written into a checkpoint, and read back into a loading built and
   // attached from the same scene, so that the resumed run goes on bit for bit (checkpoint.hpp).

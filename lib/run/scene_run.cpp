@@ -90,13 +90,6 @@ SceneRun<D>::SceneRun(const ParsedScene& scene, RankExchange* ranks) {
   sim.sample_every = e.sample_every ? *e.sample_every
                                     : std::max<std::int64_t>(1, static_cast<std::int64_t>((expected ? *expected : 2e5) / e.samples));
   sim.pipeline.find("energy_ledger")->every = sim.sample_every;
-  // Split over ranks, a sample that reads spheres (a loading's gauges, the bars' record) reads the
-  // whole state: shared first, before the stages of the sample that read it.
-  if (ranks && ((loading && loading->reads_spheres_at_samples()) || !specimen.bars.empty()))
-    sim.pipeline.add({"share_state", "the run is split over " + std::to_string(ranks->size()) +
-                                         " ranks and the samples read spheres: every rank's state to every rank",
-                      Hook::sample, [this](std::int64_t) { sim.share_state(); }, sim.sample_every});
-
   install_watchdog(sim);
   add_engine_columns(sim, recorder);
   if (loading) loading->attach(sim, recorder, runner.stops);
@@ -104,6 +97,7 @@ SceneRun<D>::SceneRun(const ParsedScene& scene, RankExchange* ranks) {
     reinforcement = std::make_unique<ReinforcementRecord<D>>(sim, specimen.bars);
     reinforcement->attach(sim, recorder);
   }
+  if (ranks) share_for_samples(ranks->size());
   runner.install_recorder();
   if (e.stop_time_s)
     runner.stops.push_back({[this, t = *e.stop_time_s]() -> std::optional<std::string> {
@@ -117,6 +111,24 @@ SceneRun<D>::SceneRun(const ParsedScene& scene, RankExchange* ranks) {
                               return std::nullopt;
                             },
                             [this, s = *e.stop_steps] { return static_cast<double>(sim.step) / s; }});
+}
+
+// Split over ranks, what the samples read of the spheres is shared before the stages that read it:
+// the whole state for a loading that reads it (crack lengths, momentum) and for the bars' record
+// (their pairs' forces), else only the spheres of the loading's gauges, from their owners.
+template <int D>
+void SceneRun<D>::share_for_samples(std::size_t ranks) {
+  auto reads = loading ? loading->sample_reads() : typename Loading<D>::SampleReads{false, {}};
+  const std::string split = "the run is split over " + std::to_string(ranks) + " ranks and ";
+  if (reads.whole_state || !specimen.bars.empty())
+    sim.pipeline.add_ahead({"share_state", split + "the samples read the spheres: every rank's state to every rank", Hook::sample,
+                            [this](std::int64_t) { sim.share_state(); }, sim.sample_every});
+  else if (!reads.spheres.empty())
+    sim.pipeline.add_ahead({"share_gauge_spheres",
+                            split + "the samples read " + std::to_string(reads.spheres.size()) +
+                                " gauge spheres: each from the rank that owns it to every rank",
+                            Hook::sample, [this, spheres = std::move(reads.spheres)](std::int64_t) { sim.share_spheres(spheres); },
+                            sim.sample_every});
 }
 
 template <int D>

@@ -53,6 +53,7 @@ class SceneRun {
   }
 
  private:
+  void share_for_samples(std::size_t ranks);
   std::string time_step_rule_;
 };
 

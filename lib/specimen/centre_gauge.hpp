@@ -37,6 +37,12 @@ class CentreGauge {
     return length_m_ > 0.0 ? (right_.displacement(P)[across_] - left_.displacement(P)[across_]) / length_m_ : 0.0;
   }
   double length_m() const { return length_m_; }
+  // The spheres it reads: both ends' (none before it is built).
+  std::vector<std::int32_t> slots() const {
+    std::vector<std::int32_t> s = left_.slots;
+    s.insert(s.end(), right_.slots.begin(), right_.slots.end());
+    return s;
+  }
 
  private:
   int across_ = 0;

@@ -152,7 +152,7 @@ std::vector<ImportedBond> read_lammps_data(const std::string& path, const std::v
     if (ib == row_of_atom.end()) fail(l, "atom-2: expected an atom-ID of the Atoms section, found " + std::to_string(b));
     ImportedBond bond{std::min(ia->second, ib->second), std::max(ia->second, ib->second),
                       interface_of_type.empty() ? static_cast<std::uint8_t>(type - 1) : interface_of_type[static_cast<std::size_t>(type - 1)],
-                      NAN, false};
+                      NAN, false, {}, std::nullopt};
     if (bond.i == bond.j) fail(l, "expected two different atoms, found atom " + std::to_string(a) + " bonded to itself");
     if (!seen.emplace(bond.i, bond.j).second)
       fail(l, "atoms " + std::to_string(a) + " and " + std::to_string(b) + " bonded twice; expected one bond per pair");

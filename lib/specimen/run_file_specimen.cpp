@@ -84,7 +84,8 @@ std::vector<ImportedBond> read_run_file_specimen(const std::string& path, const 
     if (iface[b] < 0 || static_cast<std::size_t>(iface[b]) >= interface_of.size())
       fail("/bonds/interface[" + std::to_string(b) + "]: expected an interface of /bonds/interface_names");
     bonds.push_back({static_cast<std::int32_t>(std::min(i, j)), static_cast<std::int32_t>(std::max(i, j)),
-                     interface_of[static_cast<std::size_t>(iface[b])], u0[b], failure[b] == static_cast<std::int64_t>(FailureMode::cut)});
+                     interface_of[static_cast<std::size_t>(iface[b])], u0[b], failure[b] == static_cast<std::int64_t>(FailureMode::cut), {},
+                     std::nullopt});
     if (!own.empty()) {
       ContactParams p = table[bonds.back().interface_type];
       for (std::size_t k = 0; k < own.size(); ++k) p.*kOwnValueFields[k].field = own[k][b];
