@@ -27,6 +27,9 @@ class BendingLoading final : public Loading<D> {
   }
   std::optional<double> expected_steps(double dt_s) const override { return rig_.expected_steps(dt_s); }
   std::string header() const override;
+  // The rollers and supports; the gauges (shared after each leapfrog), the crack length (from each
+  // rank's own rows) and the momentum (summed in force blocks) need no state of other ranks.
+  typename Loading<D>::SampleReads sample_reads() const override { return {false, {}}; }
   std::vector<std::pair<std::string, double>> start_attributes() const override {
     return {{"bending_span_m", spec_.span_m}, {"bending_speed_m_s", spec_.speed_m_s}};
   }

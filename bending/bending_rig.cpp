@@ -5,6 +5,7 @@
 
 #include "engine/number_text.hpp"
 #include "engine/roller_seat.hpp"
+#include "engine/sums_in_blocks.hpp"
 
 namespace kolsky {
 
@@ -228,12 +229,13 @@ void BendingRig<D>::measure_crack() {
   const double band = 0.5 * beam_.height_m, ceiling = top_m_ - 3.0 * mean_diameter_m_;
   double highest = notch_depth_m_;
   for (std::size_t b = 0; b < B.size(); ++b) {
-    if (!broke(B.failure[b])) continue;
+    // Split over ranks, a bond's state is current on the rank of its row (its sphere i).
+    if (!broke(B.failure[b]) || !sim_->owns_sphere(static_cast<std::size_t>(B.i[b]))) continue;
     const auto mid = 0.5 * (P.position[B.i[b]] + P.position[B.j[b]]);
     if (std::abs(mid[0] - crack_plane_m_) > band || mid[h_] > ceiling) continue;
     highest = std::max(highest, mid[h_] - mouth_m_);
   }
-  crack_length_m_ = highest;
+  crack_length_m_ = sim_->max_over_ranks(highest);
 }
 
 template <int D>
@@ -250,11 +252,13 @@ void BendingRig<D>::note_first_crack() {
   const auto& B = sim_->bonds;
   const double ligament_mid = 0.5 * (mouth_m_ + notch_depth_m_ + top_m_);
   const double reach = 0.5 * spec_.span_m - 3.0 * mean_diameter_m_;
-  for (std::size_t b = 0; b < B.size() && !cracked_; ++b) {
-    if (!broke(B.failure[b])) continue;
+  bool cracked = false;
+  for (std::size_t b = 0; b < B.size() && !cracked; ++b) {
+    if (!broke(B.failure[b]) || !sim_->owns_sphere(static_cast<std::size_t>(B.i[b]))) continue;  // as measure_crack
     const auto mid = 0.5 * (P.position[B.i[b]] + P.position[B.j[b]]);
-    cracked_ = mid[h_] < ligament_mid && std::abs(mid[0] - centre_m_) < reach;
+    cracked = mid[h_] < ligament_mid && std::abs(mid[0] - centre_m_) < reach;
   }
+  cracked_ = sim_->max_over_ranks(cracked ? 1.0 : 0.0) > 0.0;
 }
 
 template <int D>
@@ -266,6 +270,17 @@ std::optional<double> BendingRig<D>::expected_steps(double dt_s) const {
 template <int D>
 void BendingRig<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::vector<StopCondition>& stops) {
   sim_ = &sim;
+  if (sim.exchange) {
+    // Split over ranks, the gauges' spheres go from their owners to every rank as soon as the
+    // leapfrog has moved them: the CMOD control after it, the stops between steps, the monitor and
+    // the samples of the next step all read them, and every rank must see what one rank would.
+    for (const auto* g : {&support_gauges_[0], &support_gauges_[1], &midspan_gauge_, &cmod_left_, &cmod_right_})
+      gauge_spheres_.insert(gauge_spheres_.end(), g->slots.begin(), g->slots.end());
+    sim.pipeline.add({"bending_gauges_shared",
+                      "the run is split over ranks: the " + std::to_string(gauge_spheres_.size()) +
+                          " gauge spheres from their owners to every rank after each leapfrog",
+                      Hook::integrate, [this](std::int64_t) { sim_->share_spheres(gauge_spheres_); }});
+  }
   if (spec_.cmod_control()) {
     // The feedback acts over several wave transits of the span: 5 S / c, c = sqrt(E_c / rho) of the
     // stiffest interface and the spheres' density (at 1.35 S / c the loop chases the waves and rings).
@@ -356,10 +371,8 @@ void BendingRig<D>::attach(Simulation<D>& sim, SeriesRecorder& rec, std::vector<
                       curve_cmod_.push_back(cmod_m());
                       curve_crack_.push_back(crack_length_m_);
                       curve_reactions_.push_back(support_reaction_N(0) + support_reaction_N(1));
-                      double momentum = 0.0;
-                      for (std::size_t i = 0; i < sim_->particles.size(); ++i)
-                        momentum += sim_->particles.mass[i] * sim_->particles.velocity[i][h_];
-                      curve_momentum_.push_back(momentum);
+                      const auto& P = sim_->particles;
+                      curve_momentum_.push_back(sim_->sum_over_spheres([&](std::size_t i) { return P.mass[i] * P.velocity[i][h_]; }));
                       curve_net_impulse_.push_back(net_impulse_Ns_);
                       const auto attributes = [&] {
                         return std::vector<std::pair<std::string, double>>{

@@ -103,6 +103,7 @@ class BendingRig {
   std::vector<std::size_t> supports_, noses_;  // wall indices
   std::vector<GaugePoint<D>> support_gauges_;
   GaugePoint<D> midspan_gauge_, cmod_left_, cmod_right_;
+  std::vector<std::int32_t> gauge_spheres_;  // split over ranks: every gauge's, shared after each leapfrog
   double mass_between_supports_kg_ = 0.0;
   double feedback_time_s_ = 0.0;
   // accumulated

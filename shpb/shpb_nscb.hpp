@@ -200,11 +200,7 @@ class ShpbNscbLoading final : public ShpbGaugedLoading<D> {
 
   const SemicircularBend& scb() const { return *this->bar_.semicircular_bend(); }
   double gauge_strain() const override { return mouth_strain(); }
-  std::vector<std::int32_t> gauge_spheres() const override {
-    std::vector<std::int32_t> s = mouth_left_.slots;
-    s.insert(s.end(), mouth_right_.slots.begin(), mouth_right_.slots.end());
-    return s;
-  }
+  std::vector<std::int32_t> gauge_spheres() const override { return slots_of(mouth_left_, mouth_right_); }
   double mouth_strain() const {
     const auto& P = this->sim_->particles;
     return (mouth_right_.displacement(P)[0] - mouth_left_.displacement(P)[0]) / (0.5 * scb().radius_m);

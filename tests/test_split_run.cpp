@@ -129,8 +129,21 @@ TEST_CASE("a notched half disc between the bars, whose clip gauge's spheres are 
   check_split_runs(kCases + "/tension/shpb-nscb-2d.toml", {});
 }
 
-TEST_CASE("a beam in a Hopkinson bend rig (crack and momentum from the spheres) split over ranks ends bit-identical", "[ranks]") {
+TEST_CASE("a beam in a Hopkinson bend rig (gauges shared, crack length and momentum reduced over the ranks) split over ranks ends bit-identical",
+          "[ranks]") {
   check_split_runs(kCases + "/bending/hopkinson-bend-2d.toml", {});
+}
+
+TEST_CASE("a notched beam whose rollers follow its crack mouth's opening, to the load's fall after the peak, split over ranks ends bit-identical",
+          "[ranks][bending]") {
+  // The CMOD control reads the mouth's gauge after every leapfrog, the stops read the deflection
+  // gauges between steps and the post-peak stop is armed by the first crack: each rank must see
+  // what one rank sees, or its rollers move otherwise (a 2-rank run whose other rank read stale
+  // gauges peaked at 6.169 N against 6.133 N, its ledger off by 0.7 % against 0.1 %).
+  check_split_runs(kCases + "/bending/notched-mortar-2d.toml",
+                   {"--set", "bending.speed=\"200 mm/s\"", "--set", "bending.ramp_time=\"0.05 ms\"", "--set", "bending.control=\"cmod\"",
+                    "--set", "bending.cmod_rate=\"50 mm/s\"", "--set", "stop.deflection=\"0.1 mm\""},
+                   {2, 3});
 }
 
 TEST_CASE("a spalling bar (free-end gauge from the spheres, three phases) split over ranks ends bit-identical", "[ranks]") {

@@ -121,6 +121,15 @@ class Simulation {
   // The same for a few spheres only (a gauge a loading reads every step): their positions, velocities
   // and spins from the ranks that own them. Every rank must call it with the same slots.
   void share_spheres(const std::vector<std::int32_t>& slots) const;
+  // For a loading's own reductions over a run split over ranks (on one rank: every sphere its own,
+  // the value itself): whether sphere i (and so the bonds and pairs of its row) is this rank's, the
+  // largest of a value over the ranks, and the sum of f(i) over every sphere in force blocks
+  // (sums_in_blocks.hpp: the same for any thread and rank count). Every rank calls the last two at
+  // the same points.
+  bool owns_sphere(std::size_t i) const { return i >= rank_first_particle() && i < rank_end_particle(); }
+  double max_over_ranks(double value) const { return exchange ? exchange->max(value) : value; }
+  template <class F>
+  double sum_over_spheres(F&& f) const;
   // The force blocks, and so the spheres, this rank computes (all of them on one rank).
   BlockRange rank_blocks() const { return rank_blocks_; }
   std::size_t rank_first_particle() const { return block_first_particle(rank_blocks_.first); }

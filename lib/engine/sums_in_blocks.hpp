@@ -23,4 +23,14 @@ Acc Simulation<D>::sum_in_blocks(BlockFn&& f, MergeFn&& merge) const {
   return total;
 }
 
+template <int D>
+template <class F>
+double Simulation<D>::sum_over_spheres(F&& f) const {
+  return sum_in_blocks<double>(
+      [&](std::size_t b, std::size_t e, double& acc) {
+        for (std::size_t i = b; i < e; ++i) acc += f(i);
+      },
+      [](double& total, double part) { total += part; });
+}
+
 }  // namespace kolsky

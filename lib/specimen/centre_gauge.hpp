@@ -38,11 +38,7 @@ class CentreGauge {
   }
   double length_m() const { return length_m_; }
   // The spheres it reads: both ends' (none before it is built).
-  std::vector<std::int32_t> slots() const {
-    std::vector<std::int32_t> s = left_.slots;
-    s.insert(s.end(), right_.slots.begin(), right_.slots.end());
-    return s;
-  }
+  std::vector<std::int32_t> slots() const { return slots_of(left_, right_); }
 
  private:
   int across_ = 0;

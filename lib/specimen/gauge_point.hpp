@@ -31,4 +31,12 @@ struct GaugePoint {
   bool empty() const { return slots.empty(); }
 };
 
+// The spheres a gauge between two points reads.
+template <int D>
+std::vector<std::int32_t> slots_of(const GaugePoint<D>& a, const GaugePoint<D>& b) {
+  std::vector<std::int32_t> s = a.slots;
+  s.insert(s.end(), b.slots.begin(), b.slots.end());
+  return s;
+}
+
 }  // namespace kolsky
