@@ -62,6 +62,41 @@ inline std::string mortar_and_steel(const std::string& mortar_strength, const st
          iface("steel-itz", "steel", "mortar", "7.84 GPa", 0.2, "18 deg", itz_strength);
 }
 
+// A 60 x 12 mm mortar beam with a ribbed steel bar 3 mm above its bottom face, struck through a
+// Hopkinson bar's nose for 0.15 ms (scene text): bars' waves, the rig's gauges and the bar's N(s).
+inline std::string reinforced_hopkinson_beam() {
+  return "dimension = 2\nseed = 2\n" + mortar_and_steel("24 MPa", "3 GPa", "16.8 MPa") + R"(
+[particles]
+source = "generate"
+bond_range = 1.02
+[particles.generate]
+size = ["60 mm", "12 mm"]
+r_min = "0.3 mm"
+r_max = "0.6 mm"
+phase = "mortar"
+[reinforcement.bar]
+diameter = "2 mm"
+position = ["3 mm"]
+rib_height = "0.3 mm"
+rib_width = "0.5 mm"
+rib_spacing = "2 mm"
+r_min = "0.12 mm"
+r_max = "0.15 mm"
+[bending]
+span = "50 mm"
+roller_radius = "5 mm"
+roller_E_c = "200 GPa"
+control = "hopkinson_bar"
+speed = "2 m/s"
+bar_length = "1 m"
+striker_length = "0.1 m"
+[damping]
+alpha = 0.0
+[stop]
+time = "0.15 ms"
+)";
+}
+
 }  // namespace kolsky::test
 
 #include <unistd.h>

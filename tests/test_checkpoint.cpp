@@ -195,37 +195,7 @@ TEST_CASE("a notched beam in bending with a pinned support and deflection snapsh
 TEST_CASE("a reinforced beam under a Hopkinson bar's nose, killed 3 times, resumes bit-identical", "[checkpoint]") {
   // The bars' waves and gauge record (the rig's) and the reinforcement's record of N(s) both go on
   // from a checkpoint as if never stopped.
-  const auto scene = test::write_scene("dimension = 2\nseed = 2\n" + test::mortar_and_steel("24 MPa", "3 GPa", "16.8 MPa") + R"(
-[particles]
-source = "generate"
-bond_range = 1.02
-[particles.generate]
-size = ["60 mm", "12 mm"]
-r_min = "0.3 mm"
-r_max = "0.6 mm"
-phase = "mortar"
-[reinforcement.bar]
-diameter = "2 mm"
-position = ["3 mm"]
-rib_height = "0.3 mm"
-rib_width = "0.5 mm"
-rib_spacing = "2 mm"
-r_min = "0.12 mm"
-r_max = "0.15 mm"
-[bending]
-span = "50 mm"
-roller_radius = "5 mm"
-roller_E_c = "200 GPa"
-control = "hopkinson_bar"
-speed = "2 m/s"
-bar_length = "1 m"
-striker_length = "0.1 m"
-[damping]
-alpha = 0.0
-[stop]
-time = "0.15 ms"
-)",
-                                       "reinforced-hopkinson");
+  const auto scene = test::write_scene(test::reinforced_hopkinson_beam(), "reinforced-hopkinson");
   check_kill_and_resume(scene, {}, 3, 1, 1500);
 }
 

@@ -146,6 +146,11 @@ TEST_CASE("a notched beam whose rollers follow its crack mouth's opening, to the
                    {2, 3});
 }
 
+TEST_CASE("a reinforced beam (its bar's axial forces summed in force blocks, each rank its own rows) split over ranks ends bit-identical",
+          "[ranks][reinforcement]") {
+  check_split_runs(test::write_scene(test::reinforced_hopkinson_beam(), "reinforced-hopkinson"), {}, {2});  // 2 force blocks
+}
+
 TEST_CASE("a spalling bar (free-end gauge from the spheres, three phases) split over ranks ends bit-identical", "[ranks]") {
   check_split_runs(kCases + "/tension/spall-2d.toml", {});
 }

@@ -130,6 +130,11 @@ class Simulation {
   double max_over_ranks(double value) const { return exchange ? exchange->max(value) : value; }
   template <class F>
   double sum_over_spheres(F&& f) const;
+  // The same for `width` sums at once, of which f(begin, end, acc) adds the terms of the spheres
+  // [begin, end) of one force block to acc[0, width) (a record that reads a few spheres' rows),
+  // serially.
+  template <class F>
+  std::vector<double> block_sums(std::size_t width, F&& f) const;
   // The force blocks, and so the spheres, this rank computes (all of them on one rank).
   BlockRange rank_blocks() const { return rank_blocks_; }
   std::size_t rank_first_particle() const { return block_first_particle(rank_blocks_.first); }

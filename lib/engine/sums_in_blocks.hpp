@@ -33,4 +33,22 @@ double Simulation<D>::sum_over_spheres(F&& f) const {
       [](double& total, double part) { total += part; });
 }
 
+template <int D>
+template <class F>
+std::vector<double> Simulation<D>::block_sums(std::size_t width, F&& f) const {
+  std::vector<double> partial(force_blocks_.count() * width, 0.0);
+  for (std::size_t b = rank_blocks_.first; b < rank_blocks_.last; ++b)
+    f(block_first_particle(b), std::min(particles.size(), force_blocks_.end(b)), partial.data() + b * width);
+  if (exchange) {
+    const ScopedSeconds timed(exchange_seconds_.block_sums);
+    std::vector<std::size_t> offset(rank_cut_.size());
+    for (std::size_t r = 0; r < offset.size(); ++r) offset[r] = rank_cut_[r] * width * sizeof(double);
+    exchange->share_ranges(partial.data(), offset);
+  }
+  std::vector<double> total(width, 0.0);
+  for (std::size_t b = 0; b < force_blocks_.count(); ++b)
+    for (std::size_t c = 0; c < width; ++c) total[c] += partial[b * width + c];
+  return total;
+}
+
 }  // namespace kolsky

@@ -114,13 +114,13 @@ SceneRun<D>::SceneRun(const ParsedScene& scene, RankExchange* ranks) {
 }
 
 // Split over ranks, what the samples read of the spheres is shared before the stages that read it:
-// the whole state for a loading that reads it (crack lengths, momentum) and for the bars' record
-// (their pairs' forces), else only the spheres of the loading's gauges, from their owners.
+// the whole state for a loading that reads it, else only the spheres of the loading's gauges, from
+// their owners. (The bars' record sums its pairs' forces in force blocks, each rank its own rows.)
 template <int D>
 void SceneRun<D>::share_for_samples(std::size_t ranks) {
   auto reads = loading ? loading->sample_reads() : typename Loading<D>::SampleReads{false, {}};
   const std::string split = "the run is split over " + std::to_string(ranks) + " ranks and ";
-  if (reads.whole_state || !specimen.bars.empty())
+  if (reads.whole_state)
     sim.pipeline.add_ahead({"share_state", split + "the samples read the spheres: every rank's state to every rank", Hook::sample,
                             [this](std::int64_t) { sim.share_state(); }, sim.sample_every});
   else if (!reads.spheres.empty())
