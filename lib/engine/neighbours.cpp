@@ -238,18 +238,18 @@ void Simulation<D>::gather_rows(std::size_t row0, std::size_t row1, int threads_
                                  new_start.begin() + static_cast<std::ptrdiff_t>(row1) + 1);
   const auto counts = gather(mine);
   std::copy(counts.begin(), counts.end(), new_start.begin() + 1);
-  mine.clear();
-  for (int t = 0; t < threads_used; ++t) {
-    mine.insert(mine.end(), row_buffers_[t].j.begin(), row_buffers_[t].j.end());
-    std::vector<std::int32_t>().swap(row_buffers_[t].j);
-  }
-  all_j = gather(mine);
-  mine.clear();
-  for (int t = 0; t < threads_used; ++t) {
-    mine.insert(mine.end(), row_buffers_[t].source.begin(), row_buffers_[t].source.end());
-    std::vector<std::int32_t>().swap(row_buffers_[t].source);
-  }
-  all_source = gather(mine);
+  // One field of this rank's row buffers, in row order (each buffer given back once read), then every rank's.
+  auto gather_field = [&](std::vector<std::int32_t> RowBuffer::*field) {
+    mine.clear();
+    for (int t = 0; t < threads_used; ++t) {
+      auto& f = row_buffers_[t].*field;
+      mine.insert(mine.end(), f.begin(), f.end());
+      std::vector<std::int32_t>().swap(f);
+    }
+    return gather(mine);
+  };
+  all_j = gather_field(&RowBuffer::j);
+  all_source = gather_field(&RowBuffer::source);
 }
 
 template <int D>

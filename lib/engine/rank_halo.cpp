@@ -197,9 +197,8 @@ template <int D>
 void Simulation<D>::drop_shared_member_forces() {
   if (!exchange) return;
   // The force stage sums onto zero on every sphere this rank does not own (rank_layout.hpp).
-  const auto own0 = static_cast<std::int32_t>(rank_first_particle()), own1 = static_cast<std::int32_t>(rank_end_particle());
   for (const auto i : clumps.member_slot)
-    if (i < own0 || i >= own1) {
+    if (!owns_sphere(static_cast<std::size_t>(i))) {
       particles.force[i] = Vec::Zero();
       particles.torque[i] = Dim<D>::zero_ang();
     }

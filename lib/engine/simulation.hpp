@@ -159,13 +159,13 @@ class Simulation {
   // this rank, then every block's sum merged in block order.
   template <class Acc, class BlockFn, class MergeFn>
   Acc sum_in_blocks(BlockFn&& f, MergeFn&& merge) const;
-  // Each rank's block sums to every rank (nothing on one rank).
+  // Each rank's block sums (`width` of them a block) to every rank (nothing on one rank).
   template <class Acc>
-  void share_block_sums(std::vector<Acc>& per_block) const {
+  void share_block_sums(std::vector<Acc>& per_block, std::size_t width = 1) const {
     if (!exchange) return;
     const ScopedSeconds timed(exchange_seconds_.block_sums);
     std::vector<std::size_t> offset(rank_cut_.size());
-    for (std::size_t r = 0; r < offset.size(); ++r) offset[r] = rank_cut_[r] * sizeof(Acc);
+    for (std::size_t r = 0; r < offset.size(); ++r) offset[r] = rank_cut_[r] * width * sizeof(Acc);
     exchange->share_ranges(per_block.data(), offset);
   }
   std::size_t block_first_particle(std::size_t b) const { return std::min(particles.size(), force_blocks_.begin(b)); }

@@ -39,12 +39,7 @@ std::vector<double> Simulation<D>::block_sums(std::size_t width, F&& f) const {
   std::vector<double> partial(force_blocks_.count() * width, 0.0);
   for (std::size_t b = rank_blocks_.first; b < rank_blocks_.last; ++b)
     f(block_first_particle(b), std::min(particles.size(), force_blocks_.end(b)), partial.data() + b * width);
-  if (exchange) {
-    const ScopedSeconds timed(exchange_seconds_.block_sums);
-    std::vector<std::size_t> offset(rank_cut_.size());
-    for (std::size_t r = 0; r < offset.size(); ++r) offset[r] = rank_cut_[r] * width * sizeof(double);
-    exchange->share_ranges(partial.data(), offset);
-  }
+  share_block_sums(partial, width);
   std::vector<double> total(width, 0.0);
   for (std::size_t b = 0; b < force_blocks_.count(); ++b)
     for (std::size_t c = 0; c < width; ++c) total[c] += partial[b * width + c];

@@ -29,41 +29,43 @@ ReinforcementRecord<D>::ReinforcementRecord(const Simulation<D>& sim, const std:
 }
 
 template <int D>
-std::vector<std::vector<double>> ReinforcementRecord<D>::axial_forces() const {
+void ReinforcementRecord<D>::add_axial_forces(std::size_t k, std::size_t begin, std::size_t end, double* N) const {
   const auto& P = sim_.particles;
   const auto& pairs = sim_.pairs;
+  const auto& b = bars_[k];
+  const int a = b.report.axis;
+  const auto stations = static_cast<long>(b.stations_m.size());
+  if (stations == 0) return;
+  const double s0 = b.stations_m.front(), ds = b.report.station_spacing_m;
+  for (auto it = std::lower_bound(b.slots.begin(), b.slots.end(), static_cast<std::int32_t>(begin));
+       it != b.slots.end() && *it < static_cast<std::int32_t>(end); ++it) {
+    const auto i = *it;
+    for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+      const auto j = pairs.j[p];
+      if (bar_of_slot_[j] != static_cast<std::int16_t>(k)) continue;
+      const double xi = P.position[i][a], xj = P.position[j][a];
+      const double lo = std::min(xi, xj), hi = std::max(xi, xj);
+      // Stations s0 + m ds with lo < s < hi.
+      const auto m_first = static_cast<long>(std::floor((lo - s0) / ds)) + 1;
+      const auto m_last = static_cast<long>(std::ceil((hi - s0) / ds)) - 1;
+      if (m_last < 0 || m_first >= stations || m_first > m_last) continue;
+      const double f = pair_force_on_j<D>(sim_, static_cast<std::size_t>(i), p)[a];
+      // Tension pulls the right-hand sphere back: N = -(force on the right-hand sphere).
+      const double tension = xj > xi ? -f : f;
+      for (long m = std::max(0L, m_first); m <= std::min(m_last, stations - 1); ++m) N[m] += tension;
+    }
+  }
+}
+
+template <int D>
+std::vector<std::vector<double>> ReinforcementRecord<D>::axial_forces() const {
   // Every bar's stations side by side, summed in force blocks: split over ranks, each rank adds the
   // pairs of its own rows (their state is current there) and the blocks' sums are added in block
   // order, as one rank adds them.
   std::vector<std::size_t> first_station(bars_.size() + 1, 0);
   for (std::size_t k = 0; k < bars_.size(); ++k) first_station[k + 1] = first_station[k] + bars_[k].stations_m.size();
   const std::vector<double> all = sim_.block_sums(first_station.back(), [&](std::size_t begin, std::size_t end, double* acc) {
-    for (std::size_t k = 0; k < bars_.size(); ++k) {
-      const auto& b = bars_[k];
-      const int a = b.report.axis;
-      const auto stations = static_cast<long>(b.stations_m.size());
-      if (stations == 0) continue;
-      double* N = acc + first_station[k];
-      const double s0 = b.stations_m.front(), ds = b.report.station_spacing_m;
-      for (auto it = std::lower_bound(b.slots.begin(), b.slots.end(), static_cast<std::int32_t>(begin));
-           it != b.slots.end() && *it < static_cast<std::int32_t>(end); ++it) {
-        const auto i = *it;
-        for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
-          const auto j = pairs.j[p];
-          if (bar_of_slot_[j] != static_cast<std::int16_t>(k)) continue;
-          const double xi = P.position[i][a], xj = P.position[j][a];
-          const double lo = std::min(xi, xj), hi = std::max(xi, xj);
-          // Stations s0 + m ds with lo < s < hi.
-          const auto m_first = static_cast<long>(std::floor((lo - s0) / ds)) + 1;
-          const auto m_last = static_cast<long>(std::ceil((hi - s0) / ds)) - 1;
-          if (m_last < 0 || m_first >= stations || m_first > m_last) continue;
-          const double f = pair_force_on_j<D>(sim_, static_cast<std::size_t>(i), p)[a];
-          // Tension pulls the right-hand sphere back: N = -(force on the right-hand sphere).
-          const double tension = xj > xi ? -f : f;
-          for (long m = std::max(0L, m_first); m <= std::min(m_last, stations - 1); ++m) N[m] += tension;
-        }
-      }
-    }
+    for (std::size_t k = 0; k < bars_.size(); ++k) add_axial_forces(k, begin, end, acc + first_station[k]);
   });
   std::vector<std::vector<double>> out;
   for (std::size_t k = 0; k < bars_.size(); ++k)

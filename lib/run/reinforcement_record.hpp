@@ -35,6 +35,8 @@ class ReinforcementRecord {
   void restore_state(StateReader& in);
 
  private:
+  // Bar k's terms of N at its stations from the pairs of its spheres in [begin, end), added to N.
+  void add_axial_forces(std::size_t k, std::size_t begin, std::size_t end, double* N) const;
   struct Bar {
     BarReport report;
     std::vector<std::int32_t> slots;  // its spheres
