@@ -162,7 +162,7 @@ TEST_CASE("a cylinder glued to the bars of a tension bar, killed 3 times, resume
           "[checkpoint][tension]") {
   check_kill_and_resume(std::string(KOLSKY_SOURCE_DIR) + "/cases/tension/shtb-3d.toml",
                         {"--set", "particles.generate.r_min=1.2 mm", "--set", "particles.generate.r_max=1.6 mm", "--set",
-                         "mesostructure.min_gap=1.2 mm", "--set", "stop.time=200 us", "--set", "shpb.glue_strength=3 MPa"},
+                         "mesostructure.min_gap=1.2 mm", "--set", "stop.time=400 us", "--set", "shpb.glue_strength=3 MPa"},
                         3, 2, 300);
 }
 
