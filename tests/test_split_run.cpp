@@ -8,7 +8,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <numeric>
+#include <regex>
 #include <random>
 #include <thread>
 
@@ -40,8 +42,10 @@ pid_t spawn_on_ranks(int ranks, const std::string& scene, const std::string& dir
   return test::spawn_logged(all, dir + ".log");
 }
 
-// SCENE on one rank, then on each of `rank_counts`: every run file equal to the first.
-void check_split_runs(const std::string& scene, const std::vector<std::string>& sets, const std::vector<int>& rank_counts = {2, 4}) {
+// SCENE on one rank, then on each of `rank_counts`: every run file equal to the first. `inspect`, if
+// given, sees each split run's log.
+void check_split_runs(const std::string& scene, const std::vector<std::string>& sets, const std::vector<int>& rank_counts = {2, 4},
+                      const std::function<void(const std::string&)>& inspect = {}) {
   if (!have_mpirun()) {
     WARN("mpirun not installed: runs split over ranks are not tested");
     return;
@@ -54,6 +58,7 @@ void check_split_runs(const std::string& scene, const std::vector<std::string>& 
     INFO(ranks << " ranks: " << test::slurp(part + ".log"));
     REQUIRE(status == 0);
     CHECK(test::require_identical_runs(dir + "/one", part) > 20);
+    if (inspect) inspect(test::slurp(part + ".log"));
   }
   fs::remove_all(dir);
 }
@@ -93,6 +98,22 @@ TEST_CASE("the force blocks are cut into one range a rank, each within a block o
 // (3, 5), so both orders of rank_layout.hpp are run.
 TEST_CASE("a 2D platen run split over 2, 3 and 4 ranks ends bit-identical to one rank", "[ranks]") {
   check_split_runs(kCases + "/compression/small-2d.toml", {}, {2, 3, 4});
+}
+
+TEST_CASE("a run whose rebuilds move the cuts, so that rows of the pair list pass between ranks, ends bit-identical",
+          "[ranks]") {
+  // Each rank holds only its own spheres' rows. A crushed 2D specimen of 17,095 spheres (67 force
+  // blocks) changes its pairs' work per block and their largest index gap as it fails, and the
+  // rebuilds move the cuts: the rows that change hands go with their bonds' codes and springs.
+  check_split_runs(kCases + "/compression/small-2d.toml",
+                   {"--set", "particles.generate.r_min=\"0.125 mm\"", "--set", "particles.generate.r_max=\"0.25 mm\"", "--set",
+                    "platen.strain_rate=300", "--set", "stop.strain=0.012", "--set", "stop.post_peak_fraction=0.0001"},
+                   {2, 3}, [](const std::string& log) {
+                     std::smatch m;
+                     REQUIRE(std::regex_search(log, m, std::regex(R"(the cuts moved at ([0-9]+) of ([0-9]+) pair-list rebuilds)")));
+                     INFO(m[0]);
+                     CHECK(std::stoi(m[1]) > 0);
+                   });
 }
 
 TEST_CASE("a 3D platen run (touching pairs on SIMD lanes) split over 2, 3 and 4 ranks ends bit-identical", "[ranks]") {

@@ -98,12 +98,12 @@ void Simulation<D>::rebuild_pairs() {
   if (static_cast<int>(row_buffers_.size()) < nt) row_buffers_.resize(nt);
   std::vector<std::int32_t> new_start(n + 1, 0);
   // Split over ranks, once the blocks are cut: each rank merges the rows of its own spheres (by the
-  // last rebuild's cut) and takes the other rows from the other ranks, so that every rank holds the
-  // same list, searched once in all.
-  const bool divided = exchange && rank_cut_.size() == static_cast<std::size_t>(exchange->size()) + 1;
+  // last rebuild's cut), the only rows it holds; the new cut may then move rows between ranks.
+  const bool divided = pairs_local_;
   const std::size_t row0 = divided ? rank_first_particle() : 0, row1 = divided ? rank_end_particle() : n;
   int threads_used = 1;
-#pragma omp parallel num_threads(nt) if (row1 - row0 > kParallelMin)
+  std::size_t gap = 0;  // the largest j - i of the rows merged here
+#pragma omp parallel num_threads(nt) if (row1 - row0 > kParallelMin) reduction(max : gap)
   {
     const int t = omp_get_thread_num();
     const int threads = omp_get_num_threads();
@@ -160,32 +160,30 @@ void Simulation<D>::rebuild_pairs() {
       B.j.insert(B.j.end(), B.tail_j.begin(), B.tail_j.end());
       B.source.insert(B.source.end(), B.tail_source.begin(), B.tail_source.end());
       new_start[i + 1] = static_cast<std::int32_t>(B.j.size() - before);
+      for (std::size_t k = before; k < B.j.size(); ++k) gap = std::max(gap, static_cast<std::size_t>(B.j[k]) - i);
     }
     if (t == 0) threads_used = threads;
   }
-  std::vector<std::int32_t> all_j, all_source;  // divided: every rank's rows, in row order
-  if (divided) gather_rows(row0, row1, threads_used, new_start, all_j, all_source);
+  // Divided: the whole list's row starts, for the new cut (this rank's new_start keeps its own rows).
+  const std::vector<std::int32_t> all_starts = divided ? gather_row_starts(row0, row1, new_start) : std::vector<std::int32_t>{};
   for (std::size_t i = 0; i < n; ++i) new_start[i + 1] += new_start[i];
   std::vector<RowSegment> segments(threads_used);
   for (int t = 0; t < threads_used; ++t) {
-    thread_range(n, t, threads_used, segments[t].row_begin, segments[t].row_end);
-    segments[t].source = divided ? all_source.data() + new_start[segments[t].row_begin] : row_buffers_[t].source.data();
+    thread_range(row1 - row0, t, threads_used, segments[t].row_begin, segments[t].row_end);
+    segments[t].row_begin += row0;
+    segments[t].row_end += row0;
+    segments[t].source = row_buffers_[t].source.data();
   }
   // j: the old values were read by the merge only.
   const std::size_t total = new_start[n];
   if (total > pairs.j.capacity()) std::vector<std::int32_t>().swap(pairs.j);  // not copied when it grows
   reserve_with_growth_room(pairs.j, total);
   pairs.j.resize(total);
-  if (divided) {
-    std::copy(all_j.begin(), all_j.end(), pairs.j.begin());
-    std::vector<std::int32_t>().swap(all_j);
-  } else {
 #pragma omp parallel for num_threads(threads_used) schedule(static, 1) if (threads_used > 1)
-    for (int t = 0; t < threads_used; ++t) {
-      auto& Bj = row_buffers_[t].j;
-      std::copy(Bj.begin(), Bj.end(), pairs.j.begin() + new_start[segments[t].row_begin]);
-      std::vector<std::int32_t>().swap(Bj);
-    }
+  for (int t = 0; t < threads_used; ++t) {
+    auto& Bj = row_buffers_[t].j;
+    std::copy(Bj.begin(), Bj.end(), pairs.j.begin() + new_start[segments[t].row_begin]);
+    std::vector<std::int32_t>().swap(Bj);
   }
   const std::span<const std::int32_t> from(pairs.row_start), to(new_start);
   pairs_touched_ = std::max({pairs_touched_, total, from.empty() ? std::size_t{0} : static_cast<std::size_t>(from.back())});
@@ -200,8 +198,15 @@ void Simulation<D>::rebuild_pairs() {
   // The origins are as large as the pair list (4 bytes a pair): given back, so that between
   // rebuilds the engine holds one pair list.
   for (int t = 0; t < threads_used; ++t) std::vector<std::int32_t>().swap(row_buffers_[t].source);
-  std::vector<std::int32_t>().swap(all_source);
-  build_force_blocks();
+  if (divided) {
+    const std::vector<std::size_t> cut_before = rank_cut_spheres();
+    cut_blocks(static_cast<std::size_t>(exchange->max(static_cast<double>(gap))), all_starts);
+    // The blocks' size follows the largest gap, the cut the work: either may move a cut.
+    if (rank_cut_spheres() != cut_before) ++cut_moves_;
+    move_rows_to_owners(row0, row1);
+  } else {
+    build_force_blocks();
+  }
 
   for (auto& w : walls) {
     w.candidates.clear();
@@ -222,34 +227,116 @@ void Simulation<D>::rebuild_pairs() {
 }
 
 template <int D>
-void Simulation<D>::gather_rows(std::size_t row0, std::size_t row1, int threads_used, std::vector<std::int32_t>& new_start,
-                                std::vector<std::int32_t>& all_j, std::vector<std::int32_t>& all_source) {
+std::vector<std::int32_t> Simulation<D>::gather_row_starts(std::size_t row0, std::size_t row1,
+                                                           const std::vector<std::int32_t>& new_start) const {
   const ScopedSeconds timed(exchange_seconds_.shared_state);
-  // The ranks' rows are consecutive ranges in rank order: gathered, they are the rows in order.
-  auto gather = [&](const std::vector<std::int32_t>& mine) {
-    std::vector<char> bytes(mine.size() * sizeof(std::int32_t));
-    std::memcpy(bytes.data(), mine.data(), bytes.size());
-    const std::vector<char> all = exchange->gather_all(bytes);
-    std::vector<std::int32_t> out(all.size() / sizeof(std::int32_t));
-    std::memcpy(out.data(), all.data(), all.size());
-    return out;
-  };
-  std::vector<std::int32_t> mine(new_start.begin() + static_cast<std::ptrdiff_t>(row0) + 1,
-                                 new_start.begin() + static_cast<std::ptrdiff_t>(row1) + 1);
-  const auto counts = gather(mine);
-  std::copy(counts.begin(), counts.end(), new_start.begin() + 1);
-  // One field of this rank's row buffers, in row order (each buffer given back once read), then every rank's.
-  auto gather_field = [&](std::vector<std::int32_t> RowBuffer::*field) {
-    mine.clear();
-    for (int t = 0; t < threads_used; ++t) {
-      auto& f = row_buffers_[t].*field;
-      mine.insert(mine.end(), f.begin(), f.end());
-      std::vector<std::int32_t>().swap(f);
+  // The ranks' rows are consecutive ranges in rank order: their counts, gathered, are the rows in order.
+  std::vector<char> mine((row1 - row0) * sizeof(std::int32_t));
+  std::memcpy(mine.data(), new_start.data() + row0 + 1, mine.size());
+  const std::vector<char> all = exchange->gather_all(mine);
+  std::vector<std::int32_t> starts(particles.size() + 1, 0);
+  std::memcpy(starts.data() + 1, all.data(), all.size());
+  for (std::size_t i = 0; i < particles.size(); ++i) starts[i + 1] += starts[i];
+  return starts;
+}
+
+template <int D>
+void Simulation<D>::move_rows_to_owners(std::size_t row0, std::size_t row1) {
+  const ScopedSeconds timed(exchange_seconds_.shared_state);
+  const std::size_t own0 = rank_first_particle(), own1 = rank_end_particle();
+  // The rows that leave: below the new range and above it. Every rank's, in rank order, are rows in
+  // ascending order (the old ranges are).
+  std::vector<char> leaving;
+  auto put_rows = [&](std::size_t a, std::size_t b) {
+    for (std::size_t i = a; i < b; ++i) {
+      append_record(leaving, static_cast<std::int32_t>(i));
+      append_record(leaving, pairs.row_start[i + 1] - pairs.row_start[i]);
+      for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+        append_record(leaving, pairs.j[p]);
+        append_record(leaving, pairs.bond[p]);
+        append_record(leaving, pairs.interface_type[p]);
+        append_record(leaving, pairs.shear_force_N[p]);
+      }
     }
-    return gather(mine);
   };
-  all_j = gather_field(&RowBuffer::j);
-  all_source = gather_field(&RowBuffer::source);
+  put_rows(row0, std::min(row1, own0));
+  put_rows(std::max(row0, own1), row1);
+  const std::vector<char> all = exchange->gather_all(leaving);
+  std::vector<char>().swap(leaving);
+  if (own0 == row0 && own1 == row1) return;  // nothing leaves and nothing comes
+  // The new rows [own0, own1): from this rank's list where it held them, else from what came.
+  struct Arrived {
+    std::size_t row;
+    const char* at;  // its first pair's record
+    std::int32_t count;
+  };
+  std::vector<Arrived> arrived;
+  for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
+    const auto i = static_cast<std::size_t>(take_record<std::int32_t>(in));
+    const auto count = take_record<std::int32_t>(in);
+    if (i >= own0 && i < own1) arrived.push_back({i, in, count});
+    in += static_cast<std::size_t>(count) * (2 * sizeof(std::int32_t) + sizeof(std::uint8_t) + sizeof(typename Dim<D>::Shear));
+  }
+  std::vector<std::int32_t> start(particles.size() + 1, 0);
+  std::size_t next = 0;
+  for (std::size_t i = own0; i < own1; ++i) {
+    const bool held = i >= row0 && i < row1;
+    const std::int32_t count = held ? pairs.row_start[i + 1] - pairs.row_start[i] : arrived.at(next++).count;
+    start[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < particles.size(); ++i) start[i + 1] += start[i];
+  PairList<D> moved;
+  const std::size_t total = static_cast<std::size_t>(start.back());
+  reserve_with_growth_room(moved.j, total);
+  reserve_with_growth_room(moved.bond, total);
+  reserve_with_growth_room(moved.interface_type, total);
+  reserve_with_growth_room(moved.shear_force_N, total);
+  moved.resize_pairs(total);
+  next = 0;
+  for (std::size_t i = own0; i < own1; ++i) {
+    auto p = static_cast<std::size_t>(start[i]);
+    if (i >= row0 && i < row1) {
+      for (auto o = pairs.row_start[i]; o < pairs.row_start[i + 1]; ++o, ++p) {
+        moved.j[p] = pairs.j[o];
+        moved.bond[p] = pairs.bond[o];
+        moved.interface_type[p] = pairs.interface_type[o];
+        moved.shear_force_N[p] = pairs.shear_force_N[o];
+      }
+      continue;
+    }
+    const Arrived& a = arrived.at(next++);
+    const char* in = a.at;
+    for (std::int32_t k = 0; k < a.count; ++k, ++p) {
+      moved.j[p] = take_record<std::int32_t>(in);
+      moved.bond[p] = take_record<std::int32_t>(in);
+      moved.interface_type[p] = take_record<std::uint8_t>(in);
+      moved.shear_force_N[p] = take_record<typename Dim<D>::Shear>(in);
+    }
+  }
+  moved.row_start.swap(start);
+  pairs = std::move(moved);
+  pairs_touched_ = pairs.size();
+}
+
+template <int D>
+void Simulation<D>::keep_own_rows() {
+  if (!exchange || pairs_local_) return;
+  const std::size_t own0 = rank_first_particle(), own1 = rank_end_particle();
+  const std::int32_t base = pairs.row_start[own0], end = pairs.row_start[own1];
+  const auto count = static_cast<std::size_t>(end - base);
+  auto keep = [&](auto& field) {
+    std::remove_reference_t<decltype(field)> kept;
+    reserve_with_growth_room(kept, count);
+    kept.assign(field.begin() + base, field.begin() + end);
+    field.swap(kept);
+  };
+  keep(pairs.j);
+  keep(pairs.bond);
+  keep(pairs.interface_type);
+  keep(pairs.shear_force_N);
+  for (auto& s : pairs.row_start) s = std::clamp(s, base, end) - base;
+  pairs_touched_ = count;
+  pairs_local_ = true;
 }
 
 template <int D>
@@ -258,6 +345,11 @@ void Simulation<D>::build_force_blocks() {
   for (std::size_t i = 0; i < particles.size(); ++i)
     for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p)  // 3D rows are two sorted runs
       gap = std::max(gap, static_cast<std::size_t>(pairs.j[p]) - i);
+  cut_blocks(gap, pairs.row_start);
+}
+
+template <int D>
+void Simulation<D>::cut_blocks(std::size_t gap, const std::vector<std::int32_t>& row_start_all) {
   force_blocks_.build(particles.size(), gap);
   const std::size_t count = force_blocks_.count();
   if (!exchange) {
@@ -268,7 +360,7 @@ void Simulation<D>::build_force_blocks() {
   std::vector<double> work(count);
   for (std::size_t b = 0; b < count; ++b) {
     const std::size_t p0 = force_blocks_.begin(b), p1 = force_blocks_.end(b);
-    work[b] = static_cast<double>(pairs.row_start[p1] - pairs.row_start[p0]) + static_cast<double>(p1 - p0);
+    work[b] = static_cast<double>(row_start_all[p1] - row_start_all[p0]) + static_cast<double>(p1 - p0);
   }
   try {
     rank_cut_ = split_blocks(work, exchange->size());
@@ -284,10 +376,16 @@ template void Simulation<2>::seed_pairs_from_bonds();
 template void Simulation<2>::update_neighbours();
 template void Simulation<2>::rebuild_pairs();
 template void Simulation<2>::build_force_blocks();
-template void Simulation<2>::gather_rows(std::size_t, std::size_t, int, std::vector<std::int32_t>&, std::vector<std::int32_t>&,
-                                         std::vector<std::int32_t>&);
-template void Simulation<3>::gather_rows(std::size_t, std::size_t, int, std::vector<std::int32_t>&, std::vector<std::int32_t>&,
-                                         std::vector<std::int32_t>&);
+template void Simulation<2>::keep_own_rows();
+template void Simulation<2>::cut_blocks(std::size_t, const std::vector<std::int32_t>&);
+template void Simulation<2>::move_rows_to_owners(std::size_t, std::size_t);
+template std::vector<std::int32_t> Simulation<2>::gather_row_starts(std::size_t, std::size_t,
+                                                                     const std::vector<std::int32_t>&) const;
+template void Simulation<3>::keep_own_rows();
+template void Simulation<3>::cut_blocks(std::size_t, const std::vector<std::int32_t>&);
+template void Simulation<3>::move_rows_to_owners(std::size_t, std::size_t);
+template std::vector<std::int32_t> Simulation<3>::gather_row_starts(std::size_t, std::size_t,
+                                                                     const std::vector<std::int32_t>&) const;
 template void Simulation<3>::seed_pairs_from_bonds();
 template void Simulation<3>::update_neighbours();
 template void Simulation<3>::rebuild_pairs();

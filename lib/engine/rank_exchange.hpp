@@ -23,6 +23,8 @@ class RankExchange {
   virtual void pass_down(const void* send, std::size_t send_bytes, void* receive, std::size_t receive_bytes) = 0;
   // Every rank's bytes, concatenated in rank order, on every rank.
   virtual std::vector<char> gather_all(const std::vector<char>& mine) = 0;
+  // Every rank's bytes, concatenated in rank order, on rank 0 (empty on the others).
+  virtual std::vector<char> gather_to_first(const std::vector<char>& mine) = 0;
   // The largest of every rank's value (exact, so the same on every rank).
   virtual double max(double value) = 0;
   // Ends every rank of the run with this exit status (one rank cannot go on alone: the others would

@@ -4,6 +4,8 @@
 
 #include "simulation.hpp"
 
+#include <cstring>
+
 namespace kolsky {
 
 namespace {
@@ -114,18 +116,18 @@ void Simulation<D>::share_state() const {
   auto& bonds = self.bonds;
   auto& walls = self.walls;
   const std::size_t R = rank_cut_.size() - 1;
-  std::vector<std::size_t> sphere(R + 1), pair(R + 1);
-  for (std::size_t r = 0; r <= R; ++r) {
-    sphere[r] = block_first_particle(rank_cut_[r]);
-    pair[r] = static_cast<std::size_t>(pairs.row_start[sphere[r]]);
-  }
+  const std::vector<std::size_t> sphere = rank_cut_spheres();
   share_by_range(*exchange, particles.position, sphere);
   share_by_range(*exchange, particles.velocity, sphere);
   if (needs_rotation_) share_by_range(*exchange, particles.angular_velocity, sphere);
-  share_by_range(*exchange, pairs.bond, pair);
-  // A pair's interface changes when a tensile break deletes its contact (contact_conventions.hpp).
-  if (interfaces.conventions().delete_on_tensile_break) share_by_range(*exchange, pairs.interface_type, pair);
-  if (needs_shear_) share_by_range(*exchange, pairs.shear_force_N, pair);
+  if (!pairs_local_) {  // a list every rank holds whole (before its rows are made rank-local)
+    std::vector<std::size_t> pair(R + 1);
+    for (std::size_t r = 0; r <= R; ++r) pair[r] = static_cast<std::size_t>(pairs.row_start[sphere[r]]);
+    share_by_range(*exchange, pairs.bond, pair);
+    // A pair's interface changes when a tensile break deletes its contact (contact_conventions.hpp).
+    if (interfaces.conventions().delete_on_tensile_break) share_by_range(*exchange, pairs.interface_type, pair);
+    if (needs_shear_) share_by_range(*exchange, pairs.shear_force_N, pair);
+  }
   for (auto& w : walls) {
     if (!w.shear_force_N.empty()) share_by_range(*exchange, w.shear_force_N, sphere);
     if (!w.glued.empty()) share_by_range(*exchange, w.glued, sphere);
@@ -155,6 +157,79 @@ void Simulation<D>::share_state() const {
       bonds.plastic_stretch_m[b] = take_record<double>(in);
     }
   }
+}
+
+template <int D>
+void Simulation<D>::gather_pairs_to_first_rank() const {
+  if (!pairs_local_) return;
+  const ScopedSeconds timed(exchange_seconds_.shared_state);
+  const std::size_t own0 = rank_first_particle(), own1 = rank_end_particle();
+  // This rank's row counts, then its pairs' fields, one after the other.
+  std::vector<char> mine;
+  for (std::size_t i = own0; i < own1; ++i) append_record(mine, pairs.row_start[i + 1] - pairs.row_start[i]);
+  auto put = [&](const auto& field) {
+    const std::size_t at = mine.size(), bytes = field.size() * sizeof(field[0]);
+    mine.resize(at + bytes);
+    std::memcpy(mine.data() + at, field.data(), bytes);
+  };
+  put(pairs.j);
+  put(pairs.bond);
+  put(pairs.interface_type);
+  put(pairs.shear_force_N);
+  const std::vector<char> all = exchange->gather_to_first(mine);
+  std::vector<char>().swap(mine);
+  if (exchange->rank() != 0) return;
+  // Rank r's part: the counts of its rows, then its fields; the ranks' rows in order are the list's.
+  PairList<D>& whole = first_rank_pairs_;
+  const std::size_t n = particles.size();
+  whole.row_start.assign(n + 1, 0);
+  std::vector<std::size_t> part_start;
+  const char* in = all.data();
+  for (std::size_t r = 0; r + 1 < rank_cut_.size(); ++r) {
+    const std::size_t a = block_first_particle(rank_cut_[r]), b = block_first_particle(rank_cut_[r + 1]);
+    std::size_t count = 0;
+    for (std::size_t i = a; i < b; ++i) {
+      whole.row_start[i + 1] = take_record<std::int32_t>(in);
+      count += static_cast<std::size_t>(whole.row_start[i + 1]);
+    }
+    part_start.push_back(static_cast<std::size_t>(in - all.data()));
+    in += count * (2 * sizeof(std::int32_t) + sizeof(std::uint8_t) + sizeof(typename Dim<D>::Shear));
+  }
+  for (std::size_t i = 0; i < n; ++i) whole.row_start[i + 1] += whole.row_start[i];
+  whole.resize_pairs(static_cast<std::size_t>(whole.row_start.back()));
+  for (std::size_t r = 0; r < part_start.size(); ++r) {
+    const std::size_t p0 = static_cast<std::size_t>(whole.row_start[block_first_particle(rank_cut_[r])]);
+    const std::size_t count = static_cast<std::size_t>(whole.row_start[block_first_particle(rank_cut_[r + 1])]) - p0;
+    const char* at = all.data() + part_start[r];
+    auto take = [&](auto& field) {
+      const std::size_t bytes = count * sizeof(field[0]);
+      std::memcpy(static_cast<void*>(field.data() + p0), at, bytes);
+      at += bytes;
+    };
+    take(whole.j);
+    take(whole.bond);
+    take(whole.interface_type);
+    take(whole.shear_force_N);
+  }
+}
+
+template <int D>
+void Simulation<D>::pass_cut_sums(std::vector<double>& kn, std::vector<double>& ks) const {
+  const ScopedSeconds timed(exchange_seconds_.shared_state);
+  const auto [first, last] = rank_blocks_;
+  const auto [below0, below1] = cut_block(force_blocks_, particles.size(), first, first > 0);
+  const auto [above0, above1] = cut_block(force_blocks_, particles.size(), last, last < force_blocks_.count());
+  for (auto* sums : {&kn, &ks})
+    exchange->pass_up(sums->data() + above0, (above1 - above0) * sizeof(double), sums->data() + below0,
+                      (below1 - below0) * sizeof(double));
+}
+
+template <int D>
+void Simulation<D>::share_sphere_sums(std::vector<double>& kn, std::vector<double>& ks) const {
+  const ScopedSeconds timed(exchange_seconds_.shared_state);
+  const std::vector<std::size_t> sphere = rank_cut_spheres();
+  share_by_range(*exchange, kn, sphere);
+  share_by_range(*exchange, ks, sphere);
 }
 
 template <int D>
@@ -214,6 +289,12 @@ template void Simulation<2>::pass_halo_spheres();
 template void Simulation<3>::pass_halo_spheres();
 template void Simulation<2>::share_spheres(const std::vector<std::int32_t>&) const;
 template void Simulation<3>::share_spheres(const std::vector<std::int32_t>&) const;
+template void Simulation<2>::gather_pairs_to_first_rank() const;
+template void Simulation<3>::gather_pairs_to_first_rank() const;
+template void Simulation<2>::pass_cut_sums(std::vector<double>&, std::vector<double>&) const;
+template void Simulation<3>::pass_cut_sums(std::vector<double>&, std::vector<double>&) const;
+template void Simulation<2>::share_sphere_sums(std::vector<double>&, std::vector<double>&) const;
+template void Simulation<3>::share_sphere_sums(std::vector<double>&, std::vector<double>&) const;
 template void Simulation<2>::share_state() const;
 template void Simulation<3>::share_state() const;
 

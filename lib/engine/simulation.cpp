@@ -64,9 +64,11 @@ void Simulation<D>::initialise() {
   }
   needs_rotation_ = needs_shear_ || wall_friction;
 
+  pairs_local_ = false;
   seed_pairs_from_bonds();
   rebuild_pairs();
   choose_time_step();
+  keep_own_rows();  // split over ranks: from here on each rank holds its own rows
 
   pipeline = Pipeline{};
   pipeline.add({"neighbours", "cell list with skin " + num(skin_m) +

@@ -66,6 +66,8 @@ class Simulation {
   RankExchange* exchange = nullptr;
 
   // --- state ---
+  // On one rank, every pair. Split over ranks, each rank holds the rows of its own spheres only (the
+  // others' rows are empty: pairs_are_rank_local()), moved between ranks when a rebuild moves a cut.
   PairList<D> pairs;
   EnergyLedger ledger;
   double dt_s = 0.0;
@@ -96,7 +98,8 @@ class Simulation {
 
   void initialise();
   void advance();  // one step through the pipeline
-  // Stable step of the current contact network with safety factor 1 (docs/model.md section 3).
+  // Stable step of the current contact network with safety factor 1 (docs/model.md section 3). Split
+  // over ranks every rank must call it (the stiffness sums cross the cuts).
   double critical_dt() const;
   // Sums of K_n and K_s over the touching or bonded pairs of each particle (walls not included).
   void pair_stiffness_sums(std::vector<double>& kn_N_per_m, std::vector<double>& ks_N_per_m) const;
@@ -121,6 +124,11 @@ class Simulation {
   // The same for a few spheres only (a gauge a loading reads every step): their positions, velocities
   // and spins from the ranks that own them. Every rank must call it with the same slots.
   void share_spheres(const std::vector<std::int32_t>& slots) const;
+  // Split over ranks: whether this rank holds only its own spheres' rows of the pair list.
+  bool pairs_are_rank_local() const { return pairs_local_; }
+  // Before a checkpoint of a run split over ranks: every rank's rows to rank 0, which writes the
+  // whole list (save_state) and gives the copy back. Every rank must call it.
+  void gather_pairs_to_first_rank() const;
   // For a loading's own reductions over a run split over ranks (on one rank: every sphere its own,
   // the value itself): whether sphere i (and so the bonds and pairs of its row) is this rank's, the
   // largest of a value over the ranks, and the sum of f(i) over every sphere in force blocks
@@ -137,6 +145,8 @@ class Simulation {
   std::vector<double> block_sums(std::size_t width, F&& f) const;
   // The force blocks, and so the spheres, this rank computes (all of them on one rank).
   BlockRange rank_blocks() const { return rank_blocks_; }
+  // Split over ranks: the rebuilds that moved a cut between ranks (and so rows of the pair list).
+  std::int64_t cut_moves() const { return cut_moves_; }
   std::size_t rank_first_particle() const { return block_first_particle(rank_blocks_.first); }
   std::size_t rank_end_particle() const { return block_first_particle(rank_blocks_.last); }
   // What this rank's exchanges took, waiting for the others included: the halo (forces passed up,
@@ -169,6 +179,12 @@ class Simulation {
     exchange->share_ranges(per_block.data(), offset);
   }
   std::size_t block_first_particle(std::size_t b) const { return std::min(particles.size(), force_blocks_.begin(b)); }
+  // Each rank's first sphere, and the sphere count at the end.
+  std::vector<std::size_t> rank_cut_spheres() const {
+    std::vector<std::size_t> at(rank_cut_.size());
+    for (std::size_t r = 0; r < at.size(); ++r) at[r] = block_first_particle(rank_cut_[r]);
+    return at;
+  }
   std::size_t rank_particles() const { return rank_end_particle() - rank_first_particle(); }
   // The forces on the blocks at this rank's cuts, between the two colours of the force stage
   // (`colour` 0) and after them (1), in the order of rank_layout.hpp.
@@ -210,13 +226,24 @@ class Simulation {
   void gravity_work();
   void update_neighbours();
   void rebuild_pairs();
-  // A rebuild split over ranks: this rank's rows [row0, row1) (their counts in new_start[row + 1],
-  // their j and old pairs in the first threads_used row buffers) and every other rank's, into
-  // new_start and the whole list's j and sources.
-  void gather_rows(std::size_t row0, std::size_t row1, int threads_used, std::vector<std::int32_t>& new_start,
-                   std::vector<std::int32_t>& all_j, std::vector<std::int32_t>& all_source);
+  // A rebuild split over ranks: each rank's row counts (this rank's rows [row0, row1) in
+  // new_start[row + 1]) to every rank, as the whole list's row starts.
+  std::vector<std::int32_t> gather_row_starts(std::size_t row0, std::size_t row1,
+                                              const std::vector<std::int32_t>& new_start) const;
+  // After a rebuild split over ranks moved the cuts: the rows this rank held, [row0, row1), that are
+  // now another rank's go to it, and this rank takes its new rows from the ranks that held them.
+  void move_rows_to_owners(std::size_t row0, std::size_t row1);
+  // Split over ranks, once the blocks are cut: the rows of other ranks' spheres dropped.
+  void keep_own_rows();
   void seed_pairs_from_bonds();
+  // The force blocks and the ranks' cut from the whole pair list (cut_blocks: from the largest
+  // j - i of any pair and the whole list's row starts).
   void build_force_blocks();
+  void cut_blocks(std::size_t gap, const std::vector<std::int32_t>& row_start_all);
+  // Split over ranks with rank-local rows: the stiffness sums' shares for the next rank's first
+  // block up to it, between the two passes of pair_stiffness_sums; then each rank's sums to every rank.
+  void pass_cut_sums(std::vector<double>& kn, std::vector<double>& ks) const;
+  void share_sphere_sums(std::vector<double>& kn, std::vector<double>& ks) const;
   void choose_time_step();
 
   // Rebuild scratch per thread. The row-sized parts are kept between rebuilds (no allocation per
@@ -229,6 +256,9 @@ class Simulation {
   // The most pairs the list's fields have held: their capacity beyond it was never touched and is not
   // resident (pair_remap.hpp keeps room to grow), so memory_bytes() counts this many.
   std::size_t pairs_touched_ = 0;
+  bool pairs_local_ = false;           // split over ranks: only this rank's rows are held
+  std::int64_t cut_moves_ = 0;
+  mutable PairList<D> first_rank_pairs_;  // rank 0, during a checkpoint: every rank's rows
   ForceBlocks force_blocks_;
   BlockRange rank_blocks_;               // this rank's blocks
   std::vector<std::size_t> rank_cut_;    // each rank's first block, and the block count

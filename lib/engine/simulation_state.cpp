@@ -15,6 +15,7 @@ void Simulation<D>::transfer_state(Archive& a) {
   a.field("time_s", time_s);
   a.field("dt_s", dt_s);
   a.field("rebuilds", rebuilds);
+  a.field("cut_moves", cut_moves_);
   a.field("broken", broken, broken.size());
   a.field("max_overlap_ratio", max_overlap_ratio);
   a.field("ledger", ledger);
@@ -31,12 +32,15 @@ void Simulation<D>::transfer_state(Archive& a) {
     a.field("bond_initial_overlap", bonds.initial_overlap_m, bonds.size());
     a.field("bond_plastic_stretch", bonds.plastic_stretch_m, bonds.size());
   }
-  a.field("pairs_row_start", pairs.row_start, n + 1);
-  const auto np = static_cast<std::size_t>(pairs.row_start.back());
-  a.field("pairs_j", pairs.j, np);
-  a.field("pairs_bond", pairs.bond, np);
-  a.field("pairs_interface_type", pairs.interface_type, np);
-  a.field("pairs_shear_force", pairs.shear_force_N, np);
+  // The whole list: split over ranks, rank 0 writes every rank's rows (gather_pairs_to_first_rank),
+  // and every rank reads the whole list back, then keeps its own rows.
+  PairList<D>& list = Archive::reading || !pairs_local_ ? pairs : first_rank_pairs_;
+  a.field("pairs_row_start", list.row_start, n + 1);
+  const auto np = static_cast<std::size_t>(list.row_start.back());
+  a.field("pairs_j", list.j, np);
+  a.field("pairs_bond", list.bond, np);
+  a.field("pairs_interface_type", list.interface_type, np);
+  a.field("pairs_shear_force", list.shear_force_N, np);
   std::uint64_t nw = walls.size();
   a.field("walls", nw);
   if (nw != walls.size())
@@ -72,12 +76,15 @@ void Simulation<D>::transfer_state(Archive& a) {
 template <int D>
 void Simulation<D>::save_state(StateWriter& out) const {
   const_cast<Simulation&>(*this).transfer_state(out);  // the writer only reads the fields
+  first_rank_pairs_ = PairList<D>{};                    // the gathered copy, given back
 }
 
 template <int D>
 void Simulation<D>::restore_state(StateReader& in) {
+  pairs_local_ = false;  // the checkpoint holds the whole list
   transfer_state(in);
   build_force_blocks();  // they follow from the pair list alone (force_blocks.hpp)
+  keep_own_rows();
   pair_energy_step_ = -1;  // the force stage's sums were of the state before
 }
 

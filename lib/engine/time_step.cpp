@@ -20,7 +20,9 @@ void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vec
   // A pair of force block b reaches blocks b and b + 1 only (force_blocks.hpp), and every pair of
   // block b comes before any of b + 1. So first each block adds its pairs' shares for the next
   // block's spheres, which start from zero; then each block adds the shares for its own spheres onto
-  // what the block before left there.
+  // what the block before left there. Split over ranks with rank-local rows, each rank runs its own
+  // blocks: the shares of its last block for the next rank's first go up to it between the passes,
+  // and the sums of each rank's spheres then go to every rank.
   const std::size_t n = particles.size();
   const auto& x = particles.position;
   const auto& r = particles.radius;
@@ -34,35 +36,34 @@ void Simulation<D>::pair_stiffness_sums(std::vector<double>& kn_sum_of, std::vec
     ks = pair_shear_stiffness(ip, kn, r[i], r[j]);
     return true;
   };
-  const long blocks = static_cast<long>(force_blocks_.count());
-#pragma omp parallel if (n > kParallelMin)
-  {
-#pragma omp for schedule(static)
-    for (long b = 0; b < blocks; ++b)  // shares for the next block's spheres
-      for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
-        for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
-          const std::size_t j = pairs.j[p];
-          double kn, ks;
-          if (j < end || !stiffness(p, i, j, kn, ks)) continue;
+  const long first = pairs_local_ ? static_cast<long>(rank_blocks_.first) : 0;
+  const long last = pairs_local_ ? static_cast<long>(rank_blocks_.last) : static_cast<long>(force_blocks_.count());
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (long b = first; b < last; ++b)  // shares for the next block's spheres
+    for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
+      for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+        const std::size_t j = pairs.j[p];
+        double kn, ks;
+        if (j < end || !stiffness(p, i, j, kn, ks)) continue;
+        kn_sum_of[j] += kn;
+        ks_sum_of[j] += ks;
+      }
+  if (pairs_local_) pass_cut_sums(kn_sum_of, ks_sum_of);
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (long b = first; b < last; ++b)  // shares for the block's own spheres
+    for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
+      for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
+        const std::size_t j = pairs.j[p];
+        double kn, ks;
+        if (!stiffness(p, i, j, kn, ks)) continue;
+        kn_sum_of[i] += kn;
+        ks_sum_of[i] += ks;
+        if (j < end) {
           kn_sum_of[j] += kn;
           ks_sum_of[j] += ks;
         }
-    // implicit barrier
-#pragma omp for schedule(static)
-    for (long b = 0; b < blocks; ++b)  // shares for the block's own spheres
-      for (std::size_t i = force_blocks_.begin(b), end = force_blocks_.end(b); i < end; ++i)
-        for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
-          const std::size_t j = pairs.j[p];
-          double kn, ks;
-          if (!stiffness(p, i, j, kn, ks)) continue;
-          kn_sum_of[i] += kn;
-          ks_sum_of[i] += ks;
-          if (j < end) {
-            kn_sum_of[j] += kn;
-            ks_sum_of[j] += ks;
-          }
-        }
-  }
+      }
+  if (pairs_local_) share_sphere_sums(kn_sum_of, ks_sum_of);
 }
 
 template <int D>

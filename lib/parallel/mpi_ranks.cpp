@@ -88,6 +88,21 @@ class MpiExchange final : public RankExchange {
     return all;
   }
 
+  std::vector<char> gather_to_first(const std::vector<char>& mine) override {
+    int n = checked_count(mine.size(), "gather_to_first");
+    std::vector<int> count(size_), displ(size_);
+    MPI_Gather(&n, 1, MPI_INT, count.data(), 1, MPI_INT, 0, comm_);
+    std::size_t total = 0;
+    if (rank_ == 0)
+      for (int r = 0; r < size_; ++r) {
+        displ[r] = checked_count(total, "gather_to_first");
+        total += static_cast<std::size_t>(count[r]);
+      }
+    std::vector<char> all(total);
+    MPI_Gatherv(mine.data(), n, MPI_BYTE, all.data(), count.data(), displ.data(), MPI_BYTE, 0, comm_);
+    return all;
+  }
+
   [[noreturn]] void abort(int status) override {
     MPI_Abort(comm_, status);
     std::_Exit(status);  // MPI_Abort does not return; the compiler cannot know

@@ -173,6 +173,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
   run.runner.checkpoints = {cp.every_steps, cp.interval_wall_s, cp.on_signal,
                             [&, path = checkpoint_path(dir)](double wall_s) {
                               sim.share_state();
+                              sim.gather_pairs_to_first_rank();
                               complete_loading_snapshots();
                               if (writer) write_checkpoint(path, run, identity, wall_before + wall_s);
                             }};
@@ -214,7 +215,9 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
     double least = 0.0, most = 0.0;
   };
   std::array<ExchangeSpread, 3> spread{};
+  double most_rank_bytes = 0.0;  // split over ranks: the engine memory of the rank that holds most
   if (ranks) {
+    most_rank_bytes = ranks->max(static_cast<double>(sim.memory_bytes()));
     const auto& x = sim.exchange_seconds();
     const double mine[3] = {x.halo, x.block_sums, x.shared_state};
     for (int k = 0; k < 3; ++k) spread[k] = {-ranks->max(-mine[k]), ranks->max(mine[k])};
@@ -269,7 +272,9 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
       << " M particle-steps/s, " << res.threads << "), simulated time " << sim.time_s << " s\n";
   const double engine_bytes = static_cast<double>(sim.memory_bytes());
   out << "  engine memory " << engine_bytes / 1e6 << " MB ("
-      << (sim.particles.size() ? engine_bytes / static_cast<double>(sim.particles.size()) : 0.0) << " bytes per sphere)\n";
+      << (sim.particles.size() ? engine_bytes / static_cast<double>(sim.particles.size()) : 0.0) << " bytes per sphere";
+  if (ranks) out << " on rank 0, " << most_rank_bytes / 1e6 << " MB on the rank that holds most";
+  out << ")\n";
   if (ranks && part_steps > 0) {
     const auto ms = [&](const ExchangeSpread& s) {
       std::ostringstream t;
@@ -277,7 +282,8 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
       return t.str();
     };
     out << "  split over " << ranks->size() << " ranks; exchanges per step, least-most of any rank (the difference: waiting "
-        << "for a slower one): halo " << ms(spread[0]) << ", block sums " << ms(spread[1]) << ", shared state " << ms(spread[2]) << "\n";
+        << "for a slower one): halo " << ms(spread[0]) << ", block sums " << ms(spread[1]) << ", shared state " << ms(spread[2])
+        << "; the cuts moved at " << sim.cut_moves() << " of " << sim.rebuilds << " pair-list rebuilds\n";
   }
   for (const auto& l : lines) out << l << "\n";
   out << broken_fractions_line(sim) << "\n";
