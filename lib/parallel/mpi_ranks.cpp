@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstdint>
+#include <utility>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -50,19 +52,14 @@ class MpiExchange final : public RankExchange {
   void share_ranges(void* data, const std::vector<std::size_t>& byte_offset) override {
     char* base = static_cast<char*>(data);
     if (byte_offset.back() <= static_cast<std::size_t>(INT_MAX)) {
-      std::vector<int> count(size_), displ(size_);
-      for (int r = 0; r < size_; ++r) {
-        count[r] = static_cast<int>(byte_offset[r + 1] - byte_offset[r]);
-        displ[r] = static_cast<int>(byte_offset[r]);
-      }
+      const auto [count, displ] = int_counts(byte_offset);
       MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, base, count.data(), displ.data(), MPI_BYTE, comm_);
       return;
     }
     // Beyond int offsets: each rank's range from it, in pieces MPI's counts can hold.
-    constexpr std::size_t piece = std::size_t{1} << 30;
     for (int r = 0; r < size_; ++r)
-      for (std::size_t at = byte_offset[r]; at < byte_offset[r + 1]; at += piece) {
-        const std::size_t n = std::min(piece, byte_offset[r + 1] - at);
+      for (std::size_t at = byte_offset[r]; at < byte_offset[r + 1]; at += kPiece) {
+        const std::size_t n = std::min(kPiece, byte_offset[r + 1] - at);
         MPI_Bcast(base + at, static_cast<int>(n), MPI_BYTE, r, comm_);
       }
   }
@@ -75,31 +72,49 @@ class MpiExchange final : public RankExchange {
   }
 
   std::vector<char> gather_all(const std::vector<char>& mine) override {
-    int n = checked_count(mine.size(), "gather_all");
-    std::vector<int> count(size_), displ(size_);
-    MPI_Allgather(&n, 1, MPI_INT, count.data(), 1, MPI_INT, comm_);
-    std::size_t total = 0;
-    for (int r = 0; r < size_; ++r) {
-      displ[r] = checked_count(total, "gather_all");
-      total += static_cast<std::size_t>(count[r]);
+    const std::uint64_t bytes = mine.size();
+    std::vector<std::uint64_t> each(size_, 0);
+    MPI_Allgather(&bytes, 1, MPI_UINT64_T, each.data(), 1, MPI_UINT64_T, comm_);
+    const std::vector<std::size_t> offset = offsets_of(each);
+    std::vector<char> all(offset.back());
+    if (offset.back() <= static_cast<std::size_t>(INT_MAX)) {
+      const auto [count, displ] = int_counts(offset);
+      MPI_Allgatherv(mine.data(), count[rank_], MPI_BYTE, all.data(), count.data(), displ.data(), MPI_BYTE, comm_);
+      return all;
     }
-    std::vector<char> all(total);
-    MPI_Allgatherv(mine.data(), n, MPI_BYTE, all.data(), count.data(), displ.data(), MPI_BYTE, comm_);
+    // Beyond int offsets (a whole list of tens of millions of pairs): each rank's part from it, in pieces.
+    std::copy(mine.begin(), mine.end(), all.begin() + static_cast<std::ptrdiff_t>(offset[rank_]));
+    for (int r = 0; r < size_; ++r)
+      for (std::size_t at = offset[r]; at < offset[r + 1]; at += kPiece)
+        MPI_Bcast(all.data() + at, static_cast<int>(std::min(kPiece, offset[r + 1] - at)), MPI_BYTE, r, comm_);
     return all;
   }
 
   std::vector<char> gather_to_first(const std::vector<char>& mine) override {
-    int n = checked_count(mine.size(), "gather_to_first");
-    std::vector<int> count(size_), displ(size_);
-    MPI_Gather(&n, 1, MPI_INT, count.data(), 1, MPI_INT, 0, comm_);
-    std::size_t total = 0;
-    if (rank_ == 0)
-      for (int r = 0; r < size_; ++r) {
-        displ[r] = checked_count(total, "gather_to_first");
-        total += static_cast<std::size_t>(count[r]);
-      }
-    std::vector<char> all(total);
-    MPI_Gatherv(mine.data(), n, MPI_BYTE, all.data(), count.data(), displ.data(), MPI_BYTE, 0, comm_);
+    const std::uint64_t bytes = mine.size();
+    std::vector<std::uint64_t> each(size_, 0);
+    MPI_Gather(&bytes, 1, MPI_UINT64_T, each.data(), 1, MPI_UINT64_T, 0, comm_);
+    const std::vector<std::size_t> offset = offsets_of(each);  // on rank 0
+    std::uint64_t total = offset.back();
+    MPI_Bcast(&total, 1, MPI_UINT64_T, 0, comm_);  // every rank takes the same path
+    std::vector<char> all(rank_ == 0 ? total : 0);
+    if (total <= static_cast<std::uint64_t>(INT_MAX)) {
+      const auto [count, displ] = int_counts(offset);
+      MPI_Gatherv(mine.data(), static_cast<int>(mine.size()), MPI_BYTE, all.data(), count.data(), displ.data(), MPI_BYTE, 0,
+                  comm_);
+      return all;
+    }
+    // Beyond int offsets: rank 0 takes each rank's part from it, in pieces.
+    if (rank_ != 0) {
+      for (std::size_t at = 0; at < mine.size(); at += kPiece)
+        MPI_Send(mine.data() + at, static_cast<int>(std::min(kPiece, mine.size() - at)), MPI_BYTE, 0, 1, comm_);
+      return all;
+    }
+    std::copy(mine.begin(), mine.end(), all.begin());
+    for (int r = 1; r < size_; ++r)
+      for (std::size_t at = offset[r]; at < offset[r + 1]; at += kPiece)
+        MPI_Recv(all.data() + at, static_cast<int>(std::min(kPiece, offset[r + 1] - at)), MPI_BYTE, r, 1, comm_,
+                 MPI_STATUS_IGNORE);
     return all;
   }
 
@@ -115,6 +130,25 @@ class MpiExchange final : public RankExchange {
   }
 
  private:
+  static constexpr std::size_t kPiece = std::size_t{1} << 30;  // bytes a message, within MPI's int counts
+
+  // Where each rank's part of the gathered whole starts, from each rank's size, and the whole's size
+  // at the end (size() + 1 entries).
+  static std::vector<std::size_t> offsets_of(const std::vector<std::uint64_t>& each) {
+    std::vector<std::size_t> offset(each.size() + 1, 0);
+    for (std::size_t r = 0; r < each.size(); ++r) offset[r + 1] = offset[r] + static_cast<std::size_t>(each[r]);
+    return offset;
+  }
+  // MPI's int counts and displacements of offsets that fit them.
+  std::pair<std::vector<int>, std::vector<int>> int_counts(const std::vector<std::size_t>& offset) const {
+    std::vector<int> count(size_), displ(size_);
+    for (int r = 0; r < size_; ++r) {
+      count[r] = static_cast<int>(offset[r + 1] - offset[r]);
+      displ[r] = static_cast<int>(offset[r]);
+    }
+    return {count, displ};
+  }
+
   void pass(const void* send, std::size_t send_bytes, int to, void* receive, std::size_t receive_bytes, int from) {
     const int dest = to >= 0 && to < size_ ? to : MPI_PROC_NULL;
     const int source = from >= 0 && from < size_ ? from : MPI_PROC_NULL;
