@@ -2,6 +2,7 @@
 // half the skin (keeping the state of pairs that stay), the force blocks and the walls' candidates.
 #include "simulation.hpp"
 #include "pair_remap.hpp"
+#include "pair_rows_record.hpp"
 #include "wall_shape.hpp"
 
 #include <omp.h>
@@ -247,71 +248,35 @@ void Simulation<D>::move_rows_to_owners(std::size_t row0, std::size_t row1) {
   // The rows that leave: below the new range and above it. Every rank's, in rank order, are rows in
   // ascending order (the old ranges are).
   std::vector<char> leaving;
-  auto put_rows = [&](std::size_t a, std::size_t b) {
-    for (std::size_t i = a; i < b; ++i) {
-      append_record(leaving, static_cast<std::int32_t>(i));
-      append_record(leaving, pairs.row_start[i + 1] - pairs.row_start[i]);
-      for (auto p = pairs.row_start[i]; p < pairs.row_start[i + 1]; ++p) {
-        append_record(leaving, pairs.j[p]);
-        append_record(leaving, pairs.bond[p]);
-        append_record(leaving, pairs.interface_type[p]);
-        append_record(leaving, pairs.shear_force_N[p]);
-      }
-    }
-  };
-  put_rows(row0, std::min(row1, own0));
-  put_rows(std::max(row0, own1), row1);
+  append_pair_rows(leaving, pairs, row0, std::min(row1, own0));
+  append_pair_rows(leaving, pairs, std::max(row0, own1), row1);
   const std::vector<char> all = exchange->gather_all(leaving);
   std::vector<char>().swap(leaving);
   if (own0 == row0 && own1 == row1) return;  // nothing leaves and nothing comes
   // The new rows [own0, own1): from this rank's list where it held them, else from what came.
-  struct Arrived {
-    std::size_t row;
-    const char* at;  // its first pair's record
-    std::int32_t count;
-  };
-  std::vector<Arrived> arrived;
+  std::vector<PairRowsRecord<D>> arrived;
   for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) {
-    const auto i = static_cast<std::size_t>(take_record<std::int32_t>(in));
-    const auto count = take_record<std::int32_t>(in);
-    if (i >= own0 && i < own1) arrived.push_back({i, in, count});
-    in += static_cast<std::size_t>(count) * (2 * sizeof(std::int32_t) + sizeof(std::uint8_t) + sizeof(typename Dim<D>::Shear));
+    PairRowsRecord<D> record(in);
+    if (record.first_row() < own1 && record.end_row() > own0) arrived.push_back(record);
   }
+  const std::size_t held0 = std::max(row0, own0), held1 = std::max(held0, std::min(row1, own1));
   std::vector<std::int32_t> start(particles.size() + 1, 0);
-  std::size_t next = 0;
-  for (std::size_t i = own0; i < own1; ++i) {
-    const bool held = i >= row0 && i < row1;
-    const std::int32_t count = held ? pairs.row_start[i + 1] - pairs.row_start[i] : arrived.at(next++).count;
-    start[i + 1] = count;
-  }
+  for (std::size_t i = held0; i < held1; ++i) start[i + 1] = pairs.row_start[i + 1] - pairs.row_start[i];
+  for (const auto& record : arrived)
+    for (std::size_t i = std::max(own0, record.first_row()); i < std::min(own1, record.end_row()); ++i)
+      start[i + 1] = record.count(i);
   for (std::size_t i = 0; i < particles.size(); ++i) start[i + 1] += start[i];
   PairList<D> moved;
   const std::size_t total = static_cast<std::size_t>(start.back());
-  reserve_with_growth_room(moved.j, total);
-  reserve_with_growth_room(moved.bond, total);
-  reserve_with_growth_room(moved.interface_type, total);
-  reserve_with_growth_room(moved.shear_force_N, total);
+  for_each_pair_field([&](auto& field) { reserve_with_growth_room(field, total); }, moved);
   moved.resize_pairs(total);
-  next = 0;
-  for (std::size_t i = own0; i < own1; ++i) {
-    auto p = static_cast<std::size_t>(start[i]);
-    if (i >= row0 && i < row1) {
-      for (auto o = pairs.row_start[i]; o < pairs.row_start[i + 1]; ++o, ++p) {
-        moved.j[p] = pairs.j[o];
-        moved.bond[p] = pairs.bond[o];
-        moved.interface_type[p] = pairs.interface_type[o];
-        moved.shear_force_N[p] = pairs.shear_force_N[o];
-      }
-      continue;
-    }
-    const Arrived& a = arrived.at(next++);
-    const char* in = a.at;
-    for (std::int32_t k = 0; k < a.count; ++k, ++p) {
-      moved.j[p] = take_record<std::int32_t>(in);
-      moved.bond[p] = take_record<std::int32_t>(in);
-      moved.interface_type[p] = take_record<std::uint8_t>(in);
-      moved.shear_force_N[p] = take_record<typename Dim<D>::Shear>(in);
-    }
+  const auto p_held = static_cast<std::size_t>(pairs.row_start[held0]);
+  for_each_pair_field([&](auto& to, const auto& from) {
+    std::copy(from.begin() + p_held, from.begin() + pairs.row_start[held1], to.begin() + start[held0]);
+  }, moved, pairs);
+  for (const auto& record : arrived) {
+    const std::size_t a = std::max(own0, record.first_row()), b = std::min(own1, record.end_row());
+    record.copy_rows(a, b, moved, static_cast<std::size_t>(start[a]));
   }
   moved.row_start.swap(start);
   pairs = std::move(moved);
@@ -330,10 +295,7 @@ void Simulation<D>::keep_own_rows() {
     kept.assign(field.begin() + base, field.begin() + end);
     field.swap(kept);
   };
-  keep(pairs.j);
-  keep(pairs.bond);
-  keep(pairs.interface_type);
-  keep(pairs.shear_force_N);
+  for_each_pair_field(keep, pairs);
   for (auto& s : pairs.row_start) s = std::clamp(s, base, end) - base;
   pairs_touched_ = count;
   pairs_local_ = true;

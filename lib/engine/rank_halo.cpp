@@ -3,6 +3,7 @@
 // after the leapfrog, and the whole state shared when it is read.
 
 #include "simulation.hpp"
+#include "pair_rows_record.hpp"
 
 #include <cstring>
 
@@ -164,53 +165,22 @@ void Simulation<D>::gather_pairs_to_first_rank() const {
   if (!pairs_local_) return;
   const ScopedSeconds timed(exchange_seconds_.shared_state);
   const std::size_t own0 = rank_first_particle(), own1 = rank_end_particle();
-  // This rank's row counts, then its pairs' fields, one after the other.
   std::vector<char> mine;
-  for (std::size_t i = own0; i < own1; ++i) append_record(mine, pairs.row_start[i + 1] - pairs.row_start[i]);
-  auto put = [&](const auto& field) {
-    const std::size_t at = mine.size(), bytes = field.size() * sizeof(field[0]);
-    mine.resize(at + bytes);
-    std::memcpy(mine.data() + at, field.data(), bytes);
-  };
-  put(pairs.j);
-  put(pairs.bond);
-  put(pairs.interface_type);
-  put(pairs.shear_force_N);
+  append_pair_rows(mine, pairs, own0, own1);
   const std::vector<char> all = exchange->gather_to_first(mine);
   std::vector<char>().swap(mine);
   if (exchange->rank() != 0) return;
-  // Rank r's part: the counts of its rows, then its fields; the ranks' rows in order are the list's.
+  // One record a rank, in rank order: the ranks' rows in order are the list's.
   PairList<D>& whole = first_rank_pairs_;
-  const std::size_t n = particles.size();
-  whole.row_start.assign(n + 1, 0);
-  std::vector<std::size_t> part_start;
-  const char* in = all.data();
-  for (std::size_t r = 0; r + 1 < rank_cut_.size(); ++r) {
-    const std::size_t a = block_first_particle(rank_cut_[r]), b = block_first_particle(rank_cut_[r + 1]);
-    std::size_t count = 0;
-    for (std::size_t i = a; i < b; ++i) {
-      whole.row_start[i + 1] = take_record<std::int32_t>(in);
-      count += static_cast<std::size_t>(whole.row_start[i + 1]);
-    }
-    part_start.push_back(static_cast<std::size_t>(in - all.data()));
-    in += count * (2 * sizeof(std::int32_t) + sizeof(std::uint8_t) + sizeof(typename Dim<D>::Shear));
-  }
-  for (std::size_t i = 0; i < n; ++i) whole.row_start[i + 1] += whole.row_start[i];
+  whole.row_start.assign(particles.size() + 1, 0);
+  std::vector<PairRowsRecord<D>> parts;
+  for (const char *in = all.data(), *end = all.data() + all.size(); in < end;) parts.emplace_back(in);
+  for (const auto& part : parts)
+    for (std::size_t i = part.first_row(); i < part.end_row(); ++i) whole.row_start[i + 1] = part.count(i);
+  for (std::size_t i = 0; i < particles.size(); ++i) whole.row_start[i + 1] += whole.row_start[i];
   whole.resize_pairs(static_cast<std::size_t>(whole.row_start.back()));
-  for (std::size_t r = 0; r < part_start.size(); ++r) {
-    const std::size_t p0 = static_cast<std::size_t>(whole.row_start[block_first_particle(rank_cut_[r])]);
-    const std::size_t count = static_cast<std::size_t>(whole.row_start[block_first_particle(rank_cut_[r + 1])]) - p0;
-    const char* at = all.data() + part_start[r];
-    auto take = [&](auto& field) {
-      const std::size_t bytes = count * sizeof(field[0]);
-      std::memcpy(static_cast<void*>(field.data() + p0), at, bytes);
-      at += bytes;
-    };
-    take(whole.j);
-    take(whole.bond);
-    take(whole.interface_type);
-    take(whole.shear_force_N);
-  }
+  for (const auto& part : parts)
+    part.copy_rows(part.first_row(), part.end_row(), whole, static_cast<std::size_t>(whole.row_start[part.first_row()]));
 }
 
 template <int D>
