@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -64,8 +65,19 @@ inline std::vector<unsigned char> raw(hid_t f, const std::string& name) {
   return bytes;
 }
 
+// A number attribute of /meta (NaN when the file has none).
+inline double number_attribute(hid_t f, const char* name) {
+  double value = std::nan("");
+  if (H5Aexists_by_name(f, "/meta", name, H5P_DEFAULT) <= 0) return value;
+  const hid_t a = H5Aopen_by_name(f, "/meta", name, H5P_DEFAULT, H5P_DEFAULT);
+  H5Aread(a, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(a);
+  return value;
+}
+
 // Every dataset of A's run file (the wall-clock timings of /pipeline aside) equal byte for byte to
-// B's, and the two CSVs equal; returns how many datasets were compared.
+// B's, its steps and pair-list rebuilds the same, and the two CSVs equal; returns how many datasets
+// were compared.
 inline std::size_t require_identical_runs(const std::string& a, const std::string& b) {
   const hid_t fa = H5Fopen((a + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   const hid_t fb = H5Fopen((b + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -80,6 +92,12 @@ inline std::size_t require_identical_runs(const std::string& a, const std::strin
     REQUIRE(H5Lexists(fb, n.c_str(), H5P_DEFAULT) > 0);
     CHECK(raw(fa, n) == raw(fb, n));
     ++compared;
+  }
+  // The same steps and the same rebuilds of the pair list: a resumed run that rebuilt at other
+  // steps (its reference positions wrong) may keep its forces and still differ in its cost.
+  for (const char* attribute : {"steps", "pair_list_rebuilds"}) {
+    INFO("/meta " << attribute);
+    CHECK(number_attribute(fa, attribute) == number_attribute(fb, attribute));
   }
   H5Fclose(fa);
   H5Fclose(fb);

@@ -48,7 +48,7 @@ Said run_reduce(const std::string& toml, bool allow_overlap) {
   std::ostringstream o, e;
   auto* old_out = std::cout.rdbuf(o.rdbuf());
   auto* old_err = std::cerr.rdbuf(e.rdbuf());
-  ReduceOptions options{toml, toml + "-reduced.csv", allow_overlap};
+  ReduceOptions options{toml, toml + "-reduced.csv", allow_overlap, ""};
   const int status = reduce_command(options);
   std::cout.rdbuf(old_out);
   std::cerr.rdbuf(old_err);
@@ -75,7 +75,7 @@ TEST_CASE("a clean lab record reduces to the specimen's flow stress and strain r
   CHECK_FALSE(red.reading.decimal_comma);
   // The figure page: its data beside it (the conditioned record and the windows the reduction used),
   // and the page itself where matplotlib is installed.
-  ReduceOptions options{dir + "/clean.toml", dir + "/clean-reduced.csv"};
+  ReduceOptions options{dir + "/clean.toml", dir + "/clean-reduced.csv", false, ""};
   options.figures_dir = dir + "/figures";
   std::ostringstream o;
   auto* old = std::cout.rdbuf(o.rdbuf());

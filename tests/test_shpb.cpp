@@ -330,7 +330,7 @@ TEST_CASE("kolsky reduce: a lab's CSV of bridge voltages gives the run's own red
   const auto parsed = parse_scene(scene);
   SceneRun<2> run(parsed);  // the same bars and specimen, to read their geometry
   const auto& b = test::shpb_of(run);
-  ReduceOptions own{out + "/run.h5", out + "/own.csv"};
+  ReduceOptions own{out + "/run.h5", out + "/own.csv", false, ""};
   std::ostringstream o;
   auto* old = std::cout.rdbuf(o.rdbuf());
   const int status_h5 = reduce_command(own);
@@ -367,7 +367,7 @@ TEST_CASE("kolsky reduce: a lab's CSV of bridge voltages gives the run's own red
   }
   std::ostringstream o2;
   old = std::cout.rdbuf(o2.rdbuf());
-  const int status_csv = reduce_command({toml, out + "/lab-reduced.csv"});
+  const int status_csv = reduce_command({toml, out + "/lab-reduced.csv", false, ""});
   std::cout.rdbuf(old);
   INFO(o.str() << o2.str());
   REQUIRE(status_csv == 0);
@@ -386,7 +386,7 @@ TEST_CASE("kolsky reduce: a lab's CSV of bridge voltages gives the run's own red
   }
   std::ostringstream e3;
   auto* olderr = std::cerr.rdbuf(e3.rdbuf());
-  const int bad = reduce_command({toml, ""});
+  const int bad = reduce_command({toml, "", false, ""});
   std::cerr.rdbuf(olderr);
   CHECK(bad == 2);
   CHECK_THAT(e3.str(), Catch::Contains("lab.csv:") && Catch::Contains("expected a number") && Catch::Contains("oops"));

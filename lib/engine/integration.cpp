@@ -56,18 +56,21 @@ void Simulation<D>::integrate() {
   // force stage starts its sums (no pass of its own for that). Lanes: damped_leapfrog.hpp.
   auto& P = particles;
   if (P.size() == 0) return;
-  const LeapfrogArrays arrays{P.position.data()->data(),
-                              P.velocity.data()->data(),
-                              P.force.data()->data(),
-                              &ang_component(P.angular_velocity[0], 0),
-                              &ang_component(P.torque[0], 0),
-                              P.inv_mass.data(),
-                              P.inv_inertia.data(),
-                              reference_position_.data()->data()};
+  constexpr int R = Dim<D>::rot_dofs;
   const double dt = dt_s, alpha = damping_alpha;
+  const std::size_t h = holds_own_spheres() ? rank_first_particle() : 0;  // the first reference position held
   const LeapfrogSums sums = sum_in_blocks<LeapfrogSums>(
       [&](std::size_t b, std::size_t e, LeapfrogSums& out) {
-        out = damped_leapfrog<D, Dim<D>::rot_dofs, Damped, Rotation>(b, e, arrays, dt, alpha);
+        // The block's arrays from its first sphere on: a register covers the same spheres either way.
+        const LeapfrogArrays block{P.position.data()->data() + D * b,
+                                   P.velocity.data()->data() + D * b,
+                                   P.force.data()->data() + D * b,
+                                   &ang_component(P.angular_velocity[0], 0) + R * b,
+                                   &ang_component(P.torque[0], 0) + R * b,
+                                   P.inv_mass.data() + b,
+                                   P.inv_inertia.data() + b,
+                                   reference_position_.data()->data() + D * (b - h)};
+        out = damped_leapfrog<D, R, Damped, Rotation>(0, e - b, block, dt, alpha);
       },
       [](LeapfrogSums& total, const LeapfrogSums& part) {
         total.damping_J += part.damping_J;

@@ -3,6 +3,7 @@
 #include "simulation.hpp"
 #include "pair_remap.hpp"
 #include "pair_rows_record.hpp"
+#include "resident_pages.hpp"
 #include "wall_shape.hpp"
 
 #include <omp.h>
@@ -220,7 +221,7 @@ void Simulation<D>::rebuild_pairs() {
       }
     });
   }
-  reference_position_ = x;
+  reset_reference_positions();
   max_displacement2_ = 0.0;
   wall_travel_since_rebuild_ = 0.0;
   ++rebuilds;
@@ -299,6 +300,43 @@ void Simulation<D>::keep_own_rows() {
   for (auto& s : pairs.row_start) s = std::clamp(s, base, end) - base;
   pairs_touched_ = count;
   pairs_local_ = true;
+  hold_own_spheres();
+}
+
+template <int D>
+void Simulation<D>::hold_own_spheres() {
+  if (!holds_own_spheres()) return;
+  // The reference positions of this rank's spheres, from the whole array (a first rebuild's, a
+  // checkpoint's).
+  const std::size_t own0 = rank_first_particle(), own1 = rank_end_particle();
+  std::vector<Vec> own(reference_position_.begin() + static_cast<std::ptrdiff_t>(own0),
+                       reference_position_.begin() + static_cast<std::ptrdiff_t>(own1));
+  reference_position_.swap(own);
+  hold_forces_of_own_blocks();
+}
+
+template <int D>
+void Simulation<D>::reset_reference_positions() {
+  const auto& x = particles.position;
+  if (!holds_own_spheres()) {
+    reference_position_ = x;
+    return;
+  }
+  // A rebuild of rank-local rows, whose cut may have moved: the windows follow it.
+  reference_position_.assign(x.begin() + static_cast<std::ptrdiff_t>(rank_first_particle()),
+                             x.begin() + static_cast<std::ptrdiff_t>(rank_end_particle()));
+  hold_forces_of_own_blocks();
+}
+
+template <int D>
+void Simulation<D>::hold_forces_of_own_blocks() {
+  // Between steps every force and torque is zero (integrate() leaves them so), those outside the
+  // window too: their pages go back to the system (resident_pages.hpp).
+  const std::size_t n = particles.size(), own0 = rank_first_particle(), end = rank_forces_end();
+  release_pages(particles.force, 0, own0);
+  release_pages(particles.force, end, n);
+  release_pages(particles.torque, 0, own0);
+  release_pages(particles.torque, end, n);
 }
 
 template <int D>
@@ -339,11 +377,17 @@ template void Simulation<2>::update_neighbours();
 template void Simulation<2>::rebuild_pairs();
 template void Simulation<2>::build_force_blocks();
 template void Simulation<2>::keep_own_rows();
+template void Simulation<2>::hold_own_spheres();
+template void Simulation<2>::reset_reference_positions();
+template void Simulation<2>::hold_forces_of_own_blocks();
 template void Simulation<2>::cut_blocks(std::size_t, const std::vector<std::int32_t>&);
 template void Simulation<2>::move_rows_to_owners(std::size_t, std::size_t);
 template std::vector<std::int32_t> Simulation<2>::gather_row_starts(std::size_t, std::size_t,
                                                                      const std::vector<std::int32_t>&) const;
 template void Simulation<3>::keep_own_rows();
+template void Simulation<3>::hold_own_spheres();
+template void Simulation<3>::reset_reference_positions();
+template void Simulation<3>::hold_forces_of_own_blocks();
 template void Simulation<3>::cut_blocks(std::size_t, const std::vector<std::int32_t>&);
 template void Simulation<3>::move_rows_to_owners(std::size_t, std::size_t);
 template std::vector<std::int32_t> Simulation<3>::gather_row_starts(std::size_t, std::size_t,

@@ -161,9 +161,19 @@ void Simulation<D>::share_state() const {
 }
 
 template <int D>
-void Simulation<D>::gather_pairs_to_first_rank() const {
+void Simulation<D>::gather_to_first_rank() const {
   if (!pairs_local_) return;
   const ScopedSeconds timed(exchange_seconds_.shared_state);
+  if (holds_own_spheres()) {
+    // The ranks' own spheres are consecutive ranges in rank order.
+    std::vector<char> mine(reference_position_.size() * sizeof(Vec));
+    std::memcpy(mine.data(), reference_position_.data(), mine.size());
+    const std::vector<char> all = exchange->gather_to_first(mine);
+    if (exchange->rank() == 0) {
+      first_rank_reference_.resize(particles.size());
+      std::memcpy(static_cast<void*>(first_rank_reference_.data()), all.data(), all.size());
+    }
+  }
   const std::size_t own0 = rank_first_particle(), own1 = rank_end_particle();
   std::vector<char> mine;
   append_pair_rows(mine, pairs, own0, own1);
@@ -259,8 +269,8 @@ template void Simulation<2>::pass_halo_spheres();
 template void Simulation<3>::pass_halo_spheres();
 template void Simulation<2>::share_spheres(const std::vector<std::int32_t>&) const;
 template void Simulation<3>::share_spheres(const std::vector<std::int32_t>&) const;
-template void Simulation<2>::gather_pairs_to_first_rank() const;
-template void Simulation<3>::gather_pairs_to_first_rank() const;
+template void Simulation<2>::gather_to_first_rank() const;
+template void Simulation<3>::gather_to_first_rank() const;
 template void Simulation<2>::pass_cut_sums(std::vector<double>&, std::vector<double>&) const;
 template void Simulation<3>::pass_cut_sums(std::vector<double>&, std::vector<double>&) const;
 template void Simulation<2>::share_sphere_sums(std::vector<double>&, std::vector<double>&) const;

@@ -169,8 +169,10 @@ std::size_t touched_bytes(const V& v, std::size_t touched) {
 template <int D>
 std::size_t Simulation<D>::memory_bytes() const {
   const auto& P = particles;
+  // Split over ranks, only the rank's window of the forces and torques is resident (resident_pages.hpp).
+  const std::size_t forces_resident = holds_own_spheres() ? rank_forces_end() - rank_first_particle() : P.force.capacity();
   std::size_t b = capacity_bytes(P.position) + capacity_bytes(P.velocity) + capacity_bytes(P.angular_velocity) +
-                  capacity_bytes(P.force) + capacity_bytes(P.torque) + capacity_bytes(P.radius) +
+                  forces_resident * (sizeof(Vec) + sizeof(Ang)) + capacity_bytes(P.radius) +
                   capacity_bytes(P.mass) + capacity_bytes(P.inv_mass) + capacity_bytes(P.inv_inertia) +
                   capacity_bytes(P.phase) + capacity_bytes(P.clump) + capacity_bytes(P.id);
   const std::size_t pair_slots = std::max(pairs_touched_, pairs.size());

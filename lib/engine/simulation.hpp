@@ -126,9 +126,10 @@ class Simulation {
   void share_spheres(const std::vector<std::int32_t>& slots) const;
   // Split over ranks: whether this rank holds only its own spheres' rows of the pair list.
   bool pairs_are_rank_local() const { return pairs_local_; }
-  // Before a checkpoint of a run split over ranks: every rank's rows to rank 0, which writes the
-  // whole list (save_state) and gives the copy back. Every rank must call it.
-  void gather_pairs_to_first_rank() const;
+  // Before a checkpoint of a run split over ranks: every rank's rows and reference positions to rank
+  // 0, which writes the whole list and array (save_state) and gives the copies back. Every rank must
+  // call it.
+  void gather_to_first_rank() const;
   // For a loading's own reductions over a run split over ranks (on one rank: every sphere its own,
   // the value itself): whether sphere i (and so the bonds and pairs of its row) is this rank's, the
   // largest of a value over the ranks, and the sum of f(i) over every sphere in force blocks
@@ -186,6 +187,11 @@ class Simulation {
     return at;
   }
   std::size_t rank_particles() const { return rank_end_particle() - rank_first_particle(); }
+  // The end of the spheres this rank's blocks write forces on: its own and the next rank's first block.
+  std::size_t rank_forces_end() const {
+    return rank_blocks_.last < force_blocks_.count() ? std::min(particles.size(), force_blocks_.end(rank_blocks_.last))
+                                                     : rank_end_particle();
+  }
   // The forces on the blocks at this rank's cuts, between the two colours of the force stage
   // (`colour` 0) and after them (1), in the order of rank_layout.hpp.
   void pass_cut_forces(int colour);
@@ -233,8 +239,13 @@ class Simulation {
   // After a rebuild split over ranks moved the cuts: the rows this rank held, [row0, row1), that are
   // now another rank's go to it, and this rank takes its new rows from the ranks that held them.
   void move_rows_to_owners(std::size_t row0, std::size_t row1);
-  // Split over ranks, once the blocks are cut: the rows of other ranks' spheres dropped.
+  // Split over ranks, once the blocks are cut: the rows of other ranks' spheres dropped, and the
+  // spheres' arrays that only this rank's steps read and write held for its spheres (hold_own_spheres).
   void keep_own_rows();
+  void hold_own_spheres();
+  // The reference positions of a rebuild: the positions now, of the spheres this rank holds them for.
+  void reset_reference_positions();
+  void hold_forces_of_own_blocks();
   void seed_pairs_from_bonds();
   // The force blocks and the ranks' cut from the whole pair list (cut_blocks: from the largest
   // j - i of any pair and the whole list's row starts).
@@ -259,6 +270,12 @@ class Simulation {
   bool pairs_local_ = false;           // split over ranks: only this rank's rows are held
   std::int64_t cut_moves_ = 0;
   mutable PairList<D> first_rank_pairs_;  // rank 0, during a checkpoint: every rank's rows
+  mutable std::vector<Vec> first_rank_reference_;  // and every rank's reference positions
+  // Split over ranks without rigid clumps (whose bodies read every member's force): the forces and
+  // torques are resident for the spheres this rank's blocks write only (its own and the next rank's
+  // first block: rank_layout.hpp; resident_pages.hpp), the reference positions are held for its own
+  // spheres, from rank_first_particle() on.
+  bool holds_own_spheres() const { return exchange && pairs_local_ && !has_rigid_clumps(); }
   ForceBlocks force_blocks_;
   BlockRange rank_blocks_;               // this rank's blocks
   std::vector<std::size_t> rank_cut_;    // each rank's first block, and the block count

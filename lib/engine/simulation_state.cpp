@@ -24,8 +24,7 @@ void Simulation<D>::transfer_state(Archive& a) {
   a.field("position", P.position, n);
   a.field("velocity", P.velocity, n);
   a.field("angular_velocity", P.angular_velocity, n);
-  a.field("force", P.force, n);
-  a.field("torque", P.torque, n);
+  // No forces or torques: between steps they are zero (integrate() leaves them so).
   a.field("bond_step_broken", bonds.step_broken, bonds.size());
   a.field("bond_failure", bonds.failure, bonds.size());
   if (!bonds.plastic_stretch_m.empty()) {  // a yielding bond's U_0 moved with its plastic stretch
@@ -67,7 +66,9 @@ void Simulation<D>::transfer_state(Archive& a) {
   a.field("clump_orientation", C.orientation, C.orientation.size());
   a.field("clump_angular_velocity", C.angular_velocity, C.angular_velocity.size());
   a.field("clump_angular_momentum", C.angular_momentum_3d, C.angular_momentum_3d.size());
-  a.field("reference_position", reference_position_, n);
+  // Split over ranks, rank 0 writes every rank's reference positions (gather_to_first_rank).
+  auto& reference = Archive::reading || !holds_own_spheres() ? reference_position_ : first_rank_reference_;
+  a.field("reference_position", reference, n);
   a.field("wall_travel_since_rebuild", wall_travel_since_rebuild_);
   a.field("max_displacement2", max_displacement2_);
   a.field("damping_booked_step", damping_booked_step_);
@@ -76,7 +77,8 @@ void Simulation<D>::transfer_state(Archive& a) {
 template <int D>
 void Simulation<D>::save_state(StateWriter& out) const {
   const_cast<Simulation&>(*this).transfer_state(out);  // the writer only reads the fields
-  first_rank_pairs_ = PairList<D>{};                    // the gathered copy, given back
+  first_rank_pairs_ = PairList<D>{};                    // the gathered copies, given back
+  std::vector<Vec>().swap(first_rank_reference_);
 }
 
 template <int D>

@@ -173,7 +173,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
   run.runner.checkpoints = {cp.every_steps, cp.interval_wall_s, cp.on_signal,
                             [&, path = checkpoint_path(dir)](double wall_s) {
                               sim.share_state();
-                              sim.gather_pairs_to_first_rank();
+                              sim.gather_to_first_rank();
                               complete_loading_snapshots();
                               if (writer) write_checkpoint(path, run, identity, wall_before + wall_s);
                             }};
@@ -256,6 +256,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
     file.set_text_attribute("/meta", "stop_reason", res.stop_reason);
     file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
     file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
+    file.set_number_attribute("/meta", "pair_list_rebuilds", static_cast<double>(sim.rebuilds));
     if (loading) write_summary(file, loading->finish(file, RunEnd{res.aborted(), res.wall_seconds}, lines));
   });
   attempt([&] {
