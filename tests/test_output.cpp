@@ -17,11 +17,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 
 #include "io/bounded_read.hpp"
 #include "io/run_file.hpp"
 #include "io/run_file_reader.hpp"
 #include "io/series_recorder.hpp"
+#include "run_files.hpp"
 #include "support.hpp"
 
 using namespace kolsky;
@@ -71,6 +73,14 @@ TEST_CASE("a 2D run writes the documented layout and stays exactly in the plane"
   CHECK_FALSE(read_text_attribute(f, "/meta", "version").empty());
   CHECK_FALSE(read_text_attribute(f, "/meta", "instruction_set").empty());
   for (const char* a : {"seed", "threads", "dt"}) CHECK(H5Aexists_by_name(f, "/meta", a, H5P_DEFAULT) > 0);
+  CHECK(test::number_attribute(f, "pair_list_rebuilds") >= 1.0);  // the first build counts
+  // The process's peak holds at least the engine's arrays, and the log says the same as the file.
+  std::smatch engine, resident;
+  REQUIRE(std::regex_search(r.out, engine, std::regex(R"(engine memory ([0-9.e+-]+) MB)")));
+  REQUIRE(std::regex_search(r.out, resident, std::regex(R"(peak resident memory ([0-9.e+-]+) MB \(the process)")));
+  const double peak = test::number_attribute(f, "peak_resident_bytes");
+  CHECK(peak > std::stod(engine[1]) * 1e6);
+  CHECK(std::stod(resident[1]) * 1e6 >= peak * (1 - 1e-5));  // printed after the file closed: no lower
   const auto time = read_doubles(f, "/series/time");
   const auto stress = read_doubles(f, "/series/stress");
   REQUIRE(time.size() > 100);

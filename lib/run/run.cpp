@@ -13,6 +13,7 @@
 #include "interrupt.hpp"
 #include "io/run_file_reader.hpp"
 #include "output_lock.hpp"
+#include "process_memory.hpp"
 #include "parallel/mpi_ranks.hpp"
 #include "io/csv_field.hpp"  // join_overrides: a run names the variant it was
 #include "io/output_error.hpp"
@@ -216,8 +217,10 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
   };
   std::array<ExchangeSpread, 3> spread{};
   double most_rank_bytes = 0.0;  // split over ranks: the engine memory of the rank that holds most
+  double most_resident_bytes = peak_resident_bytes();  // and the largest peak of any rank's process
   if (ranks) {
     most_rank_bytes = ranks->max(static_cast<double>(sim.memory_bytes()));
+    most_resident_bytes = ranks->max(most_resident_bytes);
     const auto& x = sim.exchange_seconds();
     const double mine[3] = {x.halo, x.block_sums, x.shared_state};
     for (int k = 0; k < 3; ++k) spread[k] = {-ranks->max(-mine[k]), ranks->max(mine[k])};
@@ -257,6 +260,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
     file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
     file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
     file.set_number_attribute("/meta", "pair_list_rebuilds", static_cast<double>(sim.rebuilds));
+    file.set_number_attribute("/meta", "peak_resident_bytes", std::max(most_resident_bytes, peak_resident_bytes()));
     if (loading) write_summary(file, loading->finish(file, RunEnd{res.aborted(), res.wall_seconds}, lines));
   });
   attempt([&] {
@@ -276,6 +280,10 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
       << (sim.particles.size() ? engine_bytes / static_cast<double>(sim.particles.size()) : 0.0) << " bytes per sphere";
   if (ranks) out << " on rank 0, " << most_rank_bytes / 1e6 << " MB on the rank that holds most";
   out << ")\n";
+  // Rank 0's peak may have come with the output it has just written.
+  if (const double resident = std::max(most_resident_bytes, peak_resident_bytes()); resident > 0.0)
+    out << "  peak resident memory " << resident / 1e6 << " MB (" << (ranks ? "the largest of the ranks' processes" : "the process")
+        << ", the specimen's build included)\n";
   if (ranks && part_steps > 0) {
     const auto ms = [&](const ExchangeSpread& s) {
       std::ostringstream t;
