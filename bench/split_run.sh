@@ -6,7 +6,8 @@
 # minute to minute: compare within a round). Prints per run the stepping time (the specimen's build
 # excluded), ns per particle-step, and the run's own account of its exchanges per step: the halo
 # (forces up between the colours, the first block's spheres down after the leapfrog), the block
-# sums, and the whole state shared at rebuilds; and the engine memory of the rank that holds most.
+# sums, and the whole state shared at rebuilds; the engine memory of the rank that holds most, and the
+# largest peak resident memory of the ranks' processes (the specimen's build included).
 # The three runs' series must be identical (checked).
 #   bench/split_run.sh [SIZE_MM] [STEPS] [ROUNDS]      e.g. bench/split_run.sh 60 2000 2
 set -euo pipefail
@@ -19,8 +20,8 @@ sets=(--set "particles.generate.size=[\"$size mm\", \"$size mm\", \"$size mm\"]"
       --set "output.sample_every=$((steps / 4))")
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-printf "| round | ranks x threads | spheres | steps | stepping [s] | ns / particle-step | halo [ms/step] | block sums [ms/step] | shared state [ms/step] | engine MB a rank |\n"
-printf "|---|---|---|---|---|---|---|---|---|---|\n"
+printf "| round | ranks x threads | spheres | steps | stepping [s] | ns / particle-step | halo [ms/step] | block sums [ms/step] | shared state [ms/step] | engine MB a rank | peak resident MB a rank |\n"
+printf "|---|---|---|---|---|---|---|---|---|---|---|\n"
 for round in $(seq 1 "$rounds"); do
   for config in "1 1" "2 1" "1 2"; do
     read -r ranks threads <<<"$config"
@@ -38,8 +39,9 @@ for round in $(seq 1 "$rounds"); do
     state=$(sed -n 's/.*shared state \([0-9.e+-]*-[0-9.e+-]*\) ms.*/\1/p' <<<"$log")
     memory=$(sed -n 's/^  engine memory \([0-9.e+-]*\) MB.*/\1/p' <<<"$log")
     most=$(sed -n 's/.* \([0-9.e+-]*\) MB on the rank that holds most.*/\1/p' <<<"$log")
-    printf "| %s | %s x %s | %s | %s | %s | %s | %s | %s | %s | %s |\n" "$round" "$ranks" "$threads" "$n" "$steps" "$wall" "$ns" \
-      "${halo:--}" "${sums:--}" "${state:--}" "${most:-$memory}"
+    resident=$(sed -n 's/^  peak resident memory \([0-9.e+-]*\) MB.*/\1/p' <<<"$log")
+    printf "| %s | %s x %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n" "$round" "$ranks" "$threads" "$n" "$steps" "$wall" "$ns" \
+      "${halo:--}" "${sums:--}" "${state:--}" "${most:-$memory}" "${resident:--}"
     if [ "$config" != "1 1" ] && ! cmp -s "$work/r$round-1-1/series.csv" "$out/series.csv"; then
       echo "split_run.sh: the series of $ranks ranks x $threads threads differs from 1 x 1" >&2
       exit 1
