@@ -63,7 +63,7 @@ template <int D>
 void Simulation<D>::update_neighbours() {
   const double max_d = std::sqrt(max_displacement2_);  // measured by the integrator
   if (2.0 * max_d > skin_m || max_d + wall_travel_since_rebuild_ > skin_m) {
-    share_state();  // split over ranks: every rank searches its own rows in the whole state
+    share_positions();  // split over ranks: every rank searches its own rows among every sphere
     rebuild_pairs();
     const double limit = critical_dt();
     if (dt_s > limit) {
@@ -202,9 +202,14 @@ void Simulation<D>::rebuild_pairs() {
   for (int t = 0; t < threads_used; ++t) std::vector<std::int32_t>().swap(row_buffers_[t].source);
   if (divided) {
     const std::vector<std::size_t> cut_before = rank_cut_spheres();
+    const std::size_t block_before = force_blocks_.end(0);
     cut_blocks(static_cast<std::size_t>(exchange->max(static_cast<double>(gap))), all_starts);
     // The blocks' size follows the largest gap, the cut the work: either may move a cut.
-    if (rank_cut_spheres() != cut_before) ++cut_moves_;
+    const bool moved = rank_cut_spheres() != cut_before;
+    if (moved) ++cut_moves_;
+    // Spheres and rows that change hands, or a longer block above a cut (whose velocities and spins
+    // the halo passed only for the old one): every rank's state first, from the ranks that held it.
+    if (moved || force_blocks_.end(0) != block_before) share_state_of(cut_before);
     move_rows_to_owners(row0, row1);
   } else {
     build_force_blocks();

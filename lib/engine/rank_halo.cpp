@@ -109,7 +109,18 @@ void Simulation<D>::pass_halo_spheres() {
 
 template <int D>
 void Simulation<D>::share_state() const {
+  if (exchange) share_state_of(rank_cut_spheres());
+}
+
+template <int D>
+void Simulation<D>::share_positions() const {
   if (!exchange) return;
+  const ScopedSeconds timed(exchange_seconds_.shared_state);
+  share_by_range(*exchange, const_cast<Simulation&>(*this).particles.position, rank_cut_spheres());
+}
+
+template <int D>
+void Simulation<D>::share_state_of(const std::vector<std::size_t>& sphere) const {
   const ScopedSeconds timed(exchange_seconds_.shared_state);
   auto& self = const_cast<Simulation&>(*this);  // other ranks' parts only (see the declaration)
   auto& particles = self.particles;
@@ -117,7 +128,6 @@ void Simulation<D>::share_state() const {
   auto& bonds = self.bonds;
   auto& walls = self.walls;
   const std::size_t R = rank_cut_.size() - 1;
-  const std::vector<std::size_t> sphere = rank_cut_spheres();
   share_by_range(*exchange, particles.position, sphere);
   share_by_range(*exchange, particles.velocity, sphere);
   if (needs_rotation_) share_by_range(*exchange, particles.angular_velocity, sphere);
@@ -277,5 +287,9 @@ template void Simulation<2>::share_sphere_sums(std::vector<double>&, std::vector
 template void Simulation<3>::share_sphere_sums(std::vector<double>&, std::vector<double>&) const;
 template void Simulation<2>::share_state() const;
 template void Simulation<3>::share_state() const;
+template void Simulation<2>::share_positions() const;
+template void Simulation<2>::share_state_of(const std::vector<std::size_t>&) const;
+template void Simulation<3>::share_state_of(const std::vector<std::size_t>&) const;
+template void Simulation<3>::share_positions() const;
 
 }  // namespace kolsky

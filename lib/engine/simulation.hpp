@@ -117,9 +117,10 @@ class Simulation {
   }
   std::string describe_instability(const std::string& what) const;
   // A run split over ranks: every rank's spheres, pair states, bond states and wall springs to every
-  // rank, so that each holds the whole state (before a rebuild, and before anything reads the state:
-  // a snapshot, a checkpoint, the final output). Every rank must call it; nothing on one rank. Const:
-  // the run's state is what it was, only the copies of other ranks' parts are brought up to date.
+  // rank, so that each holds the whole state (before anything reads the state: a snapshot, a
+  // checkpoint, the final output; and at a rebuild that moves spheres or rows between ranks). Every
+  // rank must call it; nothing on one rank. Const: the run's state is what it was, only the copies of
+  // other ranks' parts are brought up to date.
   void share_state() const;
   // The same for a few spheres only (a gauge a loading reads every step): their positions, velocities
   // and spins from the ranks that own them. Every rank must call it with the same slots.
@@ -195,6 +196,10 @@ class Simulation {
   // The forces on the blocks at this rank's cuts, between the two colours of the force stage
   // (`colour` 0) and after them (1), in the order of rank_layout.hpp.
   void pass_cut_forces(int colour);
+  // share_state with the ranks owning the spheres from sphere[r] to sphere[r + 1] (a cut about to be
+  // left); and the positions alone, all that a rebuild's search reads of other ranks' spheres.
+  void share_state_of(const std::vector<std::size_t>& sphere) const;
+  void share_positions() const;
   // After the leapfrog: this rank's first block moved, and the rank below reads it.
   void pass_halo_spheres();
   // Before the rigid clumps collect their members' forces: each member's force and torque from the
