@@ -81,6 +81,9 @@ TEST_CASE("a 2D run writes the documented layout and stays exactly in the plane"
   const double peak = test::number_attribute(f, "peak_resident_bytes");
   CHECK(peak > std::stod(engine[1]) * 1e6);
   CHECK(std::stod(resident[1]) * 1e6 >= peak * (1 - 1e-5));  // printed after the file closed: no lower
+  std::smatch built;
+  REQUIRE(std::regex_search(r.out, built, std::regex(R"(pair list built ([0-9]+) times)")));
+  CHECK(std::stod(built[1]) == test::number_attribute(f, "pair_list_rebuilds"));
   const auto time = read_doubles(f, "/series/time");
   const auto stress = read_doubles(f, "/series/stress");
   REQUIRE(time.size() > 100);

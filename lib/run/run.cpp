@@ -284,6 +284,8 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
   if (const double resident = std::max(most_resident_bytes, peak_resident_bytes()); resident > 0.0)
     out << "  peak resident memory " << resident / 1e6 << " MB (" << (ranks ? "the largest of the ranks' processes" : "the process")
         << ", the specimen's build included)\n";
+  out << "  pair list built " << sim.rebuilds << " times (skin " << sim.skin_m
+      << " m: rebuilt when a sphere has moved half of it, or a sphere and a wall together all of it)\n";
   if (ranks && part_steps > 0) {
     const auto ms = [&](const ExchangeSpread& s) {
       std::ostringstream t;
