@@ -21,6 +21,7 @@ add_executable(kolsky_tests
   test_checkpoint.cpp
   test_pipeline.cpp
   test_neighbours.cpp
+  test_skin_rule.cpp
   test_sphere_csv.cpp
   test_specimen_export.cpp
   test_packing.cpp

@@ -185,6 +185,8 @@ TEST_CASE("every case of the bad-input corpus gives exit status 2, a located mes
       {"a negative fixed step", [] { return base() + "[time_step]\nfixed = -1e-9\n"; }, {}, {"'time_step.fixed'", "found -1e-09"}},
       {"an unknown time-step rule", [] { return base() + "[time_step]\nrule = \"fast\"\n"; }, {}, {"'time_step.rule'", "\"stable\", \"paper\""}},
       {"a zero skin", [] { return base() + "[neighbours]\nskin = 0\n"; }, {}, {"'neighbours.skin'", "found 0"}},
+      {"a skin neither a length nor auto", [] { return base() + "[neighbours]\nskin = \"fast\"\n"; }, {},
+       {"'neighbours.skin'", "a length", "or \"auto\"", "found \"fast\""}},
       {"mass scaling below 1", [] { return base() + "[mass_scaling]\nfactor = 0.5\n"; }, {}, {"'mass_scaling.factor'", "found 0.5"}},
       {"mass scaling without its stress", [] { return base() + "[mass_scaling]\nfactor = 100\n"; }, {}, {"'mass_scaling.reference_stress'", "found none"}},
       {"mass scaling with a bar", [] { return shpb_scene(); }, {"mass_scaling.factor=10"},

@@ -107,6 +107,25 @@ TEST_CASE("the study's ladders run coarse to fine with the finest as the referen
   CHECK(knob(ks, "samples").values.back().label == "10000");  // finest: the most rows
   CHECK(knob(ks, "noise").values.size() == 4);
   for (const auto& k : ks) CHECK(k.name != "bars");  // a platen case has no bars
+  // 2D: the default skin is 0.3 mean radii, the base run; in 3D the engine chooses it, so the base
+  // run is "auto" and every fixed skin, 0.3 too, is set (mean radius 0.45 mm here).
+  const auto& skin_2d = knob(ks, "skin");
+  REQUIRE(skin_2d.values.size() == 4);
+  CHECK(skin_2d.values[2].label == "0.3");
+  CHECK(skin_2d.values[2].overrides.empty());
+  auto solid = platen_facts();
+  solid.dimension = 3;
+  const auto solid_knobs = default_knobs(solid, {"skin"});
+  const auto& skin_3d = knob(solid_knobs, "skin");
+  REQUIRE(skin_3d.values.size() == 5);
+  CHECK(skin_3d.values.front().label == "auto");
+  CHECK(skin_3d.values.front().overrides.empty());
+  CHECK(skin_3d.values[3].label == "0.3");
+  REQUIRE(skin_3d.values[3].overrides.size() == 1);
+  CHECK_THAT(skin_3d.values[3].overrides[0], Catch::StartsWith("neighbours.skin="));
+  CHECK(std::stod(skin_3d.values[3].overrides[0].substr(16)) == Approx(0.3 * 0.45e-3));
+  CHECK(skin_3d.values.back().label == "0.1");
+  CHECK(skin_3d.values.back().reference);
 
   // An SHPB scene (steel bars, c_0 = sqrt(210 GPa / 7850 kg/m^3) = 5172 m/s; c_0 dt = 0.22 mm, so the
   // default 1 mm cell is n = 1) adds its bars and no mass scaling.

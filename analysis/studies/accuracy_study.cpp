@@ -113,10 +113,15 @@ std::vector<Knob> default_knobs(const StudyFacts& f, const std::vector<std::stri
                              f.damping_alpha, true));
   if (wanted("skin")) {
     const double mean_r = 0.5 * (f.r_min_m + f.r_max_m);
-    if (mean_r > 0.0)
+    const auto skin_text = [mean_r](double m) { return metres(m * mean_r); };
+    if (mean_r > 0.0 && f.dimension == 3 && f.skin_m <= 0.0) {
+      // The base run's skin is the engine's choice (engine/skin_rule.hpp): the fixed skins beside it.
+      Knob skin{"skin", "neighbour skin / mean radius (auto: chosen at every rebuild)", {{"auto", {}, false}}, ""};
+      for (const double v : {1.0, 0.6, 0.3, 0.1}) skin.values.push_back({num(v), {"neighbours.skin=" + skin_text(v)}, v == 0.1});
+      k.push_back(skin);
+    } else if (mean_r > 0.0)
       k.push_back(numeric_knob("skin", "neighbour skin / mean radius", "neighbours.skin", {1.0, 0.6, 0.3, 0.1},
-                               f.skin_m > 0.0 ? f.skin_m / mean_r : 0.3, true,
-                               [mean_r](double m) { return metres(m * mean_r); }));
+                               f.skin_m > 0.0 ? f.skin_m / mean_r : 0.3, true, skin_text));
     else
       k.push_back({"skin", "neighbour skin / mean radius", {}, "imported particles: mean radius unknown before the run"});
   }

@@ -29,7 +29,7 @@ struct StudyFacts {
   std::optional<double> prescribed_rate_per_s;  // the loading's (the paper's step 1e-8 s / rate)
   bool sample_every_given = false;
   long samples = 2000;
-  double skin_m = 0.0;               // neighbours.skin given in the scene (0: the default, 0.3 mean radius)
+  double skin_m = 0.0;               // neighbours.skin given in the scene (0: the engine's: 0.3 mean radius in 2D, chosen in 3D)
   std::vector<Knob> loading_knobs;   // the loading's own, for this base (LoadingScene::study_knobs)
   std::vector<VaryKey> loading_vary_keys;
 };

@@ -137,9 +137,17 @@ class TouchingPairQueue {
       if constexpr (OwnParams) return *params_[k + l];
       else return ifaces[it[l]];
     };
-    const V E([&](auto l) { return params(l).E_c_Pa; });
-    const V nu([&](auto l) { return params(l).nu_c; });
-    const V tan_mu([&](auto l) { return params(l).tan_mu; });
+    // Lanes of one interface (a specimen of one phase, most lanes in a mesostructure's mortar) read
+    // its values once; lanes of several gather them.
+    bool one_interface = !OwnParams;
+    if constexpr (!OwnParams)
+      for (int l = 1; l < kLanes; ++l) one_interface &= it[l] == it[0];
+    auto value = [&](auto field) {
+      return one_interface ? V(field(ifaces[it[0]])) : V([&](auto l) { return field(params(l)); });
+    };
+    const V E = value([](const ContactParams& c) { return c.E_c_Pa; });
+    const V nu = value([](const ContactParams& c) { return c.nu_c; });
+    const V tan_mu = value([](const ContactParams& c) { return c.tan_mu; });
     const V3 dx{V(&dx_[0][k], aligned), V(&dx_[1][k], aligned), V(&dx_[2][k], aligned)};
     const V d2(&d2_[k], aligned), r_a(&r_i_[k], aligned), r_b(&r_j_[k], aligned);
     const V reference(&reference_[k], aligned);
@@ -159,7 +167,7 @@ class TouchingPairQueue {
     M breaks(false);
     if constexpr (Bonds) {
       // Eq. 6, or the first yield of a bond that yields (the lanes carry no plastic state).
-      const V T([&](auto l) { return params(l).first_tension_Pa(); });
+      const V T = value([](const ContactParams& c) { return c.first_tension_Pa(); });
       breaks = is_bond && fn < -contact::tensile_strength(T, r_min);
     }
 
@@ -184,7 +192,7 @@ class TouchingPairQueue {
     const V trial2 = dot(trial, trial);
 
     if constexpr (Bonds) {
-      const V C([&](auto l) { return params(l).C_Pa; });
+      const V C = value([](const ContactParams& c) { return c.C_Pa; });
       const V strength = contact::bond_shear_strength(C, r_min, fn, tan_mu);  // eq. 4
       breaks = breaks || (is_bond && (trial2 > strength * strength || strength < 0.0));
     }

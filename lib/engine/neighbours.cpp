@@ -62,7 +62,25 @@ void Simulation<D>::seed_pairs_from_bonds() {
 template <int D>
 void Simulation<D>::update_neighbours() {
   const double max_d = std::sqrt(max_displacement2_);  // measured by the integrator
-  if (2.0 * max_d > skin_m || max_d + wall_travel_since_rebuild_ > skin_m) {
+  // A pair comes into reach when its spheres close the gap together, or a sphere and a wall.
+  const double closing = std::max(2.0 * max_d, max_d + wall_travel_since_rebuild_);
+  bool rebuild = closing > skin_m;
+  if (skin_chosen_) {
+    // The skin for the next list (skin_rule.hpp); before the criterion is reached, a list is
+    // replaced early by one of a much smaller skin (the motion is slower than the skin was made for).
+    const std::int64_t steps = step - last_rebuild_step_;
+    const bool judge = rebuild || (steps >= SkinRule::kJudgeEvery && steps % SkinRule::kJudgeEvery == 0);
+    if (judge) {
+      const double s = skin_rule_.balanced(skin_m, closing, steps, particles.size(), gap_pairs_);
+      if (rebuild || s * SkinRule::kEarlyShrink < skin_m) {
+        rebuild = true;
+        skin_m = s;
+        least_skin_m_ = std::min(least_skin_m_, s);
+        most_skin_m_ = std::max(most_skin_m_, s);
+      }
+    }
+  }
+  if (rebuild) {
     share_positions();  // split over ranks: every rank searches its own rows among every sphere
     rebuild_pairs();
     const double limit = critical_dt();
@@ -105,7 +123,8 @@ void Simulation<D>::rebuild_pairs() {
   const std::size_t row0 = divided ? rank_first_particle() : 0, row1 = divided ? rank_end_particle() : n;
   int threads_used = 1;
   std::size_t gap = 0;  // the largest j - i of the rows merged here
-#pragma omp parallel num_threads(nt) if (row1 - row0 > kParallelMin) reduction(max : gap)
+  std::int64_t apart = 0;  // the listed pairs that do not touch (what the skin costs: skin_rule.hpp)
+#pragma omp parallel num_threads(nt) if (row1 - row0 > kParallelMin) reduction(max : gap) reduction(+ : apart)
   {
     const int t = omp_get_thread_num();
     const int threads = omp_get_num_threads();
@@ -141,6 +160,11 @@ void Simulation<D>::rebuild_pairs() {
       B.tail_j.clear();
       B.tail_source.clear();
       auto emit = [&](std::int32_t j, std::int32_t o) {
+        const bool bond = o >= 0 && old.bond[o] != PairList<D>::kNoBond;
+        if (!bond) {  // in the list for the skin alone, unless it touches
+          const double r_sum = r[i] + r[j];
+          apart += (x[j] - x[i]).squaredNorm() >= r_sum * r_sum;
+        }
         const bool after_bonds = PairList<D>::kIntactBondsFirst && (o < 0 || old.bond[o] < 0);
         (after_bonds ? B.tail_j : B.j).push_back(j);
         (after_bonds ? B.tail_source : B.source).push_back(o);
@@ -229,6 +253,8 @@ void Simulation<D>::rebuild_pairs() {
   reset_reference_positions();
   max_displacement2_ = 0.0;
   wall_travel_since_rebuild_ = 0.0;
+  gap_pairs_ = divided ? sum_over_ranks(apart) : apart;
+  last_rebuild_step_ = step;
   ++rebuilds;
   rebuild_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

@@ -15,10 +15,13 @@ namespace kolsky {
 template <int D>
 void Simulation<D>::initialise() {
   const std::size_t n = particles.size();
+  skin_chosen_ = skin_m <= 0.0 && SkinRule::kChooses<D>;
   if (skin_m <= 0.0) {
-    double mean_r = n ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / n : 1.0;
+    const double mean_r = n ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / n : 1.0;
     skin_m = 0.3 * mean_r;
+    skin_rule_.mean_radius_m = mean_r;
   }
+  least_skin_m_ = most_skin_m_ = skin_m;
   broken.assign(InterfaceTable::kMaxInterfaces * 2, 0);
   bonds.plastic_stretch_m.clear();
   bonds.as_built_overlap_m.clear();
@@ -72,7 +75,9 @@ void Simulation<D>::initialise() {
 
   pipeline = Pipeline{};
   pipeline.add({"neighbours", "cell list with skin " + num(skin_m) +
-                                  " m; rebuilt when a particle moved more than half the skin (measured by integrate)",
+                                  (skin_chosen_ ? " m at first, chosen again at every rebuild from the motion and the pairs that do not touch"
+                                                : " m") +
+                                  "; rebuilt when a particle moved more than half the skin (measured by integrate)",
                 Hook::neighbours, [this](std::int64_t) { update_neighbours(); }});
   const bool b = has_bonds();
   std::string law = std::string(b ? "bonded (tension T R^2, shear C R^2 + F_n tan mu) and " : "") +

@@ -23,6 +23,7 @@
 #include "rank_exchange.hpp"
 #include "rank_layout.hpp"
 #include "rigid_clumps.hpp"
+#include "skin_rule.hpp"
 #include "wall.hpp"
 
 namespace kolsky {
@@ -54,7 +55,9 @@ class Simulation {
   std::vector<Wall<D>> walls;
   Vec gravity_m_s2 = Vec::Zero();
   double damping_alpha = 0.0;     // Cundall local damping, eq. 7
-  double skin_m = 0.0;            // neighbour-list skin; 0 chooses 0.3 * mean radius
+  // Neighbour-list skin: a length fixes it; 0 is the engine's: 0.3 mean radii, and in 3D chosen
+  // again at every rebuild from there (skin_rule.hpp).
+  double skin_m = 0.0;
   TimeStepRule time_step;
   std::int64_t sample_every = 100;  // steps between samples of the energy ledger and the recorder
   double overlap_limit = 0.5;     // watchdog: largest overlap (beyond a bond's U_0) / smaller radius
@@ -138,6 +141,16 @@ class Simulation {
   // the same points.
   bool owns_sphere(std::size_t i) const { return i >= rank_first_particle() && i < rank_end_particle(); }
   double max_over_ranks(double value) const { return exchange ? exchange->max(value) : value; }
+  // A count summed over the ranks (integers: the same on every rank, in any order).
+  std::int64_t sum_over_ranks(std::int64_t value) const {
+    if (!exchange) return value;
+    std::vector<char> mine;
+    append_record(mine, value);
+    const std::vector<char> all = exchange->gather_all(mine);
+    std::int64_t total = 0;
+    for (const char* in = all.data(); in < all.data() + all.size();) total += take_record<std::int64_t>(in);
+    return total;
+  }
   template <class F>
   double sum_over_spheres(F&& f) const;
   // The same for `width` sums at once, of which f(begin, end, acc) adds the terms of the spheres
@@ -149,6 +162,12 @@ class Simulation {
   BlockRange rank_blocks() const { return rank_blocks_; }
   // Split over ranks: the rebuilds that moved a cut between ranks (and so rows of the pair list).
   std::int64_t cut_moves() const { return cut_moves_; }
+  // The skin: whether the engine chooses it (skin_rule.hpp), the least and most it has been, and
+  // the pairs listed at the last rebuild that did not touch (every rank's rows).
+  bool skin_is_chosen() const { return skin_chosen_; }
+  double least_skin_m() const { return least_skin_m_; }
+  double most_skin_m() const { return most_skin_m_; }
+  std::int64_t gap_pairs() const { return gap_pairs_; }
   std::size_t rank_first_particle() const { return block_first_particle(rank_blocks_.first); }
   std::size_t rank_end_particle() const { return block_first_particle(rank_blocks_.last); }
   // What this rank's exchanges took, waiting for the others included: the halo (forces passed up,
@@ -274,6 +293,11 @@ class Simulation {
   std::size_t pairs_touched_ = 0;
   bool pairs_local_ = false;           // split over ranks: only this rank's rows are held
   std::int64_t cut_moves_ = 0;
+  bool skin_chosen_ = false;
+  SkinRule skin_rule_;
+  std::int64_t last_rebuild_step_ = 0;
+  std::int64_t gap_pairs_ = 0;
+  double least_skin_m_ = 0.0, most_skin_m_ = 0.0;
   mutable PairList<D> first_rank_pairs_;  // rank 0, during a checkpoint: every rank's rows
   mutable std::vector<Vec> first_rank_reference_;  // and every rank's reference positions
   // Split over ranks without rigid clumps (whose bodies read every member's force): the forces and

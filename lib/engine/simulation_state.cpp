@@ -15,6 +15,12 @@ void Simulation<D>::transfer_state(Archive& a) {
   a.field("time_s", time_s);
   a.field("dt_s", dt_s);
   a.field("rebuilds", rebuilds);
+  // The skin the engine chose (skin_rule.hpp) and what it chooses the next one from.
+  a.field("skin", skin_m);
+  a.field("last_rebuild_step", last_rebuild_step_);
+  a.field("gap_pairs", gap_pairs_);
+  a.field("least_skin", least_skin_m_);
+  a.field("most_skin", most_skin_m_);
   a.field("cut_moves", cut_moves_);
   a.field("broken", broken, broken.size());
   a.field("max_overlap_ratio", max_overlap_ratio);

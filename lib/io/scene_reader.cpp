@@ -168,6 +168,7 @@ const toml::node* SceneReader::find(const std::string& key) const {
 
 bool SceneReader::has(const std::string& key) const { return find(key) != nullptr; }
 
+
 int SceneReader::line_of(const std::string& key) const {
   std::string k = key;
   for (;;) {
@@ -240,16 +241,26 @@ const toml::node& SceneReader::require(const std::string& key, const std::string
 double SceneReader::quantity(const std::string& key, Unit unit, Range r, std::optional<double> fallback) {
   known_.insert(key);
   if (!find(key) && fallback) return *fallback;
-  const auto& n = require(key, unit_name(unit));
+  return quantity_of(key, require(key, unit_name(unit)), unit, r, unit_name(unit));
+}
+
+std::optional<double> SceneReader::quantity_or_word(const std::string& key, const std::string& word, Unit unit, Range r) {
+  known_.insert(key);
+  const toml::node* n = find(key);
+  if (!n || (n->is_string() && n->as_string()->get() == word)) return std::nullopt;
+  return quantity_of(key, *n, unit, r, unit_name(unit) + " or \"" + word + "\"");
+}
+
+double SceneReader::quantity_of(const std::string& key, const toml::node& n, Unit unit, Range r, const std::string& expected) const {
   double v;
   if (n.is_number()) {
     v = n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
   } else if (n.is_string()) {
     auto q = parse_quantity(std::string(n.as_string()->get()), unit);
-    if (!q) fail(key, unit_name(unit), describe(n));
+    if (!q) fail(key, expected, describe(n));
     v = *q;
   } else {
-    fail(key, unit_name(unit), describe(n));
+    fail(key, expected, describe(n));
   }
   if (!std::isfinite(v)) fail(key, "a finite number", describe(n));
   const bool low = r.min_open ? v <= r.min : v < r.min;

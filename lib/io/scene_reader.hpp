@@ -43,6 +43,8 @@ class SceneReader {
 
   bool has(const std::string& key) const;
   double quantity(const std::string& key, Unit unit, Range range, std::optional<double> fallback = {});
+  // A quantity, or nothing where the key is missing or holds `word` (such as "auto": the engine chooses).
+  std::optional<double> quantity_or_word(const std::string& key, const std::string& word, Unit unit, Range range);
   std::int64_t integer(const std::string& key, std::int64_t min, std::int64_t max,
                        std::optional<std::int64_t> fallback = {});
   std::string text_value(const std::string& key, const std::vector<std::string>& allowed,
@@ -75,6 +77,7 @@ class SceneReader {
   const toml::node* find(const std::string& key) const;
   const toml::node& require(const std::string& key, const std::string& expected);
   std::string describe(const toml::node& n) const;
+  double quantity_of(const std::string& key, const toml::node& n, Unit unit, Range r, const std::string& expected) const;
 
   void apply_override(const std::string& key_value);
 

@@ -260,6 +260,7 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
     file.set_number_attribute("/meta", "wall_seconds", res.wall_seconds);
     file.set_number_attribute("/meta", "steps", static_cast<double>(sim.step));
     file.set_number_attribute("/meta", "pair_list_rebuilds", static_cast<double>(sim.rebuilds));
+    file.set_number_attribute("/meta", "pair_list_skin_m", sim.skin_m);  // the last, when the engine chose it
     file.set_number_attribute("/meta", "peak_resident_bytes", std::max(most_resident_bytes, peak_resident_bytes()));
     if (loading) write_summary(file, loading->finish(file, RunEnd{res.aborted(), res.wall_seconds}, lines));
   });
@@ -284,8 +285,12 @@ int run_dimension(const ParsedScene& parsed, const RunRequest& request, RankExch
   if (const double resident = std::max(most_resident_bytes, peak_resident_bytes()); resident > 0.0)
     out << "  peak resident memory " << resident / 1e6 << " MB (" << (ranks ? "the largest of the ranks' processes" : "the process")
         << ", the specimen's build included)\n";
-  out << "  pair list built " << sim.rebuilds << " times (skin " << sim.skin_m
-      << " m: rebuilt when a sphere has moved half of it, or a sphere and a wall together all of it)\n";
+  out << "  pair list built " << sim.rebuilds << " times (skin ";
+  if (sim.skin_is_chosen() && sim.least_skin_m() < sim.most_skin_m())
+    out << "chosen at each build, " << sim.least_skin_m() << " to " << sim.most_skin_m() << " m, " << sim.skin_m << " m last";
+  else
+    out << sim.skin_m << " m" << (sim.skin_is_chosen() ? ", chosen" : "");
+  out << ": rebuilt when a sphere has moved half of it, or a sphere and a wall together all of it)\n";
   if (ranks && part_steps > 0) {
     const auto ms = [&](const ExchangeSpread& s) {
       std::ostringstream t;
