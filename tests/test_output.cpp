@@ -84,6 +84,10 @@ TEST_CASE("a 2D run writes the documented layout and stays exactly in the plane"
   std::smatch built;
   REQUIRE(std::regex_search(r.out, built, std::regex(R"(pair list built ([0-9]+) times)")));
   CHECK(std::stod(built[1]) == test::number_attribute(f, "pair_list_rebuilds"));
+  // 2D: the engine's skin is 0.3 mean radii, fixed; the summary and the file give it alike.
+  std::smatch skin;
+  REQUIRE(std::regex_search(r.out, skin, std::regex(R"(times \(skin ([0-9.e+-]+) m:)")));
+  CHECK(std::stod(skin[1]) == Approx(test::number_attribute(f, "pair_list_skin_m")).epsilon(1e-5));
   const auto time = read_doubles(f, "/series/time");
   const auto stress = read_doubles(f, "/series/stress");
   REQUIRE(time.size() > 100);

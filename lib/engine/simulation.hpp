@@ -162,12 +162,10 @@ class Simulation {
   BlockRange rank_blocks() const { return rank_blocks_; }
   // Split over ranks: the rebuilds that moved a cut between ranks (and so rows of the pair list).
   std::int64_t cut_moves() const { return cut_moves_; }
-  // The skin: whether the engine chooses it (skin_rule.hpp), the least and most it has been, and
-  // the pairs listed at the last rebuild that did not touch (every rank's rows).
+  // The skin: whether the engine chooses it (skin_rule.hpp), and the least and most it has been.
   bool skin_is_chosen() const { return skin_chosen_; }
   double least_skin_m() const { return least_skin_m_; }
   double most_skin_m() const { return most_skin_m_; }
-  std::int64_t gap_pairs() const { return gap_pairs_; }
   std::size_t rank_first_particle() const { return block_first_particle(rank_blocks_.first); }
   std::size_t rank_end_particle() const { return block_first_particle(rank_blocks_.last); }
   // What this rank's exchanges took, waiting for the others included: the halo (forces passed up,
@@ -296,7 +294,7 @@ class Simulation {
   bool skin_chosen_ = false;
   SkinRule skin_rule_;
   std::int64_t last_rebuild_step_ = 0;
-  std::int64_t gap_pairs_ = 0;
+  std::int64_t gap_pairs_ = 0;  // listed at the last rebuild, not touching (every rank's rows)
   double least_skin_m_ = 0.0, most_skin_m_ = 0.0;
   mutable PairList<D> first_rank_pairs_;  // rank 0, during a checkpoint: every rank's rows
   mutable std::vector<Vec> first_rank_reference_;  // and every rank's reference positions

@@ -37,7 +37,6 @@ struct SkinRule {
   // ... judged every this many steps since the rebuild (the criterion's distance over fewer is noise).
   static constexpr std::int64_t kJudgeEvery = 16;
 
-  double rebuild_cost_in_pair_tests = kRebuildCostInPairTests;
   double mean_radius_m = 1.0;
 
   double least_m() const { return kLeastInRadii * mean_radius_m; }
@@ -52,7 +51,7 @@ struct SkinRule {
     else if (closing_m <= 0.0 || steps <= 0) s = s_now / kMostStep;  // nothing moved: rebuilds cost nothing
     else {
       const double g = closing_m / static_cast<double>(steps);
-      s = std::sqrt(rebuild_cost_in_pair_tests * g * static_cast<double>(spheres) * s_now / static_cast<double>(gap_pairs));
+      s = std::sqrt(kRebuildCostInPairTests * g * static_cast<double>(spheres) * s_now / static_cast<double>(gap_pairs));
     }
     s = std::clamp(s, s_now / kMostStep, s_now * kMostStep);
     return std::clamp(s, least_m(), most_m());

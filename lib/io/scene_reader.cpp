@@ -168,7 +168,6 @@ const toml::node* SceneReader::find(const std::string& key) const {
 
 bool SceneReader::has(const std::string& key) const { return find(key) != nullptr; }
 
-
 int SceneReader::line_of(const std::string& key) const {
   std::string k = key;
   for (;;) {

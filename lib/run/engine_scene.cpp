@@ -57,7 +57,7 @@ EngineScene read_engine_scene(SceneReader& r) {
     s.time_step.safety_factor = r.quantity("time_step.safety_factor", Unit::none, {0.0, 1.0, true}, 0.5);
   }
   s.time_step.enforce_limit = r.boolean("time_step.enforce_limit", true);
-  // "auto" (the default, 0 here): the engine chooses the skin at every rebuild (skin_rule.hpp).
+  // "auto" (the default, 0 here): the engine's skin, chosen at every rebuild in 3D (skin_rule.hpp).
   s.skin_m = r.quantity_or_word("neighbours.skin", "auto", Unit::length, positive).value_or(0.0);
   s.mass_scale = r.quantity("mass_scaling.factor", Unit::none, {1.0, 1e12}, 1.0);
 
