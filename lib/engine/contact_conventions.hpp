@@ -27,6 +27,9 @@ struct ContactConventions {
   // contact (which gives both sides the sphere's radius).
   bool material_walls = false;
 
+  // The three rules of sphere pairs are Kolsky's own: the pair law then reads none of the others
+  // (contact_law.hpp).
+  bool pairs_by_default() const { return !material_new_contacts && !signed_broken_reference && !delete_on_tensile_break; }
   // YADE's CohFrictMat with fragile bonds, as Kolsky's YADE peer script sets it up.
   static ContactConventions yade() { return {true, true, true, true}; }
   // The four as [contacts] keys, for --explain.

@@ -35,10 +35,13 @@ void Simulation<D>::contact_forces() {
       else
         force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { batched_force_block<Bonds, Energy, false>(b); }, between);
     } else if (Bonds && (!bonds.plastic_stretch_m.empty() || bonds.has_own_params())) {
-      force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { scalar_force_block<Bonds, Shear, true, Energy>(b); },
+      force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { scalar_force_block<Bonds, Shear, true, Energy, true>(b); },
+                                            between);
+    } else if (interfaces.conventions().pairs_by_default()) {
+      force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { scalar_force_block<Bonds, Shear, false, Energy, false>(b); },
                                             between);
     } else {
-      force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { scalar_force_block<Bonds, Shear, false, Energy>(b); },
+      force_blocks_.for_each_in_two_colours(first, last, [&](std::size_t b) { scalar_force_block<Bonds, Shear, false, Energy, true>(b); },
                                             between);
     }
   };
@@ -79,8 +82,10 @@ void Simulation<D>::record_break(std::int32_t pair, std::int32_t bond, FailureMo
 // The pair law of contact_law.hpp on every pair of one block's rows, one pair at a time; with
 // PerBond, the bonds of yielding interfaces get their state's slots and bonds with values of their
 // own are computed with them (a run without either carries none of that bookkeeping per pair).
+// Without Conventions (a run of the default conventions) the law reads none of the others: 2 % of
+// the 2D force stage (docs/performance.md).
 template <int D>
-template <bool Bonds, bool Shear, bool PerBond, bool Energy>
+template <bool Bonds, bool Shear, bool PerBond, bool Energy, bool Conventions>
 void Simulation<D>::scalar_force_block(std::size_t blk) {
   const auto& P = particles;
   const double dt = dt_s;
@@ -124,7 +129,7 @@ void Simulation<D>::scalar_force_block(std::size_t blk) {
         if (stretch && b.intact) slots = {u0s + b.index, stretch + b.index};
         if (own && pbond[p] != PairList<D>::kNoBond) params = &own[b.index];
       }
-      if (contact_law<D, Bonds, Shear>(kin, *params, bonded, b.u0_m, shear[p], dt, f, ev, slots)) {
+      if (contact_law<D, Bonds, Shear, Conventions>(kin, *params, bonded, b.u0_m, shear[p], dt, f, ev, slots)) {
         F[j] += f.on_b;
         f_i -= f.on_b;
         if constexpr (Shear) {

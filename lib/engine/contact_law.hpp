@@ -129,8 +129,9 @@ template <int D>
 // under the signed convention, and none at all after a tensile break under delete_on_tensile_break
 // (contact_conventions.hpp).
 // A bond that yields (`slots` set) has its U_0 and plastic stretch updated in place first (yield_bond).
-// Returns false when the pair does not touch (no force).
-template <int D, bool Bonds, bool Shear>
+// Returns false when the pair does not touch (no force). Conventions = false: a run of the default
+// conventions (pair_stiffness.hpp), whose law reads none of the others.
+template <int D, bool Bonds, bool Shear, bool Conventions = true>
 [[gnu::always_inline]] inline bool contact_law(const PairKinematics<D>& k, const ContactParams& p, bool& bonded,
                                                double u0, typename Dim<D>::Shear& fs, double dt, PairForce<D>& out,
                                                PairEvents& ev, BondSlots slots = {}) {
@@ -142,22 +143,22 @@ template <int D, bool Bonds, bool Shear>
   const double r_sum = k.r_a + k.r_b;
   const bool is_bond = Bonds && bonded;
 
-  const double u_ref = is_bond ? 0.0 : broken_bond_reference(p, u0);  // frictional reference
+  const double u_ref = is_bond ? 0.0 : broken_bond_reference<Conventions>(p, u0);  // frictional reference
   if (!is_bond && d2 >= (r_sum - u_ref) * (r_sum - u_ref)) {
     // A frictional contact that separates is deleted; what its shear spring held is lost to friction.
     // Most pairs of the list are such neighbours with no spring: no stiffness, no division for them.
     if constexpr (Shear) {
       const double fs2 = S::norm2(fs);
       if (fs2 > 0.0) {
-        const double ks = pair_shear_stiffness(p, pair_normal_stiffness(p, k.r_a, k.r_b, r_sum), k.r_a, k.r_b);
+        const double ks = pair_shear_stiffness<Conventions>(p, pair_normal_stiffness<Conventions>(p, k.r_a, k.r_b, r_sum), k.r_a, k.r_b);
         if (ks > 0.0) ev.friction_J += contact::spring_energy_from_force(fs2, ks);
         fs = S::zero_shear();
       }
     }
     return false;
   }
-  const double kn = pair_normal_stiffness(p, k.r_a, k.r_b, r_sum);
-  const double ks = pair_shear_stiffness(p, kn, k.r_a, k.r_b);
+  const double kn = pair_normal_stiffness<Conventions>(p, k.r_a, k.r_b, r_sum);
+  const double ks = pair_shear_stiffness<Conventions>(p, kn, k.r_a, k.r_b);
   const PairGeometry<D> g = pair_geometry<D>(dx, d2, k.r_a, k.r_b, r_sum);
   const Vec& n = g.n;
   const double overlap = g.overlap;
@@ -169,7 +170,7 @@ template <int D, bool Bonds, bool Shear>
       ev.plastic_J += yield_bond(p, kn, r_min, fn, slots);
       u0 = *slots.u0_m;
     }
-  const double u_after = broken_bond_reference(p, u0);  // reference of the contact a broken bond leaves
+  const double u_after = broken_bond_reference<Conventions>(p, u0);  // reference of the contact a broken bond leaves
 
   double stored_before = 0.0;  // elastic energy the bond held, for the ledger when it breaks
   if constexpr (Bonds) {
@@ -177,7 +178,7 @@ template <int D, bool Bonds, bool Shear>
       bonded = false;
       ev.broke = FailureMode::tensile;
       stored_before = contact::spring_energy_from_force(fn * fn, kn);
-      if (p.deletes_on_tensile_break) [[unlikely]] {
+      if (Conventions && p.deletes_on_tensile_break) [[unlikely]] {
         // No contact is left (the caller makes the pair a new one): all the bond held is released.
         ev.bond_release_J += stored_before;
         if constexpr (Shear) {

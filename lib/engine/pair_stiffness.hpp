@@ -12,23 +12,28 @@
 
 namespace kolsky {
 
+// Conventions = false: the run keeps the default conventions (contact_conventions.hpp), so no
+// interface has two materials and a broken bond's reference is clamped; the reads compile out.
+template <bool Conventions = true>
 [[gnu::always_inline]] inline double pair_normal_stiffness(const ContactParams& p, double r_a, double r_b, double r_sum) {
-  if (p.two_materials()) [[unlikely]]
+  if (Conventions && p.two_materials()) [[unlikely]]
     return contact::harmonic_stiffness(p.E_c_Pa * r_a, p.E_c_j_Pa * r_b);
   return contact::normal_stiffness(p.E_c_Pa, r_a, r_b, r_sum);
 }
 
 // `kn`: the pair's pair_normal_stiffness.
+template <bool Conventions = true>
 [[gnu::always_inline]] inline double pair_shear_stiffness(const ContactParams& p, double kn, double r_a, double r_b) {
-  if (p.two_materials()) [[unlikely]]
+  if (Conventions && p.two_materials()) [[unlikely]]
     return p.nu_c > 0.0 && p.nu_c_j > 0.0 ? contact::harmonic_stiffness(p.E_c_Pa * p.nu_c * r_a, p.E_c_j_Pa * p.nu_c_j * r_b) : 0.0;
   return contact::shear_stiffness(p.nu_c, kn);
 }
 
 // The stress-free overlap of the contact a broken bond with initial overlap u0 leaves (docs/model.md
 // section 2): max(U_0, 0), or U_0 itself under broken_bond_reference = "signed".
+template <bool Conventions = true>
 [[gnu::always_inline]] inline double broken_bond_reference(const ContactParams& p, double u0) {
-  return p.signed_broken_reference ? u0 : std::max(u0, 0.0);
+  return Conventions && p.signed_broken_reference ? u0 : std::max(u0, 0.0);
 }
 
 }  // namespace kolsky

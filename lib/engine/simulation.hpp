@@ -185,9 +185,11 @@ class Simulation {
   template <bool Bonds, bool Shear>
   void contact_forces();
   // A sum over the spheres in force blocks (sums_in_blocks.hpp): f(begin, end, Acc&) per block of
-  // this rank, then every block's sum merged in block order.
+  // this rank, then every block's sum merged in block order. `work_items`: how many items the blocks
+  // visit in all when that is not the rank's spheres (a wall's candidates), which decides whether
+  // threads are worth starting; the sum is the same either way.
   template <class Acc, class BlockFn, class MergeFn>
-  Acc sum_in_blocks(BlockFn&& f, MergeFn&& merge) const;
+  Acc sum_in_blocks(BlockFn&& f, MergeFn&& merge, std::optional<std::size_t> work_items = {}) const;
   // Each rank's block sums (`width` of them a block) to every rank (nothing on one rank).
   template <class Acc>
   void share_block_sums(std::vector<Acc>& per_block, std::size_t width = 1) const {
@@ -235,7 +237,7 @@ class Simulation {
   };
   // Energy: the step is one the ledger samples, and the blocks add up what the pairs store.
   // PerBond: bonds that yield or have values of their own.
-  template <bool Bonds, bool Shear, bool PerBond, bool Energy>
+  template <bool Bonds, bool Shear, bool PerBond, bool Energy, bool Conventions>
   void scalar_force_block(std::size_t block);
   // 3D with shear springs; Options: a signed broken-bond reference, material new contacts or bonds
   // with values of their own.

@@ -11,10 +11,11 @@ namespace kolsky {
 
 template <int D>
 template <class Acc, class BlockFn, class MergeFn>
-Acc Simulation<D>::sum_in_blocks(BlockFn&& f, MergeFn&& merge) const {
+Acc Simulation<D>::sum_in_blocks(BlockFn&& f, MergeFn&& merge, std::optional<std::size_t> work_items) const {
   const long first = static_cast<long>(rank_blocks_.first), last = static_cast<long>(rank_blocks_.last);
   std::vector<Acc> partial(force_blocks_.count());
-#pragma omp parallel for schedule(static) if (rank_particles() > kParallelMin && last - first > 1)
+  const std::size_t work = work_items.value_or(rank_particles());
+#pragma omp parallel for schedule(static) if (work > kParallelMin && last - first > 1)
   for (long b = first; b < last; ++b)
     f(force_blocks_.begin(static_cast<std::size_t>(b)), force_blocks_.end(static_cast<std::size_t>(b)), partial[b]);
   share_block_sums(partial);

@@ -104,7 +104,8 @@ void Simulation<D>::wall_forces() {
           t.friction_J += p.friction_J;
           t.release_J += p.release_J;
           t.glue_broken += p.glue_broken;
-        });
+        },
+        cand.size());
     };
     Acc acc = with_wall_shape(w, [&]<class Surface>() {
       if (Friction && w.frictional()) return forces.template operator()<Surface, Friction>();
