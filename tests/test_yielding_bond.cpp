@@ -191,6 +191,12 @@ time = "0.1 ms"
   INFO(yielded << " bonds yielded, plastic work " << run.sim.ledger.plastic_J << " J");
   CHECK(yielded > 0);
   CHECK(run.sim.ledger.plastic_J > 0.0);
+  // The engine's memory count holds the yielding state: the plastic stretch and the as-built U_0,
+  // 8 bytes each a bond (released here to see what the count loses with them).
+  const std::size_t counted = run.sim.memory_bytes();
+  std::vector<double>().swap(run.sim.bonds.plastic_stretch_m);
+  std::vector<double>().swap(run.sim.bonds.as_built_overlap_m);
+  CHECK(counted - run.sim.memory_bytes() >= 16 * run.sim.bonds.size());
   // The ledger's error after the first tenth of the run (before it the energies are tiny): 2e-3.
   // Measured 5.8e-4, against 2.5e-4 for the same beam with elastic steel: what the plastic
   // return books beyond the area under the yield force (model.md), about 1 % of the plastic work

@@ -185,7 +185,7 @@ std::size_t Simulation<D>::memory_bytes() const {
        touched_bytes(pairs.interface_type, pair_slots) + touched_bytes(pairs.shear_force_N, pair_slots);
   b += capacity_bytes(bonds.i) + capacity_bytes(bonds.j) + capacity_bytes(bonds.interface_type) +
        capacity_bytes(bonds.initial_overlap_m) + capacity_bytes(bonds.step_broken) + capacity_bytes(bonds.failure) +
-       capacity_bytes(bonds.own_params);
+       capacity_bytes(bonds.own_params) + capacity_bytes(bonds.plastic_stretch_m) + capacity_bytes(bonds.as_built_overlap_m);
   for (const auto& w : walls) b += capacity_bytes(w.candidates) + capacity_bytes(w.shear_force_N);
   for (const auto& B : row_buffers_)
     b += capacity_bytes(B.j) + capacity_bytes(B.source) + capacity_bytes(B.candidates) + capacity_bytes(B.old_row) +
