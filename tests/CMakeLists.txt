@@ -63,12 +63,17 @@ target_compile_definitions(kolsky_tests PRIVATE KOLSKY_SOURCE_DIR="${CMAKE_SOURC
                                                KOLSKY_BINARY="$<TARGET_FILE:kolsky>")
 add_dependencies(kolsky_tests kolsky)
 # ctest -j2 runs two test processes on two cores: one OpenMP thread each, passive waiting, so they
-# do not spin against each other (tests that need two threads set them explicitly).
+# do not spin against each other (tests that need two threads set them explicitly); that environment
+# is set with the labels (tests/label_tests.cmake), as the discovery flattens a list-valued property.
 # --warn NoTests: a test whose name ctest mangled (a ';' splits it) matches nothing and must fail,
 # not pass empty.
+# TIMEOUT: a test that hangs (ranks of a split run waiting on each other) fails by its name after
+# 10 minutes, well inside CI's 90; the slowest passing test takes about 130 s on a CI machine.
+set(KOLSKY_TEST_TIMEOUT_S 600)
 catch_discover_tests(kolsky_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} EXTRA_ARGS --warn NoTests
-                     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-# ctest labels from the Catch tags (tests/label_tests.cmake), read after the discovery above.
+                     PROPERTIES TIMEOUT ${KOLSKY_TEST_TIMEOUT_S})
+# ctest labels from the Catch tags and the environment (tests/label_tests.cmake), read after the
+# discovery above.
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/label_tests_include.cmake
      CONTENT "set(KOLSKY_TESTS \"$<TARGET_FILE:kolsky_tests>\")\ninclude(\"${CMAKE_CURRENT_SOURCE_DIR}/label_tests.cmake\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/label_tests_include.cmake)
@@ -79,10 +84,11 @@ if(TARGET _kolsky)
            COMMAND ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_package.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:kolsky>
                    ${CMAKE_BINARY_DIR}/python-tests)
   set_tests_properties("the Python package runs the quick start as the program does, reads its run files, stops on Ctrl-C and draws the DIF example"
-                       PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OMP_NUM_THREADS=1" LABELS "python")
+                       PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OMP_NUM_THREADS=1" LABELS "python"
+                                  TIMEOUT ${KOLSKY_TEST_TIMEOUT_S})
   add_test(NAME "the Python package installs into a prefix's user site and imports from there, with the program for sweeps"
            COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/python-install
                    -DPYTHON=${PYTHON_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.cmake)
   set_tests_properties("the Python package installs into a prefix's user site and imports from there, with the program for sweeps"
-                       PROPERTIES LABELS "python")
+                       PROPERTIES LABELS "python" TIMEOUT ${KOLSKY_TEST_TIMEOUT_S})
 endif()

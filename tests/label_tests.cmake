@@ -1,6 +1,8 @@
 # Runs at ctest time after catch_discover_tests has added the tests: gives every test a ctest label
 # for each of its Catch tags, so that `ctest -L stability` (or -L study, -L concrete ...) runs the
-# tests of one tag. Catch2 v2's discovery does not do this itself.
+# tests of one tag. Catch2 v2's discovery does not do this itself. It also sets each test's
+# environment, one OpenMP thread waiting passively (tests/CMakeLists.txt): the discovery would pass
+# the list's second variable as a property name.
 execute_process(COMMAND "${KOLSKY_TESTS}" --list-tags OUTPUT_VARIABLE tag_text)
 string(REGEX MATCHALL "\\[[^]]+\\]" tags "${tag_text}")
 list(REMOVE_DUPLICATES tags)
@@ -20,7 +22,7 @@ endforeach()
 list(REMOVE_DUPLICATES all_names)
 foreach(name IN LISTS all_names)
   string(MD5 key "${name}")
-  set_tests_properties("${name}" PROPERTIES LABELS "${labels_${key}}")
+  set_tests_properties("${name}" PROPERTIES LABELS "${labels_${key}}" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
 endforeach()
 # "fast": every test without a tag of the long ones (whole studies, sweeps, calibrations, the
 # concrete's full runs): what tests/sanitize.sh runs under the sanitizers.

@@ -13,6 +13,6 @@ foreach(target IN LISTS kolsky_fuzz_targets)
     target_sources(kolsky_fuzz_${target} PRIVATE replay_main.cpp)
     add_test(NAME "the fuzz seeds of the ${target} reader replay without a finding"
              COMMAND kolsky_fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${target} ${seeds_${target}})
-    set_tests_properties("the fuzz seeds of the ${target} reader replay without a finding" PROPERTIES LABELS "fuzz;input;fast")
+    set_tests_properties("the fuzz seeds of the ${target} reader replay without a finding" PROPERTIES LABELS "fuzz;input;fast" TIMEOUT ${KOLSKY_TEST_TIMEOUT_S})
   endif()
 endforeach()
