@@ -30,8 +30,10 @@ int reduce_command(const ReduceOptions& o) {
       r.finish();
       raw_incident = std::move(reading.raw_incident);
       raw_transmitted = std::move(reading.raw_transmitted);
-      how << "read as " << (reading.delimiter == '\t' ? std::string("tab") : "'" + std::string(1, reading.delimiter) + "'")
-          << "-separated" << (reading.decimal_comma ? " with decimal commas" : "") << "; ";
+      how << "read as ";
+      if (reading.delimiter == '\t') how << "tab";
+      else how << '\'' << reading.delimiter << '\'';
+      how << "-separated" << (reading.decimal_comma ? " with decimal commas" : "") << "; ";
       const auto say = [&](const char* name, const Baseline& b) {
         how << name << " baseline " << b.offset;
         if (b.slope_per_s != 0.0) how << " + " << b.slope_per_s << " /s x (t - " << b.mid_s * 1e6 << " us)";
