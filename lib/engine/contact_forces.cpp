@@ -232,33 +232,24 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
   auto flush = [&] {
     if (queue.size() == 0) return;
     queue.compute<Bonds, Energy, Options>(v->data(), w->data(), shear->data(), ifaces, dt);
-    // The i side of consecutive pairs of one row is summed in registers, as in the scalar loop.
-    std::int32_t row_i = queue.i(0);
-    Vec f_i = Vec::Zero(), t_i = Vec::Zero();
+    // Each pair adds to its i side in memory, as it does to its j side. A sum in registers per row
+    // would branch where the row changes, every few pairs and unpredictably: 14 % of the 3D force
+    // stage on the peers' block (docs/performance.md).
     for (int k = 0; k < queue.size(); ++k) {
       const std::int32_t p = queue.pair(k), i = queue.i(k), j = queue.j(k);
-      if (i != row_i) {
-        F[row_i] += f_i;
-        T[row_i] += t_i;
-        f_i.setZero();
-        t_i.setZero();
-        row_i = i;
-      }
       if (Bonds && queue.to_scalar(k)) [[unlikely]] {
         scalar_pair(i, p);  // from the spring as it was: the lanes wrote nothing
         continue;
       }
       const Vec f = queue.force_on_j(k);
       F[j] += f;
-      f_i -= f;
+      F[i] -= f;
       T[j] += queue.torque_j(k);
-      t_i += queue.torque_i(k);
+      T[i] += queue.torque_i(k);
       shear[p] = queue.shear_spring(k);
       friction_J += queue.friction_J(k);
       if constexpr (Energy) queue.add_stored_energy(k, stored);
     }
-    F[row_i] += f_i;
-    T[row_i] += t_i;
     queue.clear();
   };
 
