@@ -82,8 +82,8 @@ void Simulation<D>::record_break(std::int32_t pair, std::int32_t bond, FailureMo
 // The pair law of contact_law.hpp on every pair of one block's rows, one pair at a time; with
 // PerBond, the bonds of yielding interfaces get their state's slots and bonds with values of their
 // own are computed with them (a run without either carries none of that bookkeeping per pair).
-// Without Conventions (a run of the default conventions) the law reads none of the others: 2 % of
-// the 2D force stage (docs/performance.md).
+// Without Conventions (a run of the default conventions) the law reads none of the others: 1.6-1.8 %
+// of the 2D force stage (docs/performance.md).
 template <int D>
 template <bool Bonds, bool Shear, bool PerBond, bool Energy, bool Conventions>
 void Simulation<D>::scalar_force_block(std::size_t blk) {
@@ -233,7 +233,7 @@ void Simulation<D>::batched_force_block(std::size_t blk) {
     if (queue.size() == 0) return;
     queue.compute<Bonds, Energy, Options>(v->data(), w->data(), shear->data(), ifaces, dt);
     // Each pair adds to its i side in memory, as it does to its j side. A sum in registers per row
-    // would branch where the row changes, every few pairs and unpredictably: 14 % of the 3D force
+    // would branch where the row changes, every few pairs and unpredictably: 12-14 % of the 3D force
     // stage on the peers' block (docs/performance.md).
     for (int k = 0; k < queue.size(); ++k) {
       const std::int32_t p = queue.pair(k), i = queue.i(k), j = queue.j(k);
